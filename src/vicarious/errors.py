@@ -1,0 +1,35 @@
+"""The project's exception family: every error a user can cause is a VicariousError."""
+
+from __future__ import annotations
+
+__all__ = [
+    "ActionError",
+    "ConfigError",
+    "DataError",
+    "StateError",
+    "VicariousError",
+]
+
+
+class VicariousError(Exception):
+    """Base class of every error that bad input to vicarious can raise.
+
+    The command line catches this class, prints the message on one line and
+    exits with status 2.
+    """
+
+
+class ConfigError(VicariousError, ValueError):
+    """An arena, scene or experiment configuration is invalid."""
+
+
+class ActionError(VicariousError, ValueError):
+    """An action passed to the world or an environment is invalid (NaN, out of range)."""
+
+
+class StateError(VicariousError, ValueError):
+    """A state given to ``set_state()`` does not fit the world."""
+
+
+class DataError(VicariousError, ValueError):
+    """A file or record on disk is malformed."""

@@ -1,0 +1,133 @@
+"""CH planning conditions (Figure 6, spec §2.1) perceived for any robot within 15 cm."""
+
+from __future__ import annotations
+
+import math
+from itertools import combinations
+
+from vicarious.world import World
+from vicarious.world import constants as WC
+from vicarious.world.types import Colour
+
+__all__ = [
+    "CLEAR_APPROACHES",
+    "COLLECTION_GAP",
+    "FACING_HALF_ANGLE",
+    "NEAR_RADIUS",
+    "NEXTTO_TOLERANCE",
+    "PERCEPTION_RADIUS",
+    "collection_name",
+    "condition_vocabulary",
+    "conditions",
+    "is_clear",
+]
+
+#: CH Figure 6: "Robot within fifteen cm of an object colored X" (centre to object edge).
+NEAR_RADIUS = 0.15
+#: CH §3.3 "a relatively small radius in which the imitator recognizes conditions": 15 cm.
+PERCEPTION_RADIUS = 0.15
+#: Nextto-X: X's centre within this distance of the grasp point (our choice, 1.5 cm).
+NEXTTO_TOLERANCE = 0.015
+#: Facing-X: bearing to X within ± this angle (our choice, 15°).
+FACING_HALF_ANGLE = math.radians(15.0)
+#: Near-XY-Collection: an X and a Y object with edge gap at most this (our choice, 2 cm).
+COLLECTION_GAP = 0.02
+#: Clear-X: approach directions tried for a collision-free grasp pose (our choice, 8).
+CLEAR_APPROACHES = 8
+
+
+def collection_name(a: Colour, b: Colour) -> str:
+    """Collection condition name, colours in ``Colour`` order: ``Near-GreenBlue-Collection``."""
+    first, second = sorted((a, b))
+    return f"Near-{first.title}{second.title}-Collection"
+
+
+def condition_vocabulary(colours: tuple[Colour, ...] = tuple(Colour)) -> tuple[str, ...]:
+    """Every condition name that ``conditions()`` can return for objects of ``colours``."""
+    names = [
+        f"{kind}-{c.title}"
+        for c in colours
+        for kind in ("Near", "Nextto", "Facing", "Clear", "Holding")
+    ]
+    names += [collection_name(a, b) for a, b in combinations(sorted(colours), 2)]
+    return tuple(names)
+
+
+def is_clear(world: World, obj: int, observer: int) -> bool:
+    """CH Figure 6 Clear-X: some approach direction gives a collision-free grasp pose.
+
+    A grasp pose puts a robot's centre ``GRASP_DISTANCE`` from the object, facing it;
+    it is free when that body stays inside the walls and off every other object on
+    the floor. The observing robot itself does not count as an obstacle.
+    """
+    o = world.objects[obj]
+    if not o.can_lift or not o.active:
+        return False
+    room = world.arena.rooms[o.room]
+    others = [
+        world.objects[j]
+        for j in world.objects_in_room(o.room)
+        if j != obj and world.objects[j].active
+    ]
+    robots = [world.robots[k] for k in world.robots_in_room(o.room) if k != observer]
+    r = WC.ROBOT_RADIUS
+    for k in range(CLEAR_APPROACHES):
+        a = 2.0 * math.pi * k / CLEAR_APPROACHES
+        x = o.x + WC.GRASP_DISTANCE * math.cos(a)
+        y = o.y + WC.GRASP_DISTANCE * math.sin(a)
+        if not room.contains_disc(x, y, r):
+            continue
+        if any(math.hypot(x - b.x, y - b.y) < r + b.radius for b in others):
+            continue
+        if any(math.hypot(x - b.x, y - b.y) < 2 * r for b in robots):
+            continue
+        return True
+    return False
+
+
+def conditions(world: World, robot: int) -> frozenset[str]:
+    """The CH conditions that hold for robot ``robot``, as a frozenset of names (spec §2.1).
+
+    Only objects on the floor within ``PERCEPTION_RADIUS`` of the robot count; a held
+    object gives only ``Holding-X``.
+    """
+    me = world.robots[robot]
+    held: set[str] = set()
+    if me.held >= 0:
+        held.add(f"Holding-{world.objects[me.held].colour.title}")
+    gx, gy = me.grasp_point
+    near: dict[Colour, list[int]] = {}
+    out = held
+    for j in world.objects_in_room(me.room):
+        o = world.objects[j]
+        if not o.active:
+            continue
+        d = math.hypot(o.x - me.x, o.y - me.y)
+        if d - o.radius > PERCEPTION_RADIUS:
+            continue
+        t = o.colour.title
+        if d - o.radius <= NEAR_RADIUS:
+            out.add(f"Near-{t}")
+            near.setdefault(o.colour, []).append(j)
+        if math.hypot(o.x - gx, o.y - gy) <= NEXTTO_TOLERANCE:
+            out.add(f"Nextto-{t}")
+            out.add(f"Near-{t}")
+        bearing = math.atan2(o.y - me.y, o.x - me.x) - me.theta
+        bearing = (bearing + math.pi) % (2.0 * math.pi) - math.pi
+        if abs(bearing) <= FACING_HALF_ANGLE:
+            out.add(f"Facing-{t}")
+        if f"Clear-{t}" not in out and is_clear(world, j, robot):
+            out.add(f"Clear-{t}")
+    for a, b in combinations(sorted(near), 2):
+        if any(
+            math.hypot(
+                world.objects[i].x - world.objects[k].x, world.objects[i].y - world.objects[k].y
+            )
+            - world.objects[i].radius
+            - world.objects[k].radius
+            <= COLLECTION_GAP
+            for i in near[a]
+            for k in near[b]
+        ):
+            out.add(collection_name(a, b))
+    return frozenset(out)

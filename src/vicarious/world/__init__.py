@@ -1,0 +1,62 @@
+"""The simulated Khepera world (spec §1): arenas, robots with grippers, objects, sensors."""
+
+from __future__ import annotations
+
+from vicarious.world import constants
+from vicarious.world.arena import (
+    Arena,
+    Home,
+    Room,
+    ch_arena,
+    gmmh_arena,
+    gmmh_corridor,
+    gmmh_twin_corridors,
+)
+from vicarious.world.bodies import IDLE, Action, Robot, WorldObject
+from vicarious.world.config import ObjectSpec, RobotSpec, WorldConfig
+from vicarious.world.physics import wrap_angle
+from vicarious.world.render import COLOUR_RGB, render_world, write_gif
+from vicarious.world.scenes import (
+    VL_COLOURS,
+    ch_vl_scene,
+    gmmh_recall_scene,
+    gmmh_training_scene,
+    random_free_point,
+)
+from vicarious.world.types import Arm, Colour, Fingers, FoodType, Kind
+from vicarious.world.world import CameraView, World, WorldState
+
+__all__ = [
+    "COLOUR_RGB",
+    "IDLE",
+    "VL_COLOURS",
+    "Action",
+    "Arena",
+    "Arm",
+    "CameraView",
+    "Colour",
+    "Fingers",
+    "FoodType",
+    "Home",
+    "Kind",
+    "ObjectSpec",
+    "Robot",
+    "RobotSpec",
+    "Room",
+    "World",
+    "WorldConfig",
+    "WorldObject",
+    "WorldState",
+    "ch_arena",
+    "ch_vl_scene",
+    "constants",
+    "gmmh_arena",
+    "gmmh_corridor",
+    "gmmh_recall_scene",
+    "gmmh_training_scene",
+    "gmmh_twin_corridors",
+    "random_free_point",
+    "render_world",
+    "wrap_angle",
+    "write_gif",
+]

@@ -1,0 +1,243 @@
+"""Stepping the bodies: differential-drive kinematics, the gripper, and contact resolution.
+
+Everything here works on plain Python floats: with a handful of bodies per room,
+scalar arithmetic beats numpy's per-call overhead by a wide margin.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from vicarious.world import constants as C
+from vicarious.world.arena import Room
+from vicarious.world.bodies import Robot, WorldObject
+from vicarious.world.types import Arm, Fingers, Kind
+
+__all__ = [
+    "apply_gripper",
+    "claw_object",
+    "drive",
+    "resolve_contacts",
+    "separate_robots",
+]
+
+_R = C.ROBOT_RADIUS
+_TWO_PI = 2.0 * math.pi
+
+
+def wrap_angle(a: float) -> float:
+    """Wrap an angle to [-π, π)."""
+    return (a + math.pi) % _TWO_PI - math.pi
+
+
+def drive(robot: Robot, left: float, right: float, dt: float) -> None:
+    """Move ``robot`` along the exact arc of its wheel speeds for ``dt`` seconds."""
+    v = 0.5 * (left + right)
+    w = (right - left) / C.AXLE_LENGTH
+    th = robot.theta
+    if abs(w) < 1e-9:
+        robot.x += v * dt * math.cos(th)
+        robot.y += v * dt * math.sin(th)
+    else:
+        th1 = th + w * dt
+        k = v / w
+        robot.x += k * (math.sin(th1) - math.sin(th))
+        robot.y -= k * (math.cos(th1) - math.cos(th))
+        robot.theta = wrap_angle(th1)
+
+
+def claw_object(robot: Robot, objects: Sequence[WorldObject], candidates: Sequence[int]) -> int:
+    """Index of the object whose centre lies in the claw box, or -1 (the optical barrier).
+
+    The barrier only works with the arm down and the fingers open (spec §1).
+    """
+    if robot.arm is not Arm.DOWN or robot.fingers is not Fingers.OPEN:
+        return -1
+    c = math.cos(robot.theta)
+    s = math.sin(robot.theta)
+    best = -1
+    best_f = math.inf
+    for j in candidates:
+        o = objects[j]
+        if not o.active:
+            continue
+        dx = o.x - robot.x
+        dy = o.y - robot.y
+        f = dx * c + dy * s
+        lateral = abs(dy * c - dx * s)
+        in_box = C.CLAW_BOX_NEAR <= f <= C.CLAW_BOX_FAR and lateral <= C.CLAW_BOX_HALF_WIDTH
+        if in_box and f < best_f:
+            best, best_f = j, f
+    return best
+
+
+def apply_gripper(
+    index: int,
+    robot: Robot,
+    arm: float,
+    fingers: float,
+    objects: Sequence[WorldObject],
+    candidates: Sequence[int],
+    room: Room,
+) -> None:
+    """Run the gripper state machine for one step: arm first, then fingers."""
+    if arm < 0.0 and robot.arm is Arm.UP:
+        robot.arm = Arm.DOWN
+    elif arm > 0.0 and robot.arm is Arm.DOWN:
+        robot.arm = Arm.UP
+    if fingers > 0.0 and robot.fingers is Fingers.OPEN:
+        target = claw_object(robot, objects, candidates)
+        if target >= 0 and objects[target].can_lift:
+            robot.fingers = Fingers.HOLDING
+            robot.held = target
+            objects[target].held_by = index
+        else:
+            robot.fingers = Fingers.CLOSED
+    elif fingers < 0.0 and robot.fingers is not Fingers.OPEN:
+        if robot.held >= 0:
+            release(robot, objects, candidates, room)
+        robot.fingers = Fingers.OPEN
+
+
+def release(
+    robot: Robot, objects: Sequence[WorldObject], candidates: Sequence[int], room: Room
+) -> None:
+    """Put the held object down at the grasp point; food released in a home is collected."""
+    o = objects[robot.held]
+    gx, gy = robot.grasp_point
+    o.x, o.y = _clamp_disc(gx, gy, o.radius, room)
+    o.held_by = -1
+    robot.held = -1
+    for j in candidates:
+        other = objects[j]
+        if other is o or not other.active:
+            continue
+        _push_apart(o, other.x, other.y, other.radius)
+    o.x, o.y = _clamp_disc(o.x, o.y, o.radius, room)
+    if o.kind is Kind.FOOD and room.home is not None and room.home.contains(o.x, o.y):
+        o.collected = True
+
+
+def _clamp_disc(x: float, y: float, r: float, room: Room) -> tuple[float, float]:
+    return (
+        min(max(x, room.x0 + r), room.x1 - r),
+        min(max(y, room.y0 + r), room.y1 - r),
+    )
+
+
+def _push_apart(o: WorldObject, cx: float, cy: float, cr: float) -> bool:
+    """Move ``o`` out of the disc (cx, cy, cr); True if it had to move."""
+    dx = o.x - cx
+    dy = o.y - cy
+    d = math.hypot(dx, dy)
+    gap = o.radius + cr - d
+    if gap <= 0.0:
+        return False
+    if d < 1e-12:
+        dx, dy, d = 1.0, 0.0, 1.0
+    o.x += dx / d * gap
+    o.y += dy / d * gap
+    return True
+
+
+def resolve_contacts(
+    robot: Robot, objects: Sequence[WorldObject], candidates: Sequence[int], room: Room
+) -> list[int]:
+    """Push the robot out of walls and obstacles, push pushable objects; return touched objects.
+
+    A pushable object in contact moves along the contact normal; it is then kept
+    inside the walls and out of other objects, and whatever overlap remains pushes
+    the robot back. A held object sticks out in front of the body and meets walls
+    and objects as part of the robot.
+    """
+    x, y = _clamp_disc(robot.x, robot.y, _R, room)
+    robot.x, robot.y = x, y
+    touching: list[int] = []
+    reach = _R + C.OBJECT_RADIUS * 2.0 + C.TOUCH_TOLERANCE
+    for j in candidates:
+        o = objects[j]
+        if not o.active:
+            continue
+        dx = robot.x - o.x
+        dy = robot.y - o.y
+        if abs(dx) > reach or abs(dy) > reach:
+            continue
+        d = math.hypot(dx, dy)
+        contact = _R + o.radius
+        if d > contact + C.TOUCH_TOLERANCE:
+            continue
+        touching.append(j)
+        gap = contact - d
+        if gap <= 0.0:
+            continue
+        if d < 1e-12:
+            dx, dy, d = math.cos(robot.theta), math.sin(robot.theta), 1.0
+        nx, ny = dx / d, dy / d
+        if o.can_push:
+            o.x -= nx * gap
+            o.y -= ny * gap
+            for k in candidates:
+                other = objects[k]
+                if other is not o and other.active:
+                    _push_apart(o, other.x, other.y, other.radius)
+            o.x, o.y = _clamp_disc(o.x, o.y, o.radius, room)
+            gap = contact - math.hypot(robot.x - o.x, robot.y - o.y)
+        if gap > 0.0:
+            robot.x += nx * gap
+            robot.y += ny * gap
+    if robot.held >= 0:
+        _hold_in_front(robot, objects, candidates, room)
+    robot.x, robot.y = _clamp_disc(robot.x, robot.y, _R, room)
+    return touching
+
+
+def _hold_in_front(
+    robot: Robot, objects: Sequence[WorldObject], candidates: Sequence[int], room: Room
+) -> None:
+    held = objects[robot.held]
+    gx, gy = robot.grasp_point
+    cx, cy = _clamp_disc(gx, gy, held.radius, room)
+    robot.x += cx - gx
+    robot.y += cy - gy
+    gx, gy = cx, cy
+    for j in candidates:
+        o = objects[j]
+        if not o.active:
+            continue
+        dx = gx - o.x
+        dy = gy - o.y
+        d = math.hypot(dx, dy)
+        gap = held.radius + o.radius - d
+        if gap <= 0.0 or d < 1e-12:
+            continue
+        if o.can_push:
+            o.x -= dx / d * gap
+            o.y -= dy / d * gap
+            o.x, o.y = _clamp_disc(o.x, o.y, o.radius, room)
+        else:
+            robot.x += dx / d * gap
+            robot.y += dy / d * gap
+            gx += dx / d * gap
+            gy += dy / d * gap
+    held.x, held.y = robot.grasp_point
+
+
+def separate_robots(a: Robot, b: Robot) -> bool:
+    """Push two robots in one room apart equally; True if they were in contact."""
+    dx = a.x - b.x
+    dy = a.y - b.y
+    d = math.hypot(dx, dy)
+    contact = 2.0 * _R
+    if d > contact + C.TOUCH_TOLERANCE:
+        return False
+    gap = contact - d
+    if gap > 0.0:
+        if d < 1e-12:
+            dx, dy, d = 1.0, 0.0, 1.0
+        half = 0.5 * gap / d
+        a.x += dx * half
+        a.y += dy * half
+        b.x -= dx * half
+        b.y -= dy * half
+    return True

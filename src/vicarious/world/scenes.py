@@ -1,0 +1,143 @@
+"""Standard scenes of both papers as ``WorldConfig`` builders (spec §1)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from vicarious.errors import ConfigError
+from vicarious.world import constants as C
+from vicarious.world.arena import Room, ch_arena, gmmh_arena, gmmh_corridor, gmmh_twin_corridors
+from vicarious.world.config import ObjectSpec, RobotSpec, WorldConfig
+from vicarious.world.types import Colour, FoodType, Kind
+
+__all__ = [
+    "VL_COLOURS",
+    "ch_vl_scene",
+    "gmmh_recall_scene",
+    "gmmh_training_scene",
+    "random_free_point",
+]
+
+#: CH §4.2: "five differently colored objects" (spec §1: one of each).
+VL_COLOURS = (Colour.GREEN, Colour.RED, Colour.BLUE, Colour.YELLOW, Colour.WHITE)
+#: CH VL scene: objects at least this far apart, centre to centre (spec §1: 15 cm).
+VL_MIN_SPACING = 0.15
+#: GMMH recall: robot and food at least this far from home and each other (spec §8: 100 mm).
+RECALL_MIN_SPACING = 0.100
+_MAX_TRIES = 10_000
+
+
+def random_free_point(
+    rng: np.random.Generator,
+    room: Room,
+    radius: float,
+    taken: list[tuple[float, float]],
+    spacing: float,
+) -> tuple[float, float]:
+    """Draw a point for a disc of ``radius`` inside ``room``, ``spacing`` from every taken point.
+
+    Raises:
+        ConfigError: if no such point turns up (the room is too crowded).
+    """
+    margin = radius + 0.005
+    for _ in range(_MAX_TRIES):
+        x = float(rng.uniform(room.x0 + margin, room.x1 - margin))
+        y = float(rng.uniform(room.y0 + margin, room.y1 - margin))
+        if all(math.hypot(x - tx, y - ty) >= spacing for tx, ty in taken):
+            return x, y
+    raise ConfigError(
+        f"cannot place a body {spacing:.3f} m from {len(taken)} others in a "
+        f"{room.width:.3f} x {room.height:.3f} m room"
+    )
+
+
+def ch_vl_scene(
+    rng: np.random.Generator, *, motor_noise: float = C.MOTOR_NOISE_SIGMA, ir: bool = False
+) -> WorldConfig:
+    """CH §4.2: the 4 ft arena with five objects of different colours and one robot.
+
+    Objects and the robot are re-drawn from ``rng`` for every run (spec §1).
+    """
+    arena = ch_arena()
+    room = arena.rooms[0]
+    taken: list[tuple[float, float]] = []
+    objects = []
+    for colour in VL_COLOURS:
+        x, y = random_free_point(rng, room, C.OBJECT_RADIUS, taken, VL_MIN_SPACING)
+        taken.append((x, y))
+        objects.append(ObjectSpec(colour, x, y))
+    x, y = random_free_point(rng, room, C.ROBOT_RADIUS, taken, VL_MIN_SPACING)
+    theta = float(rng.uniform(-math.pi, math.pi))
+    return WorldConfig(
+        arena, (RobotSpec(x, y, theta, name="imitator"),), tuple(objects), motor_noise, ir
+    )
+
+
+def gmmh_training_scene(
+    setup: str = "A",
+    *,
+    food_type: FoodType = FoodType.LIFTABLE,
+    motor_noise: float = C.MOTOR_NOISE_SIGMA,
+) -> WorldConfig:
+    """GMMH §5, Figure 1: teacher (robot 0) and learner (robot 1) in twin corridors.
+
+    Setup A: home at one end, robot mid-corridor facing the far end, food at the far
+    end. Setup B swaps the robot and the food (spec §1).
+
+    Raises:
+        ConfigError: for an unknown setup.
+    """
+    if setup not in ("A", "B"):
+        raise ConfigError(f"GMMH training setup must be 'A' or 'B', got {setup!r}")
+    arena = gmmh_twin_corridors()
+    robots, objects = [], []
+    for k, (room, name) in enumerate(zip(arena.rooms, ("teacher", "learner"), strict=True)):
+        cx = room.x0 + room.width / 2.0
+        mid = room.y0 + room.height / 2.0
+        far = room.y1 - 0.06
+        robot_y, food_y = (mid, far) if setup == "A" else (far, mid)
+        robots.append(RobotSpec(cx, robot_y, math.pi / 2.0, k, name))
+        objects.append(ObjectSpec(Colour.GREEN, cx, food_y, Kind.FOOD, food_type, k))
+    return WorldConfig(arena, tuple(robots), tuple(objects), motor_noise, True, camera=True)
+
+
+def gmmh_recall_scene(
+    rng: np.random.Generator,
+    *,
+    corridor: bool = False,
+    n_food: int = 2,
+    food_types: tuple[FoodType, ...] = (FoodType.LIFTABLE,),
+    motor_noise: float = C.MOTOR_NOISE_SIGMA,
+) -> WorldConfig:
+    """GMMH §6 recall: one learner and ``n_food`` foods at random places (spec §8).
+
+    Args:
+        rng: Draws the places (≥ 100 mm from home and from each other) and food types.
+        corridor: Use the 230 x 650 mm corridor (series 1) instead of the 600 x 650 arena.
+        n_food: Number of food items.
+        food_types: Types to draw from, uniformly.
+    """
+    if n_food < 0:
+        raise ConfigError(f"n_food must be ≥ 0, got {n_food}")
+    arena = gmmh_corridor() if corridor else gmmh_arena()
+    room = arena.rooms[0]
+    assert room.home is not None
+    taken = [(room.home.cx, room.home.cy)]
+    objects = []
+    for _ in range(n_food):
+        x, y = random_free_point(rng, room, C.OBJECT_RADIUS, taken, RECALL_MIN_SPACING)
+        taken.append((x, y))
+        ftype = food_types[int(rng.integers(len(food_types)))]
+        objects.append(ObjectSpec(Colour.GREEN, x, y, Kind.FOOD, ftype))
+    x, y = random_free_point(rng, room, C.ROBOT_RADIUS, taken, RECALL_MIN_SPACING)
+    theta = float(rng.uniform(-math.pi, math.pi))
+    return WorldConfig(
+        arena,
+        (RobotSpec(x, y, theta, name="learner"),),
+        tuple(objects),
+        motor_noise,
+        True,
+        camera=True,
+    )
