@@ -115,8 +115,11 @@ def release(
             continue
         _push_apart(o, other.x, other.y, other.radius)
     o.x, o.y = _clamp_disc(o.x, o.y, o.radius, room)
-    if o.kind is Kind.FOOD and room.home is not None and room.home.contains(o.x, o.y):
-        o.collected = True
+    # Food put down in the home, or by a robot standing in it, is collected (spec §8, our
+    # reading of "carried home"): the grasp point of a robot in a small home may lie outside it.
+    home = room.home
+    if o.kind is Kind.FOOD and home is not None:
+        o.collected = home.contains(o.x, o.y) or home.contains(robot.x, robot.y)
 
 
 def _clamp_disc(x: float, y: float, r: float, room: Room) -> tuple[float, float]:
