@@ -15,7 +15,7 @@ from vicarious.world.arena import (
 from vicarious.world.bodies import IDLE, Action, Robot, WorldObject
 from vicarious.world.config import ObjectSpec, RobotSpec, WorldConfig
 from vicarious.world.physics import wrap_angle
-from vicarious.world.render import COLOUR_RGB, render_world, write_gif
+from vicarious.world.render import COLOUR_RGB, compose_panels, render_world, write_gif
 from vicarious.world.scenes import (
     VL_COLOURS,
     ch_vl_scene,
@@ -49,6 +49,7 @@ __all__ = [
     "WorldState",
     "ch_arena",
     "ch_vl_scene",
+    "compose_panels",
     "constants",
     "gmmh_arena",
     "gmmh_corridor",

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -15,6 +13,7 @@ import numpy.typing as npt
 from PIL import Image, ImageDraw
 
 from vicarious.errors import ConfigError
+from vicarious.fileio import atomic_path
 from vicarious.world import constants as C
 from vicarious.world.sensors import IR_MOUNTS
 from vicarious.world.types import Arm, Colour, Fingers, FoodType
@@ -22,7 +21,7 @@ from vicarious.world.types import Arm, Colour, Fingers, FoodType
 if TYPE_CHECKING:
     from vicarious.world.world import World
 
-__all__ = ["COLOUR_RGB", "render_world", "write_gif"]
+__all__ = ["COLOUR_RGB", "compose_panels", "render_world", "write_gif"]
 
 #: How each object colour is drawn.
 COLOUR_RGB: dict[Colour, tuple[int, int, int]] = {
@@ -147,13 +146,32 @@ def write_gif(path: str | Path, frames: Sequence[npt.NDArray[np.uint8]], fps: fl
     if len(shapes) != 1:
         raise ConfigError(f"write_gif {path}: frames differ in size {sorted(shapes)}")
     target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".gif", dir=target.parent)
-    os.close(fd)
-    try:
+    with atomic_path(target) as tmp:
         iio.imwrite(tmp, np.stack(frames), extension=".gif", duration=1000.0 / fps, loop=0)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
     return target
+
+
+def compose_panels(
+    panels: Sequence[npt.NDArray[np.uint8]], captions: Sequence[str], *, height: int = 320
+) -> npt.NDArray[np.uint8]:
+    """Scale each picture to ``height`` pixels, caption it, and set them side by side."""
+    if len(panels) != len(captions) or not panels:
+        raise ConfigError("compose_panels: need one caption per panel, at least one panel")
+    caption_h = 18
+    tiles = []
+    for panel, caption in zip(panels, captions, strict=True):
+        image = Image.fromarray(panel)
+        width = max(1, round(image.width * height / image.height))
+        tile = Image.new("RGB", (width, height + caption_h), _BACKGROUND)
+        tile.paste(image.resize((width, height), Image.Resampling.BILINEAR), (0, caption_h))
+        ImageDraw.Draw(tile).text((4, 3), caption, fill=(20, 20, 20))
+        tiles.append(tile)
+    gap = 8
+    sheet = Image.new(
+        "RGB", (sum(t.width for t in tiles) + gap * (len(tiles) - 1), height + caption_h), "white"
+    )
+    x = 0
+    for tile in tiles:
+        sheet.paste(tile, (x, 0))
+        x += tile.width + gap
+    return np.asarray(sheet, dtype=np.uint8)

@@ -1,0 +1,166 @@
+"""``vicarious demo``: robots at work in each arena, written as one GIF and a summary."""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from vicarious.behaviours import ForagingAgent, correct_behaviour, steer_to
+from vicarious.errors import ConfigError
+from vicarious.fileio import atomic_write_text
+from vicarious.world import (
+    Action,
+    Colour,
+    World,
+    ch_vl_scene,
+    compose_panels,
+    gmmh_recall_scene,
+    gmmh_training_scene,
+    write_gif,
+)
+from vicarious.world import constants as WC
+
+__all__ = ["DemoReport", "run_demo"]
+
+#: The demo gives up on a scene after this many steps (our choice: 90 simulated seconds).
+DEMO_MAX_STEPS = 900
+#: One GIF frame every this many steps (our choice).
+FRAME_EVERY = 3
+#: Slow down within this distance of the goal, metres (our choice).
+_SLOW_RADIUS = 0.10
+
+
+@dataclass
+class _Scene:
+    title: str
+    world: World
+    policy: Callable[[World], list[Action]]
+    done: Callable[[World], bool]
+    outcome: Callable[[World], str]
+    finished_at: int | None = None
+
+
+def _go_to_green(world: World) -> list[Action]:
+    robot = world.robots[0]
+    green = next(o for o in world.objects if o.colour is Colour.GREEN)
+    far = math.hypot(green.x - robot.x, green.y - robot.y) > _SLOW_RADIUS
+    return [steer_to(robot.pose, green.x, green.y, WC.FAST_SPEED if far else WC.SLOW_SPEED)]
+
+
+def _ch_scene(seed: int) -> _Scene:
+    world = World(ch_vl_scene(np.random.default_rng(seed)), seed=seed)
+
+    def touched_green(w: World) -> bool:
+        return any(w.objects[j].colour is Colour.GREEN for j in w.touching[0])
+
+    return _Scene(
+        "CH: go to green",
+        world,
+        _go_to_green,
+        touched_green,
+        lambda w: "touched green" if touched_green(w) else "did not reach green",
+    )
+
+
+def _forage_policy(agents: list[ForagingAgent], imitate: bool) -> Callable[[World], list[Action]]:
+    def policy(world: World) -> list[Action]:
+        shout = correct_behaviour(agents[0].state(world))
+        actions = [agents[0].act(world, shout)]
+        for agent in agents[1:]:
+            # GMMH §5: the learner executes the behaviour the teacher shouted.
+            own = shout if imitate else correct_behaviour(agent.state(world))
+            actions.append(agent.act(world, own))
+        return actions
+
+    return policy
+
+
+def _collected(world: World) -> str:
+    n = sum(o.collected for o in world.objects)
+    return f"{n}/{len(world.objects)} food home"
+
+
+def _twin_scene(seed: int) -> _Scene:
+    world = World(gmmh_training_scene("A"), seed=seed)
+    agents = [ForagingAgent(0), ForagingAgent(1)]
+    return _Scene(
+        "GMMH: learner follows shouts",
+        world,
+        _forage_policy(agents, imitate=True),
+        lambda w: all(o.collected for o in w.objects),
+        _collected,
+    )
+
+
+def _arena_scene(seed: int) -> _Scene:
+    world = World(gmmh_recall_scene(np.random.default_rng(seed)), seed=seed)
+    return _Scene(
+        "GMMH: teacher forages",
+        world,
+        _forage_policy([ForagingAgent(0)], imitate=False),
+        lambda w: all(o.collected for o in w.objects),
+        _collected,
+    )
+
+
+def _scale(world: World) -> float:
+    # The 4 ft CH arena is twice the size of the GMMH ones: draw it at fewer pixels per metre.
+    return 300.0 if world.arena.width > 1.0 else 500.0
+
+
+@dataclass(frozen=True)
+class DemoReport:
+    """What the demo did: one line per scene, the GIF and summary paths, and the wall time."""
+
+    lines: tuple[str, ...]
+    gif: Path
+    summary: Path
+    wall_s: float
+
+    def text(self) -> str:
+        """The one-screen summary."""
+        return "\n".join(
+            [
+                "vicarious demo: robots in the simulated Khepera world",
+                *self.lines,
+                f"animation: {self.gif}",
+                f"wall time: {self.wall_s:.1f} s",
+            ]
+        )
+
+
+def run_demo(out: Path, seed: int = 0, max_steps: int = DEMO_MAX_STEPS) -> DemoReport:
+    """Drive a robot in each arena, write ``out/demo.gif`` and ``out/summary.txt``."""
+    if max_steps < 1:
+        raise ConfigError(f"demo: max_steps must be ≥ 1, got {max_steps}")
+    start = time.perf_counter()
+    scenes = [_ch_scene(seed), _twin_scene(seed), _arena_scene(seed)]
+    sheets = []
+    for step in range(max_steps + 1):
+        if step % FRAME_EVERY == 0 or all(s.finished_at is not None for s in scenes):
+            panels = [
+                s.world.render(scale=300.0 if s.world.arena.width > 1 else 500.0) for s in scenes
+            ]
+            captions = [f"{s.title}  t={s.world.time:5.1f} s" for s in scenes]
+            sheets.append(compose_panels(panels, captions))
+        if all(s.finished_at is not None for s in scenes) or step == max_steps:
+            break
+        for s in scenes:
+            if s.finished_at is None:
+                s.world.step(s.policy(s.world))
+                if s.done(s.world):
+                    s.finished_at = s.world.t
+    gif = write_gif(out / "demo.gif", sheets, fps=10.0 / FRAME_EVERY * 2)
+    lines = tuple(
+        f"- {s.title}: {s.outcome(s.world)} after {s.world.t} steps "
+        f"({s.world.time:.1f} s simulated)"
+        for s in scenes
+    )
+    report = DemoReport(lines, gif, out / "summary.txt", time.perf_counter() - start)
+    atomic_write_text(report.summary, report.text() + "\n")
+    return report

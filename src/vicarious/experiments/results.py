@@ -1,0 +1,67 @@
+"""Writing an experiment's results: ``results.json`` and ``records.jsonl``, atomically."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import time
+from pathlib import Path
+from typing import Any
+
+from vicarious import __version__
+from vicarious.errors import VicariousError
+from vicarious.experiments.base import Experiment, ExperimentResult
+from vicarious.fileio import atomic_write_text
+
+__all__ = ["RESULTS_SCHEMA_VERSION", "run_experiment", "to_json"]
+
+#: Version of the results.json layout.
+RESULTS_SCHEMA_VERSION = 1
+
+
+def to_json(value: Any) -> Any:
+    """Make ``value`` JSON-ready: NaN and infinity become ``None``, numpy scalars plain."""
+    if isinstance(value, dict):
+        return {str(k): to_json(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [to_json(v) for v in value]
+    if hasattr(value, "item") and callable(value.item):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def run_experiment(experiment: Experiment, config: Any, out: Path | None) -> dict[str, Any]:
+    """Run ``experiment`` with ``config``; write ``out/NAME/`` when ``out`` is given.
+
+    Returns:
+        The results document (what ``results.json`` holds).
+    """
+    start = time.perf_counter()
+    result: ExperimentResult = experiment.run(config)
+    runtime = time.perf_counter() - start
+    document: dict[str, Any] = to_json(
+        {
+            "experiment": experiment.name,
+            "paper": experiment.paper,
+            "config": dataclasses.asdict(config),
+            "metrics": result.metrics,
+            "paper_values": result.paper_values,
+            "runtime_s": runtime,
+            "vicarious_version": __version__,
+            "schema_version": RESULTS_SCHEMA_VERSION,
+        }
+    )
+    if out is not None:
+        target = out / experiment.name
+        try:
+            atomic_write_text(target / "results.json", json.dumps(document, indent=2) + "\n")
+            lines = "".join(json.dumps(to_json(r), sort_keys=True) + "\n" for r in result.records)
+            atomic_write_text(target / "records.jsonl", lines)
+            for name, write in result.figures.items():
+                write(str(target / name))
+        except OSError as exc:
+            raise VicariousError(f"cannot write results to {target}: {exc.strerror}") from exc
+    return document
