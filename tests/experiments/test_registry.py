@@ -1,0 +1,55 @@
+"""The experiments registry and the results.json schema."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from pathlib import Path
+
+import pytest
+
+from vicarious.errors import ConfigError
+from vicarious.experiments import EXPERIMENTS, Experiment, make_config, register, run_experiment
+
+REQUIRED = {"experiment", "paper", "config", "metrics", "paper_values", "runtime_s"}
+
+
+def test_every_experiment_has_a_documented_frozen_config() -> None:
+    assert EXPERIMENTS, "at least one experiment is registered"
+    for exp in EXPERIMENTS.values():
+        params = exp.config_type.__dataclass_params__
+        assert params.frozen, exp.name
+        names = {f.name for f in dataclasses.fields(exp.config_type)}
+        assert {"seed", "quick"} <= names
+
+
+@pytest.mark.parametrize("name", sorted(EXPERIMENTS))
+def test_quick_run_writes_the_schema(name: str, tmp_path: Path) -> None:
+    exp = EXPERIMENTS[name]
+    doc = run_experiment(exp, make_config(exp, quick=True), tmp_path)
+    written = json.loads((tmp_path / name / "results.json").read_text())
+    assert REQUIRED <= set(written)
+    assert written == doc
+    assert written["experiment"] == name
+    assert written["config"]["quick"] is True
+    records = (tmp_path / name / "records.jsonl").read_text().splitlines()
+    assert all({"condition", "seed"} <= set(json.loads(line)) for line in records)
+
+
+def test_unknown_config_field_is_named() -> None:
+    exp = EXPERIMENTS["world-crossing"]
+    with pytest.raises(ConfigError, match="wobble"):
+        make_config(exp, wobble=3)
+
+
+def test_register_rejects_duplicates_and_configs_without_seed() -> None:
+    exp = EXPERIMENTS["world-crossing"]
+    with pytest.raises(ConfigError, match="twice"):
+        register(exp)
+
+    @dataclasses.dataclass(frozen=True)
+    class NoSeed:
+        quick: bool = False
+
+    with pytest.raises(ConfigError, match="seed"):
+        register(Experiment("x", "p", "s", NoSeed, exp.run))

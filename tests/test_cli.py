@@ -1,0 +1,43 @@
+"""The command line: list, run, demo, and one-line errors with status 2."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from vicarious.cli import main
+
+
+def test_list_names_every_experiment(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["list"]) == 0
+    assert "world-crossing" in capsys.readouterr().out
+
+
+def test_run_quick_writes_results(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["run", "world-crossing", "--quick", "--seed", "3", "--out", str(tmp_path)]) == 0
+    doc = json.loads((tmp_path / "world-crossing" / "results.json").read_text())
+    assert doc["config"]["seed"] == 3
+    assert "wrote" in capsys.readouterr().out
+
+
+def test_unknown_experiment_is_one_line_and_status_2(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["run", "no-such-thing"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "no-such-thing" in err and "Traceback" not in err
+
+
+def test_unwritable_output_is_an_error_not_a_traceback(tmp_path: Path) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    proc = subprocess.run(
+        [sys.executable, "-m", "vicarious", "run", "world-crossing", "--quick", "--out", str(blocker)],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
