@@ -226,8 +226,12 @@ def _hold_in_front(
     held.x, held.y = robot.grasp_point
 
 
-def separate_robots(a: Robot, b: Robot) -> bool:
-    """Push two robots in one room apart equally; True if they were in contact."""
+def separate_robots(a: Robot, b: Robot, room: Room) -> bool:
+    """Push two robots in one room apart equally, never into a wall; True if in contact.
+
+    Robot ``a`` moves half the overlap (as far as its walls allow) and ``b`` takes
+    the rest, so a robot pinned against a wall is not pushed through it.
+    """
     dx = a.x - b.x
     dy = a.y - b.y
     d = math.hypot(dx, dy)
@@ -238,9 +242,13 @@ def separate_robots(a: Robot, b: Robot) -> bool:
     if gap > 0.0:
         if d < 1e-12:
             dx, dy, d = 1.0, 0.0, 1.0
-        half = 0.5 * gap / d
-        a.x += dx * half
-        a.y += dy * half
-        b.x -= dx * half
-        b.y -= dy * half
+        nx, ny = dx / d, dy / d
+        a.x, a.y = _clamp_disc(a.x + 0.5 * gap * nx, a.y + 0.5 * gap * ny, _R, room)
+        rest = contact - math.hypot(a.x - b.x, a.y - b.y)
+        if rest > 0.0:
+            b.x, b.y = _clamp_disc(b.x - rest * nx, b.y - rest * ny, _R, room)
+            # ``b`` pinned against a wall: ``a`` takes what is left of the overlap.
+            rest = contact - math.hypot(a.x - b.x, a.y - b.y)
+            if rest > 0.0:
+                a.x, a.y = _clamp_disc(a.x + rest * nx, a.y + rest * ny, _R, room)
     return True

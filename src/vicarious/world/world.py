@@ -155,10 +155,12 @@ class World:
             if left != 0.0 or right != 0.0:
                 drive(robot, left, right, C.DT)
             self.touching[i] = tuple(resolve_contacts(robot, objects, cand, room))
-        for members in self._room_robots:
+        for room_index, members in enumerate(self._room_robots):
             for a_i in range(len(members)):
                 for b_i in range(a_i + 1, len(members)):
-                    separate_robots(self.robots[members[a_i]], self.robots[members[b_i]])
+                    separate_robots(
+                        self.robots[members[a_i]], self.robots[members[b_i]], rooms[room_index]
+                    )
         for robot in self.robots:
             if robot.held >= 0:
                 held = objects[robot.held]
@@ -198,6 +200,9 @@ class World:
             base = i * _N_IR
             readings = []
             for k, d in enumerate(dists):
+                if d >= C.IR_RANGE:
+                    readings.append(0.0)
+                    continue
                 v = ir_response(d)
                 if v > 0.0:
                     v = min(max(v * (1.0 + sigma * ir_noise[base + k]), 0.0), C.IR_MAX)
@@ -295,6 +300,16 @@ class World:
 
 
 def _check_action(i: int, action: Sequence[float] | npt.NDArray[Any]) -> tuple[float, ...]:
+    # Fast path on the hot loop: four finite, in-range numbers (NaN fails every comparison).
+    try:
+        left, right, arm, fingers = action
+        left, right, arm, fingers = float(left), float(right), float(arm), float(fingers)
+    except (TypeError, ValueError):
+        pass
+    else:
+        vmax = C.MAX_WHEEL_SPEED + 1e-9
+        if abs(left) <= vmax and abs(right) <= vmax and abs(arm) <= 1.0 and abs(fingers) <= 1.0:
+            return left, right, arm, fingers
     try:
         left, right, arm, fingers = (float(v) for v in action)
     except (TypeError, ValueError) as exc:
