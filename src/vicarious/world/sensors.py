@@ -17,6 +17,9 @@ IR_MOUNTS: tuple[tuple[float, float], ...] = tuple(
     (math.radians(m), math.radians(d))
     for m, d in zip(C.IR_MOUNTS_DEG, C.IR_DIRECTIONS_DEG, strict=True)
 )
+#: Per sensor: cos/sin of the mount and of the pointing angle, so a step rotates them by
+#: the heading with one cos/sin pair instead of 32 trigonometric calls.
+_MOUNT_TRIG = tuple((math.cos(m), math.sin(m), math.cos(d), math.sin(d)) for m, d in IR_MOUNTS)
 _TABLE_D = C.IR_TABLE_DISTANCE
 _TABLE_V = C.IR_TABLE_VALUE
 _RANGE = C.IR_RANGE
@@ -52,33 +55,36 @@ def ir_distances(
     Returns:
         One distance per sensor, in metres; ``IR_RANGE`` where nothing is in range.
     """
-    near_wall = (
-        x - room.x0 < _REACH or room.x1 - x < _REACH or y - room.y0 < _REACH or room.y1 - y < _REACH
-    )
+    x0, y0, x1, y1 = room.x0, room.y0, room.x1, room.y1
+    near_wall = x - x0 < _REACH or x1 - x < _REACH or y - y0 < _REACH or y1 - y < _REACH
     out = [_RANGE] * len(IR_MOUNTS)
     if not near_wall and not circles:
         return out
-    for k, (mount, direction) in enumerate(IR_MOUNTS):
-        a = theta + mount
-        px = x + _R * math.cos(a)
-        py = y + _R * math.sin(a)
-        b = theta + direction
-        c = math.cos(b)
-        s = math.sin(b)
+    ct = math.cos(theta)
+    st = math.sin(theta)
+    for k, (cm, sm, cd, sd) in enumerate(_MOUNT_TRIG):
+        px = x + _R * (ct * cm - st * sm)
+        py = y + _R * (st * cm + ct * sm)
+        c = ct * cd - st * sd
+        s = st * cd + ct * sd
         best = _RANGE
         if near_wall:
             if c > 1e-12:
-                t = (room.x1 - px) / c
-                best = min(t, best)
+                t = (x1 - px) / c
+                if t < best:
+                    best = t
             elif c < -1e-12:
-                t = (room.x0 - px) / c
-                best = min(t, best)
+                t = (x0 - px) / c
+                if t < best:
+                    best = t
             if s > 1e-12:
-                t = (room.y1 - py) / s
-                best = min(t, best)
+                t = (y1 - py) / s
+                if t < best:
+                    best = t
             elif s < -1e-12:
-                t = (room.y0 - py) / s
-                best = min(t, best)
+                t = (y0 - py) / s
+                if t < best:
+                    best = t
         for cx, cy, cr in circles:
             dx = cx - px
             dy = cy - py
@@ -90,8 +96,8 @@ def ir_distances(
             if perp2 > r2:
                 continue
             t = proj - math.sqrt(r2 - perp2)
-            t = max(t, 0.0)
-            best = min(t, best)
+            if t < best:
+                best = t
         out[k] = max(best, 0.0)
     return out
 

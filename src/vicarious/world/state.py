@@ -95,3 +95,9 @@ def check_state(world: World, state: Any) -> None:
         or rng.get("bit_generator") != type(world.np_random.bit_generator).__name__
     ):
         raise StateError("state field 'rng': not a state of this world's bit generator")
+    # Try the state on a scratch generator, so a malformed one fails here, before
+    # set_state() has changed anything, and as a StateError.
+    try:
+        type(world.np_random.bit_generator)().state = rng
+    except (TypeError, ValueError, KeyError, OverflowError) as exc:
+        raise StateError(f"state field 'rng': malformed generator state ({exc})") from exc
