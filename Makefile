@@ -3,6 +3,8 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed-stamp
+BENCH_STAMP := $(VENV)/.bench-stamp
+BENCH_ARGS  ?=
 
 .PHONY: setup demo test lint bench clean
 
@@ -25,8 +27,14 @@ lint: $(STAMP)
 test: lint
 	$(PY) -m pytest
 
-bench: $(STAMP)
-	$(PY) benchmarks/run.py --out benchmarks/results
+# The bench extra (IR-SIM) is installed once; if it cannot be, the benchmark still
+# runs and reports IR-SIM as not installed (and the install is tried again next time).
+$(BENCH_STAMP): $(STAMP)
+	if $(PY) -m pip install --quiet -e '.[bench]'; then touch $(BENCH_STAMP); \
+	else echo "warning: the bench extra did not install; IR-SIM will be skipped" >&2; fi
+
+bench: $(BENCH_STAMP)
+	$(PY) benchmarks/run.py --out benchmarks/results $(BENCH_ARGS)
 
 clean:
 	rm -rf $(VENV) runs .pytest_cache .mypy_cache .ruff_cache

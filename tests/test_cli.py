@@ -34,7 +34,16 @@ def test_unwritable_output_is_an_error_not_a_traceback(tmp_path: Path) -> None:
     blocker = tmp_path / "file"
     blocker.write_text("x")
     proc = subprocess.run(
-        [sys.executable, "-m", "vicarious", "run", "world-crossing", "--quick", "--out", str(blocker)],
+        [
+            sys.executable,
+            "-m",
+            "vicarious",
+            "run",
+            "world-crossing",
+            "--quick",
+            "--out",
+            str(blocker),
+        ],
         capture_output=True,
         text=True,
         check=False,

@@ -28,7 +28,7 @@ def test_quick_run_writes_the_schema(name: str, tmp_path: Path) -> None:
     exp = EXPERIMENTS[name]
     doc = run_experiment(exp, make_config(exp, quick=True), tmp_path)
     written = json.loads((tmp_path / name / "results.json").read_text())
-    assert REQUIRED <= set(written)
+    assert set(written) >= REQUIRED
     assert written == doc
     assert written["experiment"] == name
     assert written["config"]["quick"] is True
