@@ -13,7 +13,13 @@ from vicarious.world.arena import (
     gmmh_twin_corridors,
 )
 from vicarious.world.bodies import IDLE, Action, Robot, WorldObject
-from vicarious.world.config import ObjectSpec, RobotSpec, WorldConfig
+from vicarious.world.config import (
+    ObjectSpec,
+    RobotSpec,
+    WorldConfig,
+    config_from_dict,
+    config_to_dict,
+)
 from vicarious.world.physics import wrap_angle
 from vicarious.world.render import COLOUR_RGB, compose_panels, render_world, write_gif
 from vicarious.world.scenes import (
@@ -50,6 +56,8 @@ __all__ = [
     "ch_arena",
     "ch_vl_scene",
     "compose_panels",
+    "config_from_dict",
+    "config_to_dict",
     "constants",
     "gmmh_arena",
     "gmmh_corridor",

@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 from vicarious.errors import ConfigError
 from vicarious.world import constants as C
-from vicarious.world.arena import Arena
+from vicarious.world.arena import Arena, Home, Room
 from vicarious.world.types import Colour, FoodType, Kind, parse_enum
 
-__all__ = ["ObjectSpec", "RobotSpec", "WorldConfig"]
+__all__ = ["ObjectSpec", "RobotSpec", "WorldConfig", "config_from_dict", "config_to_dict"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -104,3 +105,104 @@ class WorldConfig:
             for wb, rb, xb, yb, rad_b in discs[i + 1 :]:
                 if ra == rb and math.hypot(xa - xb, ya - yb) < rad_a + rad_b - 1e-9:
                     raise ConfigError(f"{wa} and {wb} overlap")
+
+
+def config_to_dict(config: WorldConfig) -> dict[str, Any]:
+    """A JSON-ready description of ``config``; ``config_from_dict`` reads it back exactly."""
+    return {
+        "arena": {
+            "name": config.arena.name,
+            "rooms": [
+                {
+                    "x0": r.x0,
+                    "y0": r.y0,
+                    "width": r.width,
+                    "height": r.height,
+                    "home": None
+                    if r.home is None
+                    else {
+                        "cx": r.home.cx,
+                        "cy": r.home.cy,
+                        "semi_x": r.home.semi_x,
+                        "semi_y": r.home.semi_y,
+                    },
+                }
+                for r in config.arena.rooms
+            ],
+        },
+        "robots": [
+            {"x": r.x, "y": r.y, "theta": r.theta, "room": r.room, "name": r.name}
+            for r in config.robots
+        ],
+        "objects": [
+            {
+                "colour": o.colour.name.lower(),
+                "x": o.x,
+                "y": o.y,
+                "kind": o.kind.name.lower(),
+                "food_type": None if o.food_type is None else o.food_type.name.lower(),
+                "room": o.room,
+                "radius": o.radius,
+            }
+            for o in config.objects
+        ],
+        "motor_noise": config.motor_noise,
+        "ir": config.ir,
+        "ir_noise": config.ir_noise,
+        "camera": config.camera,
+    }
+
+
+def config_from_dict(data: Any, where: str = "world config") -> WorldConfig:
+    """Build a ``WorldConfig`` from ``config_to_dict`` output.
+
+    Raises:
+        ConfigError: naming ``where`` and the first missing or malformed field.
+    """
+    try:
+        arena = data["arena"]
+        rooms = tuple(
+            Room(
+                float(r["x0"]),
+                float(r["y0"]),
+                float(r["width"]),
+                float(r["height"]),
+                None
+                if r.get("home") is None
+                else Home(**{k: float(v) for k, v in r["home"].items()}),
+            )
+            for r in arena["rooms"]
+        )
+        robots = tuple(
+            RobotSpec(
+                float(r["x"]), float(r["y"]), float(r["theta"]), int(r["room"]), str(r["name"])
+            )
+            for r in data["robots"]
+        )
+        objects = tuple(
+            ObjectSpec(
+                o["colour"],
+                float(o["x"]),
+                float(o["y"]),
+                o["kind"],
+                o["food_type"],
+                int(o["room"]),
+                float(o["radius"]),
+            )
+            for o in data["objects"]
+        )
+        config = WorldConfig(
+            Arena(str(arena["name"]), rooms),
+            robots,
+            objects,
+            float(data["motor_noise"]),
+            bool(data["ir"]),
+            float(data["ir_noise"]),
+            bool(data["camera"]),
+        )
+    except ConfigError as exc:
+        raise ConfigError(f"{where}: {exc}") from exc
+    except (KeyError, TypeError, ValueError, AttributeError) as exc:
+        raise ConfigError(f"{where}: malformed or missing field ({exc!r})") from exc
+    config.validate()
+    return config
