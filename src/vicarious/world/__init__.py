@@ -24,10 +24,16 @@ from vicarious.world.physics import wrap_angle
 from vicarious.world.render import COLOUR_RGB, compose_panels, render_world, write_gif
 from vicarious.world.scenes import (
     VL_COLOURS,
+    WALL_LENGTH,
+    ch_demo1_scene,
+    ch_demo2_scene,
     ch_vl_scene,
+    ch_wall_scene,
     gmmh_recall_scene,
     gmmh_training_scene,
     random_free_point,
+    wall_markers,
+    wall_slots,
 )
 from vicarious.world.types import Arm, Colour, Fingers, FoodType, Kind
 from vicarious.world.world import CameraView, World, WorldState
@@ -36,6 +42,7 @@ __all__ = [
     "COLOUR_RGB",
     "IDLE",
     "VL_COLOURS",
+    "WALL_LENGTH",
     "Action",
     "Arena",
     "Arm",
@@ -54,7 +61,10 @@ __all__ = [
     "WorldObject",
     "WorldState",
     "ch_arena",
+    "ch_demo1_scene",
+    "ch_demo2_scene",
     "ch_vl_scene",
+    "ch_wall_scene",
     "compose_panels",
     "config_from_dict",
     "config_to_dict",
@@ -66,6 +76,8 @@ __all__ = [
     "gmmh_twin_corridors",
     "random_free_point",
     "render_world",
+    "wall_markers",
+    "wall_slots",
     "wrap_angle",
     "write_gif",
 ]

@@ -14,10 +14,16 @@ from vicarious.world.types import Colour, FoodType, Kind
 
 __all__ = [
     "VL_COLOURS",
+    "WALL_LENGTH",
+    "ch_demo1_scene",
+    "ch_demo2_scene",
     "ch_vl_scene",
+    "ch_wall_scene",
     "gmmh_recall_scene",
     "gmmh_training_scene",
     "random_free_point",
+    "wall_markers",
+    "wall_slots",
 ]
 
 #: CH §4.2: "five differently colored objects" (spec §1: one of each).
@@ -141,3 +147,111 @@ def gmmh_recall_scene(
         True,
         camera=True,
     )
+
+
+#: CH demonstrator scenes: objects at least this far apart (our choice, 25 cm).
+DEMO_MIN_SPACING = 0.25
+#: CH §4.3 wall: the two markers' distance, centre to centre (spec §3: 30 cm).
+WALL_MARKER_SPACING = 0.30
+#: Blocks in the wall (spec §3: 5) and scattered in the arena (spec §3: 8).
+WALL_LENGTH = 5
+WALL_BLOCKS = 8
+#: Where the wall stands: its centre as fractions of the arena side (our choice).
+WALL_CENTRE = (0.5, 0.75)
+#: Gap between the red blocker and the green object it blocks, metres (our choice).
+BLOCKER_GAP = 0.005
+
+
+def _ch_robot(
+    rng: np.random.Generator, room: Room, taken: list[tuple[float, float]], name: str
+) -> RobotSpec:
+    x, y = random_free_point(rng, room, C.ROBOT_RADIUS + 0.05, taken, DEMO_MIN_SPACING)
+    return RobotSpec(x, y, float(rng.uniform(-math.pi, math.pi)), name=name)
+
+
+def ch_demo1_scene(
+    rng: np.random.Generator, *, motor_noise: float = C.MOTOR_NOISE_SIGMA
+) -> WorldConfig:
+    """CH §4.4, demonstrator one: a green and a blue object (and a red one) in the 4 ft arena."""
+    arena = ch_arena()
+    room = arena.rooms[0]
+    taken: list[tuple[float, float]] = []
+    objects = []
+    for colour in (Colour.GREEN, Colour.BLUE, Colour.RED):
+        x, y = random_free_point(rng, room, 0.10, taken, DEMO_MIN_SPACING)
+        taken.append((x, y))
+        objects.append(ObjectSpec(colour, x, y))
+    robot = _ch_robot(rng, room, taken, "demonstrator")
+    return WorldConfig(arena, (robot,), tuple(objects), motor_noise, ir=False)
+
+
+def ch_demo2_scene(
+    rng: np.random.Generator, *, motor_noise: float = C.MOTOR_NOISE_SIGMA
+) -> WorldConfig:
+    """CH §4.4, demonstrator two: green in a corner, blocked by red on its only free side.
+
+    In a corner only the diagonal approach gives a grasp pose inside the walls; the
+    red object sits on that diagonal, so green is not Clear until red is moved.
+    A blue object stands elsewhere (the later goal is green next to blue).
+    """
+    arena = ch_arena()
+    room = arena.rooms[0]
+    corner = int(rng.integers(4))
+    sx = 1.0 if corner in (0, 3) else -1.0
+    sy = 1.0 if corner in (0, 1) else -1.0
+    cx = room.x0 if sx > 0 else room.x1
+    cy = room.y0 if sy > 0 else room.y1
+    inset = C.OBJECT_RADIUS + 0.003
+    gx, gy = cx + sx * inset, cy + sy * inset
+    step = (2 * C.OBJECT_RADIUS + BLOCKER_GAP) / math.sqrt(2.0)
+    rx, ry = gx + sx * step, gy + sy * step
+    taken = [(gx, gy), (rx, ry)]
+    bx, by = random_free_point(rng, room, 0.10, taken, 2 * DEMO_MIN_SPACING)
+    taken.append((bx, by))
+    objects = (
+        ObjectSpec(Colour.GREEN, gx, gy),
+        ObjectSpec(Colour.RED, rx, ry),
+        ObjectSpec(Colour.BLUE, bx, by),
+    )
+    robot = _ch_robot(rng, room, taken, "demonstrator")
+    return WorldConfig(arena, (robot,), objects, motor_noise, ir=False)
+
+
+def wall_slots(room: Room) -> tuple[tuple[float, float], ...]:
+    """Where the wall's blocks go: ``WALL_LENGTH`` evenly spaced points between the markers."""
+    cx = room.x0 + WALL_CENTRE[0] * room.width
+    cy = room.y0 + WALL_CENTRE[1] * room.height
+    left = cx - WALL_MARKER_SPACING / 2.0
+    pitch = WALL_MARKER_SPACING / (WALL_LENGTH + 1)
+    return tuple((left + pitch * (k + 1), cy) for k in range(WALL_LENGTH))
+
+
+def wall_markers(room: Room) -> tuple[tuple[float, float], tuple[float, float]]:
+    """The two wall markers (CH §4.3), ``WALL_MARKER_SPACING`` apart."""
+    cx = room.x0 + WALL_CENTRE[0] * room.width
+    cy = room.y0 + WALL_CENTRE[1] * room.height
+    half = WALL_MARKER_SPACING / 2.0
+    return (cx - half, cy), (cx + half, cy)
+
+
+def ch_wall_scene(
+    rng: np.random.Generator, *, motor_noise: float = C.MOTOR_NOISE_SIGMA
+) -> WorldConfig:
+    """CH §4.3 wall building: two yellow markers and ``WALL_BLOCKS`` white blocks.
+
+    The blocks are scattered below the wall line, clear of it by 20 cm, so that the
+    builder always approaches the wall from the same side.
+    """
+    arena = ch_arena()
+    room = arena.rooms[0]
+    markers = wall_markers(room)
+    objects = [ObjectSpec(Colour.YELLOW, x, y) for x, y in markers]
+    wall_y = markers[0][1]
+    lower = Room(room.x0, room.y0, room.width, wall_y - 0.20 - room.y0)
+    taken: list[tuple[float, float]] = []
+    for _ in range(WALL_BLOCKS):
+        x, y = random_free_point(rng, lower, 0.08, taken, 0.15)
+        taken.append((x, y))
+        objects.append(ObjectSpec(Colour.WHITE, x, y))
+    robot = _ch_robot(rng, lower, taken, "builder")
+    return WorldConfig(arena, (robot,), tuple(objects), motor_noise, ir=False)
