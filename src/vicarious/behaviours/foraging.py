@@ -14,10 +14,11 @@ from enum import IntEnum
 from vicarious.behaviours.steering import bearing_to, steer_to, turn_in_place
 from vicarious.perception import D_CLOSE, D_NEXT, ForagingState, PerceivedFood, foraging_state
 from vicarious.world import Action, Arm, Fingers, FoodType, Kind, World
-from vicarious.world import constants as WC
 
 __all__ = [
     "CORRECT_BEHAVIOUR",
+    "FORAGE_FAST",
+    "FORAGE_SLOW",
     "Behaviour",
     "ForagingAgent",
     "Situation",
@@ -85,6 +86,14 @@ def correct_behaviour(state: ForagingState) -> Behaviour:
     return CORRECT_BEHAVIOUR[situation_of(state)]
 
 
+#: GMMH behaviour speeds, m/s, calibrated to the paper's anchor (GMMH §7: the teacher
+#: needs 540 steps on average to clear the 600 x 650 mm arena of 2 foods). How: the
+#: teacher's own tree ran 100 recall scenes (``gmmh_recall_scene`` with generator seeds
+#: 0-99, world seeds 0-99) with the fast/slow pair scaled from the CH behaviours'
+#: 40/15 mm/s; 40/15 cleared the arena in 376 steps on average, 26/10 in 537 (sd 122).
+#: The experiment ``teacher-steps`` measures it again.
+FORAGE_FAST = 0.026
+FORAGE_SLOW = 0.010
 #: Heading error below which ORIENT_WITH_FOOD creeps forward (our choice).
 _ORIENT_TOLERANCE = math.radians(8.0)
 #: Turn rate of searching and avoiding, rad/s (our choice).
@@ -145,11 +154,11 @@ class ForagingAgent:
         if behaviour is Behaviour.SEARCH_FOR_FOOD:
             if nearest is None:
                 return turn_in_place(_SEARCH_TURN)
-            return steer_to(pose, *nearest, WC.FAST_SPEED)
+            return steer_to(pose, *nearest, FORAGE_FAST)
         if behaviour is Behaviour.MOVE_SLOWLY:
             if nearest is None:
                 return turn_in_place(_SEARCH_TURN)
-            return steer_to(pose, *nearest, WC.SLOW_SPEED)
+            return steer_to(pose, *nearest, FORAGE_SLOW)
         if behaviour is Behaviour.ORIENT_WITH_FOOD:
             # Lower the arm and open the fingers, face the food, creep until the barrier breaks.
             arm = -1.0 if me.arm is Arm.UP else 0.0
@@ -157,7 +166,7 @@ class ForagingAgent:
             if nearest is None:
                 return turn_in_place(_SEARCH_TURN, arm=arm, fingers=fingers)
             err = bearing_to(pose, *nearest)
-            speed = WC.SLOW_SPEED if abs(err) < _ORIENT_TOLERANCE else 0.0
+            speed = FORAGE_SLOW if abs(err) < _ORIENT_TOLERANCE else 0.0
             return steer_to(pose, *nearest, speed, arm=arm, fingers=fingers)
         if behaviour is Behaviour.EXPLORE_FOOD:
             target = me.held if me.held >= 0 else me.barrier
@@ -170,18 +179,19 @@ class ForagingAgent:
             return Action(arm=1.0)
         if behaviour is Behaviour.PUSH_FOOD:
             if home is None:
-                return Action(WC.SLOW_SPEED, WC.SLOW_SPEED)
-            return steer_to(pose, home.cx, home.cy, WC.SLOW_SPEED)
+                return Action(FORAGE_SLOW, FORAGE_SLOW)
+            return steer_to(pose, home.cx, home.cy, FORAGE_SLOW)
         if behaviour is Behaviour.AVOID_FOOD:
-            return Action(-WC.SLOW_SPEED, -WC.FAST_SPEED)
+            return Action(-FORAGE_SLOW, -FORAGE_FAST)
         if behaviour is Behaviour.GO_HOME:
             if home is None:
                 return turn_in_place(_SEARCH_TURN)
-            return steer_to(pose, home.cx, home.cy, WC.FAST_SPEED)
+            return steer_to(pose, home.cx, home.cy, FORAGE_FAST)
         if behaviour is Behaviour.AVOID_HOME:
             self.identified = None
-            if home is None:
-                return Action(WC.FAST_SPEED, WC.FAST_SPEED)
-            return steer_to(pose, home.cx, home.cy, WC.FAST_SPEED, away=True)
+            # Leave toward the middle of the room: straight "away from the home centre"
+            # points into the end wall for a robot at the home's rim.
+            cx, cy = room.x0 + room.width / 2.0, room.y0 + room.height / 2.0
+            return steer_to(pose, cx, cy, FORAGE_FAST)
         # RELEASE_FOOD: arm down first, then open (the world applies the arm first).
         return Action(arm=-1.0, fingers=-1.0)

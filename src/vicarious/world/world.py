@@ -25,7 +25,7 @@ from vicarious.world.physics import (
 )
 from vicarious.world.sensors import camera_quantise, ir_distances, ir_response
 from vicarious.world.state import check_state
-from vicarious.world.types import Arm, Fingers
+from vicarious.world.types import Arm, Fingers, Kind
 
 __all__ = ["CameraView", "World", "WorldState"]
 
@@ -72,6 +72,7 @@ class World:
         self._room_objects: list[list[int]] = [[] for _ in range(n_rooms)]
         for j, spec in enumerate(config.objects):
             self._room_objects[spec.room].append(j)
+        self._food = [j for j, spec in enumerate(config.objects) if spec.kind is Kind.FOOD]
         self._room_robots: list[list[int]] = [[] for _ in range(n_rooms)]
         for i, rspec in enumerate(config.robots):
             self._room_robots[rspec.room].append(i)
@@ -165,6 +166,12 @@ class World:
             if robot.held >= 0:
                 held = objects[robot.held]
                 held.x, held.y = robot.grasp_point
+        for j in self._food:
+            # Food that comes to rest in a home, dropped or pushed there, is collected.
+            o = objects[j]
+            home = rooms[o.room].home
+            if o.active and home is not None and home.contains(o.x, o.y):
+                o.collected = True
         self.t += 1
         self._sense(noise[2 * n :])
         if cfg.camera:
