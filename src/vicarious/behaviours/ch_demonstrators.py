@@ -138,7 +138,7 @@ def wall_builder() -> PlanDemonstrator:
     def to_wall(world: World) -> Carry:
         slots = wall_slots(world.arena.rooms[0])
         mx = sum(x for x, _ in slots) / len(slots)
-        return Carry(0, (mx, slots[0][1] - WALL_APPROACH), standoff=0.0, direction=-math.pi / 2)
+        return Carry(0, (mx, slots[0][1] - WALL_APPROACH), standoff=0.0)
 
     def to_end(k: int) -> Callable[[World], Carry]:
         def make(world: World) -> Carry:

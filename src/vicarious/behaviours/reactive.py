@@ -77,6 +77,26 @@ def _gripper_ready(world: World, robot: int, carrying: bool) -> tuple[float, flo
     return arm, fingers
 
 
+#: Steps to reverse when a carried object jams against an obstacle (our choice: 3 cm).
+BACK_OFF_STEPS = 20
+#: A carried object closer than this to an obstacle counts as jammed, metres (our choice).
+JAM_GAP = 0.004
+
+
+def _jammed(world: World, robot: int, ignore: tuple[int, ...]) -> bool:
+    me = world.robots[robot]
+    if me.held < 0:
+        return False
+    held = world.objects[me.held]
+    for j in world.objects_in_room(me.room):
+        o = world.objects[j]
+        if j in ignore or not o.active:
+            continue
+        if math.hypot(o.x - held.x, o.y - held.y) - o.radius - held.radius < JAM_GAP:
+            return True
+    return False
+
+
 class Approach:
     """Go to an object or a point: travel fast to a staging point, then approach slowly.
 
@@ -104,6 +124,7 @@ class Approach:
         self.standoff = standoff
         self.direction = direction
         self._staged = False
+        self._backing = 0
 
     def _target_xy(self, world: World) -> tuple[float, float]:
         if isinstance(self.target, int):
@@ -147,6 +168,12 @@ class Approach:
             across = abs(-rel_x * s + rel_y * c)
             if reach - 0.005 <= along <= reach + STAGING_DISTANCE + 0.01 and across < 0.01:
                 self._staged = True
+        if not self._staged and self._backing == 0 and _jammed(world, self.robot, ignore):
+            self._backing = BACK_OFF_STEPS
+        if self._backing > 0:
+            # A carried object jammed against an obstacle: back off before turning aside.
+            self._backing -= 1
+            return Action(-WC.SLOW_SPEED, -WC.SLOW_SPEED, arm, fingers)
         if not self._staged:
             sx = tx + (reach + STAGING_DISTANCE) * c
             sy = ty + (reach + STAGING_DISTANCE) * s

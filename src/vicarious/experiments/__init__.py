@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from vicarious.experiments import world_crossing
+from vicarious.experiments import demonstrators, world_crossing
 from vicarious.experiments.base import (
     EXPERIMENTS,
     Experiment,
@@ -16,6 +16,7 @@ __all__ = [
     "EXPERIMENTS",
     "Experiment",
     "ExperimentResult",
+    "demonstrators",
     "make_config",
     "register",
     "run_experiment",

@@ -158,14 +158,20 @@ WALL_LENGTH = 5
 WALL_BLOCKS = 8
 #: Where the wall stands: its centre as fractions of the arena side (our choice).
 WALL_CENTRE = (0.5, 0.75)
+#: Blocks are scattered at least this far below the wall line, metres (our choice).
+WALL_CLEAR_BAND = 0.25
 #: Gap between the red blocker and the green object it blocks, metres (our choice).
 BLOCKER_GAP = 0.005
 
 
 def _ch_robot(
-    rng: np.random.Generator, room: Room, taken: list[tuple[float, float]], name: str
+    rng: np.random.Generator,
+    room: Room,
+    taken: list[tuple[float, float]],
+    name: str,
+    spacing: float = DEMO_MIN_SPACING,
 ) -> RobotSpec:
-    x, y = random_free_point(rng, room, C.ROBOT_RADIUS + 0.05, taken, DEMO_MIN_SPACING)
+    x, y = random_free_point(rng, room, C.ROBOT_RADIUS + 0.05, taken, spacing)
     return RobotSpec(x, y, float(rng.uniform(-math.pi, math.pi)), name=name)
 
 
@@ -239,7 +245,7 @@ def ch_wall_scene(
 ) -> WorldConfig:
     """CH §4.3 wall building: two yellow markers and ``WALL_BLOCKS`` white blocks.
 
-    The blocks are scattered below the wall line, clear of it by 20 cm, so that the
+    The blocks are scattered below the wall line, clear of it by 25 cm, so that the
     builder always approaches the wall from the same side.
     """
     arena = ch_arena()
@@ -247,11 +253,11 @@ def ch_wall_scene(
     markers = wall_markers(room)
     objects = [ObjectSpec(Colour.YELLOW, x, y) for x, y in markers]
     wall_y = markers[0][1]
-    lower = Room(room.x0, room.y0, room.width, wall_y - 0.20 - room.y0)
+    lower = Room(room.x0, room.y0, room.width, wall_y - WALL_CLEAR_BAND - room.y0)
     taken: list[tuple[float, float]] = []
     for _ in range(WALL_BLOCKS):
         x, y = random_free_point(rng, lower, 0.08, taken, 0.15)
         taken.append((x, y))
         objects.append(ObjectSpec(Colour.WHITE, x, y))
-    robot = _ch_robot(rng, lower, taken, "builder")
+    robot = _ch_robot(rng, lower, taken, "builder", spacing=0.12)
     return WorldConfig(arena, (robot,), tuple(objects), motor_noise, ir=False)

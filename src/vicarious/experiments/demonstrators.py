@@ -1,0 +1,128 @@
+"""``demonstrators``: do the hand-coded demonstrators and the foraging teacher do their jobs?
+
+Anchors: CH §4.3 — the demonstrator built the wall in 1015.2 s on average (10 runs);
+GMMH §7 — the teacher needed 540 steps on average to clear the arena of 2 foods.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from vicarious.behaviours import (
+    DEMONSTRATORS,
+    Demonstrator,
+    ForagingTeacher,
+    PlanDemonstrator,
+    wall_complete,
+)
+from vicarious.errors import ConfigError
+from vicarious.experiments.base import Experiment, ExperimentResult, register
+from vicarious.experiments.stats import summarise
+from vicarious.world import (
+    World,
+    WorldConfig,
+    ch_demo1_scene,
+    ch_demo2_scene,
+    ch_wall_scene,
+    gmmh_recall_scene,
+)
+
+__all__ = ["SCENARIOS", "DemonstratorsConfig", "run", "run_demonstration"]
+
+#: Scene builder and demonstrator factory of each scenario measured here.
+SCENARIOS: dict[str, tuple[Any, Any]] = {
+    "ch-demo1": (ch_demo1_scene, DEMONSTRATORS["ch-demo1"]),
+    "ch-demo2": (ch_demo2_scene, DEMONSTRATORS["ch-demo2"]),
+    "ch-wall": (ch_wall_scene, DEMONSTRATORS["ch-wall"]),
+    "gmmh-teacher": (gmmh_recall_scene, lambda: ForagingTeacher("gmmh-teacher")),
+}
+
+
+@dataclass(frozen=True)
+class DemonstratorsConfig:
+    """Settings of ``demonstrators``."""
+
+    seed: int = 0
+    """Root seed; run k of scenario s uses the stream (seed, s, k)."""
+    quick: bool = False
+    """Shrink the experiment for tests: 3 runs per scenario."""
+    runs: int = 20
+    """Runs per scenario (the issue's bar: at least 19 of 20 succeed)."""
+    max_steps: int = 12_000
+    """Step cap of one demonstration (1,200 simulated seconds)."""
+
+    @property
+    def n_runs(self) -> int:
+        """Runs per scenario after the quick flag."""
+        return min(self.runs, 3) if self.quick else self.runs
+
+
+def run_demonstration(
+    config: WorldConfig, demonstrator: Demonstrator, seed: int, max_steps: int
+) -> tuple[World, int]:
+    """Let ``demonstrator`` act in a fresh world until it is done; return the world and steps."""
+    world = World(config, seed=seed)
+    demonstrator.reset(world)
+    for _ in range(max_steps):
+        decision = demonstrator.decide(world)
+        if decision.done:
+            break
+        world.step(decision.actions)
+    return world, world.t
+
+
+def _succeeded(name: str, world: World, demonstrator: Demonstrator) -> bool:
+    if name == "ch-wall":
+        return wall_complete(world)
+    if isinstance(demonstrator, PlanDemonstrator):
+        return demonstrator.step_index >= len(demonstrator.steps) and not demonstrator.failed
+    return all(o.collected for o in world.objects)
+
+
+def run(config: DemonstratorsConfig) -> ExperimentResult:
+    """Run every scenario ``n_runs`` times; count successes, summarise steps and seconds."""
+    if config.runs < 1 or config.max_steps < 1:
+        raise ConfigError(f"demonstrators: runs and max_steps must be ≥ 1, got {config}")
+    stats_rng = np.random.default_rng(np.random.SeedSequence([config.seed, 99]))
+    records: list[dict[str, Any]] = []
+    metrics: dict[str, Any] = {}
+    for s, (name, (scene, factory)) in enumerate(SCENARIOS.items()):
+        steps: list[float] = []
+        ok = 0
+        for k in range(config.n_runs):
+            rng = np.random.default_rng(np.random.SeedSequence([config.seed, s, k]))
+            world_seed = int(rng.integers(2**63 - 1))
+            demonstrator = factory()
+            world, n_steps = run_demonstration(
+                scene(rng), demonstrator, world_seed, config.max_steps
+            )
+            success = _succeeded(name, world, demonstrator)
+            ok += success
+            if success:
+                steps.append(float(n_steps))
+            records.append({"condition": name, "seed": k, "steps": n_steps, "success": success})
+        metrics[name] = {
+            "succeeded": ok,
+            "runs": config.n_runs,
+            "steps": summarise(steps, stats_rng),
+            "seconds_mean": float(np.mean(steps)) * 0.1 if steps else None,
+        }
+    paper = {
+        "ch-wall": {"seconds_mean": 1015.2, "note": "CH §4.3, demonstrator building the wall"},
+        "gmmh-teacher": {"steps_mean": 540, "note": "GMMH §7, teacher clearing the arena"},
+    }
+    return ExperimentResult(metrics=metrics, paper_values=paper, records=records)
+
+
+EXPERIMENT = register(
+    Experiment(
+        name="demonstrators",
+        paper="CH §4.3 (wall demonstrator 1015.2 s), GMMH §7 (teacher 540 steps)",
+        summary="Success rate and duration of each CH demonstrator and the GMMH teacher.",
+        config_type=DemonstratorsConfig,
+        run=run,
+    )
+)
