@@ -43,6 +43,7 @@ from vicarious.behaviours.reactive import (
     Search,
     nearest_of_colour,
 )
+from vicarious.behaviours.scenarios import SCENARIOS, Scenario, scenario, scenario_seeds
 from vicarious.behaviours.steering import bearing_to, steer_to, turn_in_place
 from vicarious.behaviours.teacher import BEHAVIOUR_LABELS, ForagingTeacher
 
@@ -55,6 +56,7 @@ __all__ = [
     "NEGATIVE",
     "NO_SIGNAL",
     "POSITIVE",
+    "SCENARIOS",
     "Approach",
     "Avoid",
     "Behaviour",
@@ -72,6 +74,7 @@ __all__ = [
     "PullAway",
     "Push",
     "ReactiveBehaviour",
+    "Scenario",
     "Search",
     "Situation",
     "approach_direction",
@@ -82,6 +85,8 @@ __all__ = [
     "detour",
     "nearest_of_colour",
     "pose_is_free",
+    "scenario",
+    "scenario_seeds",
     "situation_of",
     "steer_to",
     "touching_red",

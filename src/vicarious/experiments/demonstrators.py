@@ -11,34 +11,16 @@ from typing import Any
 
 import numpy as np
 
-from vicarious.behaviours import (
-    DEMONSTRATORS,
-    Demonstrator,
-    ForagingTeacher,
-    PlanDemonstrator,
-    wall_complete,
-)
+from vicarious.behaviours import SCENARIOS, Demonstrator, PlanDemonstrator, wall_complete
 from vicarious.errors import ConfigError
 from vicarious.experiments.base import Experiment, ExperimentResult, register
 from vicarious.experiments.stats import summarise
-from vicarious.world import (
-    World,
-    WorldConfig,
-    ch_demo1_scene,
-    ch_demo2_scene,
-    ch_wall_scene,
-    gmmh_recall_scene,
-)
+from vicarious.world import World, WorldConfig
 
 __all__ = ["SCENARIOS", "DemonstratorsConfig", "run", "run_demonstration"]
 
-#: Scene builder and demonstrator factory of each scenario measured here.
-SCENARIOS: dict[str, tuple[Any, Any]] = {
-    "ch-demo1": (ch_demo1_scene, DEMONSTRATORS["ch-demo1"]),
-    "ch-demo2": (ch_demo2_scene, DEMONSTRATORS["ch-demo2"]),
-    "ch-wall": (ch_wall_scene, DEMONSTRATORS["ch-wall"]),
-    "gmmh-teacher": (gmmh_recall_scene, lambda: ForagingTeacher("gmmh-teacher")),
-}
+#: The scenarios measured here (``vicarious.behaviours.SCENARIOS``).
+MEASURED = ("ch-demo1", "ch-demo2", "ch-wall", "gmmh-teacher")
 
 
 @dataclass(frozen=True)
@@ -89,15 +71,16 @@ def run(config: DemonstratorsConfig) -> ExperimentResult:
     stats_rng = np.random.default_rng(np.random.SeedSequence([config.seed, 99]))
     records: list[dict[str, Any]] = []
     metrics: dict[str, Any] = {}
-    for s, (name, (scene, factory)) in enumerate(SCENARIOS.items()):
+    for s, name in enumerate(MEASURED):
+        entry = SCENARIOS[name]
         steps: list[float] = []
         ok = 0
         for k in range(config.n_runs):
             rng = np.random.default_rng(np.random.SeedSequence([config.seed, s, k]))
             world_seed = int(rng.integers(2**63 - 1))
-            demonstrator = factory()
+            demonstrator = entry.demonstrator()
             world, n_steps = run_demonstration(
-                scene(rng), demonstrator, world_seed, config.max_steps
+                entry.scene(rng), demonstrator, world_seed, config.max_steps
             )
             success = _succeeded(name, world, demonstrator)
             ok += success
