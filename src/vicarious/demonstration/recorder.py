@@ -1,0 +1,174 @@
+"""Recording a demonstrator's episode in a fresh world as a Trace (spec §4)."""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+import numpy.typing as npt
+from tqdm import tqdm
+
+from vicarious.behaviours.demonstrator import Decision, Demonstrator
+from vicarious.demonstration.trace import FPS, Trace
+from vicarious.errors import ConfigError, DataError
+from vicarious.perception import condition_vocabulary, conditions
+from vicarious.world import World, WorldConfig, config_to_dict
+
+__all__ = ["record"]
+
+_SIGNALS = (-1, 0, 1)
+
+
+def _count(name: str, value: object, low: int) -> int:
+    """``value`` as a Python int ≥ ``low`` (numpy integers welcome), else ConfigError."""
+    if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < low:
+        raise ConfigError(f"record: {name} must be an integer ≥ {low}, got {value!r}")
+    return int(value)
+
+
+def _index(names: tuple[str, ...], what: str) -> dict[str, int]:
+    index: dict[str, int] = {}
+    for k, name in enumerate(names):
+        if not isinstance(name, str) or name in index:
+            raise DataError(f"record: {what} {name!r} is not a string or appears twice")
+        index[name] = k
+    return index
+
+
+def _check_decision(decision: Decision, t: int, n: int) -> npt.NDArray[np.float64]:
+    """The decision's actions as an (n, 4) array; DataError on a malformed decision."""
+    if len(decision.actions) != n:
+        raise DataError(
+            f"record: frame {t}: the demonstrator gave {len(decision.actions)} actions "
+            f"for {n} robots"
+        )
+    rows = []
+    for i, a in enumerate(decision.actions):
+        try:
+            row = [float(v) for v in a]
+        except (TypeError, ValueError):
+            row = []
+        if len(row) != 4:
+            raise DataError(
+                f"record: frame {t}: the action for robot {i} must be "
+                f"(left, right, arm, fingers), got {a!r}"
+            )
+        rows.append(row)
+    actions = np.array(rows, dtype=np.float64).reshape(n, 4)
+    signal = decision.signal
+    if isinstance(signal, bool) or signal not in _SIGNALS:
+        raise DataError(f"record: frame {t}: signal {signal!r} is not one of -1, 0, +1")
+    return actions
+
+
+def record(
+    config: WorldConfig,
+    demonstrator: Demonstrator,
+    *,
+    seed: int,
+    max_steps: int,
+    scenario: str | None = None,
+    episode_index: int = 0,
+    progress: bool = False,
+) -> Trace:
+    """Run ``demonstrator`` in ``World(config, seed=seed)`` and record every frame.
+
+    Each frame stores the world as it is before acting, the demonstrating
+    robot's conditions, and the decision (actions, signal, label). Recording
+    stops after the frame the demonstrator says is done, or at ``max_steps``.
+
+    Args:
+        config: The scene.
+        demonstrator: Anything satisfying the ``Demonstrator`` protocol.
+        seed: Seed of the world (motor and sensor noise).
+        max_steps: Most frames to record.
+        scenario: Name stored in the trace; by default ``demonstrator.name``.
+        episode_index: Index of the episode in its dataset.
+        progress: Show a progress bar on stderr.
+
+    Returns:
+        The trace; ``completed`` says whether the demonstrator finished.
+
+    Raises:
+        ConfigError: for a bad seed, step cap, scene or demonstrator robot.
+        DataError: for a decision with an unknown label, a bad signal or the
+            wrong number of actions, naming the frame.
+    """
+    seed = _count("seed", seed, 0)
+    max_steps = _count("max_steps", max_steps, 1)
+    episode_index = _count("episode_index", episode_index, 0)
+    world = World(config, seed=seed)
+    demonstrator.reset(world)
+    labels = tuple(demonstrator.labels)
+    label_index = _index(labels, "demonstrator label")
+    names = condition_vocabulary()
+    cond_index = _index(names, "condition")
+    robot = demonstrator.robot
+    n, m = len(world.robots), len(world.objects)
+    if isinstance(robot, bool) or not isinstance(robot, int) or not 0 <= robot < n:
+        raise ConfigError(f"record: demonstrator robot {robot!r} is not one of the {n} robots")
+    robots = np.empty((max_steps, n, 7))
+    objects = np.empty((max_steps, m, 4))
+    action = np.empty((max_steps, n, 4))
+    signal = np.empty(max_steps, dtype=np.int8)
+    label = np.empty(max_steps, dtype=np.int16)
+    multi_hot = np.zeros((max_steps, len(names)), dtype=bool)
+    completed = False
+    length = max_steps
+    with tqdm(
+        total=max_steps,
+        disable=not progress,
+        file=sys.stderr,
+        desc=scenario or demonstrator.name,
+        unit="frame",
+    ) as bar:
+        for t in range(max_steps):
+            state = world.get_state()
+            robots[t] = state["robots"]
+            objects[t] = state["objects"]
+            for name in conditions(world, robot):
+                if name not in cond_index:
+                    raise DataError(
+                        f"record: frame {t}: condition {name!r} is not in the vocabulary"
+                    )
+                multi_hot[t, cond_index[name]] = True
+            decision = demonstrator.decide(world)
+            action[t] = _check_decision(decision, t, n)
+            if decision.label not in label_index:
+                raise DataError(
+                    f"record: frame {t}: label {decision.label!r} is not one of the "
+                    f"demonstrator's labels {labels}"
+                )
+            label[t] = label_index[decision.label]
+            signal[t] = decision.signal
+            bar.update(1)
+            if decision.done:
+                completed = True
+                length = t + 1
+                break
+            if t + 1 < max_steps:
+                world.step(decision.actions)
+    frames = np.arange(length, dtype=np.int64)
+    return Trace(
+        frame_index=frames,
+        timestamp=frames / FPS,
+        robot_pose=robots[:length, :, 0:3].copy(),
+        robot_arm=robots[:length, :, 3].astype(np.int8),
+        robot_fingers=robots[:length, :, 4].astype(np.int8),
+        robot_held=robots[:length, :, 5].astype(np.int16),
+        object_xy=objects[:length, :, 0:2].copy(),
+        object_held_by=objects[:length, :, 2].astype(np.int16),
+        object_collected=objects[:length, :, 3].astype(bool),
+        action=action[:length].copy(),
+        signal=signal[:length].copy(),
+        label=label[:length].copy(),
+        conditions=multi_hot[:length].copy(),
+        labels=labels,
+        condition_names=names,
+        scenario=demonstrator.name if scenario is None else scenario,
+        seed=seed,
+        demonstrator_robot=robot,
+        completed=completed,
+        world_config=config_to_dict(config),
+        episode_index=episode_index,
+    )
