@@ -10,6 +10,8 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from vicarious import __version__
+from vicarious.behaviours import SCENARIOS, scenario, scenario_seeds
+from vicarious.demonstration import FPS, animate, load_trace, record, save_trace
 from vicarious.errors import VicariousError
 from vicarious.experiments import EXPERIMENTS, make_config, run_experiment
 from vicarious.experiments.demo import run_demo
@@ -32,6 +34,19 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--quick", action="store_true", help="a small version, for a quick look")
     run.add_argument("--seed", type=int, default=None, help="root seed (default: the config's)")
     run.add_argument("--out", type=Path, default=Path("runs"), help="output folder (default: runs)")
+
+    rec = sub.add_parser("record", help="record a demonstration to DIR (Parquet + meta/info.json)")
+    rec.add_argument("scenario", nargs="?", help="scenario name (see `vicarious record --list`)")
+    rec.add_argument("--list", action="store_true", help="list the scenarios and exit")
+    rec.add_argument("--seed", type=int, default=0, help="seed of the scene and world (default 0)")
+    rec.add_argument("--out", type=Path, help="directory to write the demonstration to")
+    rec.add_argument("--max-steps", type=int, default=None, help="step cap (default: scenario's)")
+
+    show = sub.add_parser("show", help="animate a recorded demonstration as a GIF")
+    show.add_argument("demo", type=Path, help="a directory written by `vicarious record`")
+    show.add_argument("--out", type=Path, required=True, help="the GIF to write")
+    show.add_argument("--every", type=int, default=2, help="draw every N-th frame (default 2)")
+    show.add_argument("--fps", type=float, default=10.0, help="GIF frames per second (default 10)")
 
     demo = sub.add_parser("demo", help="robots at work in each arena: a GIF and a summary")
     demo.add_argument("--out", type=Path, default=Path("runs/demo"), help="default: runs/demo")
@@ -64,6 +79,41 @@ def _run(args: argparse.Namespace) -> None:
     print(f"wrote {args.out / exp.name / 'results.json'} ({doc['runtime_s']:.1f} s)")
 
 
+def _record(args: argparse.Namespace) -> None:
+    if args.list:
+        width = max(len(name) for name in SCENARIOS)
+        for name, sc in SCENARIOS.items():
+            print(f"{name:<{width}}  {sc.description}")
+        return
+    if args.scenario is None or args.out is None:
+        raise VicariousError("record: give a SCENARIO and --out DIR (or --list)")
+    sc = scenario(args.scenario)
+    max_steps = sc.max_steps if args.max_steps is None else args.max_steps
+    rng, world_seed = scenario_seeds(args.seed)
+    trace = record(
+        sc.scene(rng),
+        sc.demonstrator(),
+        seed=world_seed,
+        max_steps=max_steps,
+        scenario=sc.name,
+        progress=sys.stderr.isatty(),
+    )
+    path = save_trace(trace, args.out)
+    done = "completed" if trace.completed else f"stopped at the {max_steps}-step cap"
+    print(
+        f"{sc.name} (seed {args.seed}): {len(trace)} frames ({len(trace) / FPS:.1f} s), {done}, "
+        f"{int((trace.signal == 1).sum())} step signals, {int((trace.signal == -1).sum())} "
+        f"negative frames"
+    )
+    print(f"wrote {path}")
+
+
+def _show(args: argparse.Namespace) -> None:
+    trace = load_trace(args.demo)
+    path = animate(trace, args.out, every=args.every, fps=args.fps, progress=sys.stderr.isatty())
+    print(f"{trace.scenario}: {len(trace)} frames -> {path}")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status (2 for bad input, one line on stderr)."""
     args = _parser().parse_args(argv)
@@ -72,6 +122,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             _list()
         elif args.command == "run":
             _run(args)
+        elif args.command == "record":
+            _record(args)
+        elif args.command == "show":
+            _show(args)
         elif args.command == "demo":
             print(run_demo(args.out, seed=args.seed).text())
     except VicariousError as exc:

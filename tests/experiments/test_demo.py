@@ -1,4 +1,4 @@
-"""The demo writes its GIF and summary."""
+"""The demo writes its overview GIF, one animation and recording per demonstrator, a summary."""
 
 from __future__ import annotations
 
@@ -6,13 +6,18 @@ from pathlib import Path
 
 import imageio.v3 as iio
 
-from vicarious.experiments.demo import run_demo
+from vicarious.demonstration import load_trace
+from vicarious.experiments.demo import RECORDED, run_demo
 
 
-def test_demo_writes_gif_and_summary(tmp_path: Path) -> None:
-    report = run_demo(tmp_path, seed=0, max_steps=30)
+def test_demo_writes_gifs_recordings_and_summary(tmp_path: Path) -> None:
+    report = run_demo(tmp_path, seed=0, max_steps=30, record_cap=40)
     frames = iio.imread(report.gif, index=None)
     assert frames.shape[0] >= 10 and frames.shape[-1] == 3
     text = report.summary.read_text()
     assert "CH: go to green" in text and "GMMH" in text
-    assert len(report.lines) == 3
+    for name in RECORDED:
+        assert (tmp_path / f"{name}.gif").stat().st_size > 0
+        trace = load_trace(tmp_path / "demonstrations" / name)
+        assert trace.scenario == name and len(trace) <= 40
+        assert name in text

@@ -112,6 +112,9 @@ def scenario(name: str) -> Scenario:
 
 
 def scenario_seeds(seed: int) -> tuple[np.random.Generator, int]:
-    """The scene generator and the world seed of a recording with root ``seed``."""
-    scene_seq, world_seq = np.random.SeedSequence(seed).spawn(2)
-    return np.random.default_rng(scene_seq), int(world_seq.generate_state(1, np.uint64)[0] >> 1)
+    """The scene generator and the world seed of a recording with root ``seed``.
+
+    The world is seeded with ``seed`` itself (so a trace's ``seed`` is the one given on
+    the command line); the scene draws from the independent stream (seed, 1).
+    """
+    return np.random.default_rng(np.random.SeedSequence([seed, 1])), seed

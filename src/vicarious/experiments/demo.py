@@ -1,4 +1,4 @@
-"""``vicarious demo``: robots at work in each arena, written as one GIF and a summary."""
+"""``vicarious demo``: robots at work in each arena, and each demonstrator recorded and animated."""
 
 from __future__ import annotations
 
@@ -10,7 +10,14 @@ from pathlib import Path
 
 import numpy as np
 
-from vicarious.behaviours import ForagingAgent, correct_behaviour, steer_to
+from vicarious.behaviours import (
+    SCENARIOS,
+    ForagingAgent,
+    correct_behaviour,
+    scenario_seeds,
+    steer_to,
+)
+from vicarious.demonstration import animate, record, save_trace
 from vicarious.errors import ConfigError
 from vicarious.fileio import atomic_write_text
 from vicarious.world import (
@@ -113,9 +120,13 @@ def _scale(world: World) -> float:
     return 300.0 if world.arena.width > 1.0 else 500.0
 
 
+#: The demonstrations the demo records, and the frame stride of their animations.
+RECORDED = {"ch-demo1": 2, "ch-demo2": 2, "ch-wall": 6, "gmmh-setup-a": 2, "gmmh-setup-b": 2}
+
+
 @dataclass(frozen=True)
 class DemoReport:
-    """What the demo did: one line per scene, the GIF and summary paths, and the wall time."""
+    """What the demo did: one line per scene and recording, the files, and the wall time."""
 
     lines: tuple[str, ...]
     gif: Path
@@ -128,24 +139,18 @@ class DemoReport:
             [
                 "vicarious demo: robots in the simulated Khepera world",
                 *self.lines,
-                f"animation: {self.gif}",
+                f"overview animation: {self.gif}",
                 f"wall time: {self.wall_s:.1f} s",
             ]
         )
 
 
-def run_demo(out: Path, seed: int = 0, max_steps: int = DEMO_MAX_STEPS) -> DemoReport:
-    """Drive a robot in each arena, write ``out/demo.gif`` and ``out/summary.txt``."""
-    if max_steps < 1:
-        raise ConfigError(f"demo: max_steps must be ≥ 1, got {max_steps}")
-    start = time.perf_counter()
+def _overview(out: Path, seed: int, max_steps: int) -> tuple[Path, list[str]]:
     scenes = [_ch_scene(seed), _twin_scene(seed), _arena_scene(seed)]
     sheets = []
     for step in range(max_steps + 1):
         if step % FRAME_EVERY == 0 or all(s.finished_at is not None for s in scenes):
-            panels = [
-                s.world.render(scale=300.0 if s.world.arena.width > 1 else 500.0) for s in scenes
-            ]
+            panels = [s.world.render(scale=_scale(s.world)) for s in scenes]
             captions = [f"{s.title}  t={s.world.time:5.1f} s" for s in scenes]
             sheets.append(compose_panels(panels, captions))
         if all(s.finished_at is not None for s in scenes) or step == max_steps:
@@ -156,11 +161,53 @@ def run_demo(out: Path, seed: int = 0, max_steps: int = DEMO_MAX_STEPS) -> DemoR
                 if s.done(s.world):
                     s.finished_at = s.world.t
     gif = write_gif(out / "demo.gif", sheets, fps=10.0 / FRAME_EVERY * 2)
-    lines = tuple(
+    lines = [
         f"- {s.title}: {s.outcome(s.world)} after {s.world.t} steps "
         f"({s.world.time:.1f} s simulated)"
         for s in scenes
-    )
-    report = DemoReport(lines, gif, out / "summary.txt", time.perf_counter() - start)
+    ]
+    return gif, lines
+
+
+def _recordings(out: Path, seed: int, max_steps: int | None) -> list[str]:
+    lines = ["recorded demonstrations (vicarious show DIR --out FILE.gif redraws them):"]
+    for name, every in RECORDED.items():
+        sc = SCENARIOS[name]
+        rng, world_seed = scenario_seeds(seed)
+        cap = sc.max_steps if max_steps is None else min(max_steps, sc.max_steps)
+        trace = record(
+            sc.scene(rng), sc.demonstrator(), seed=world_seed, max_steps=cap, scenario=name
+        )
+        save_trace(trace, out / "demonstrations" / name)
+        gif = animate(trace, out / f"{name}.gif", every=every)
+        status = "completed" if trace.completed else "stopped at the cap"
+        steps = int((trace.signal == 1).sum())
+        lines.append(
+            f"- {name}: {len(trace)} frames ({len(trace) / 10:.1f} s), {status}, "
+            f"{steps} step signals -> {gif.name}"
+        )
+    return lines
+
+
+def run_demo(
+    out: Path, seed: int = 0, max_steps: int = DEMO_MAX_STEPS, record_cap: int | None = None
+) -> DemoReport:
+    """Drive a robot in each arena and record every demonstrator; write it all under ``out``.
+
+    Writes ``demo.gif`` (the three arenas side by side), one animation per recorded
+    demonstration, the recordings under ``demonstrations/``, and ``summary.txt``.
+
+    Args:
+        out: Output folder.
+        seed: Seed of every scene.
+        max_steps: Step cap of the overview scenes.
+        record_cap: Step cap of the recordings (default: each scenario's own).
+    """
+    if max_steps < 1:
+        raise ConfigError(f"demo: max_steps must be ≥ 1, got {max_steps}")
+    start = time.perf_counter()
+    gif, lines = _overview(out, seed, max_steps)
+    lines += _recordings(out, seed, record_cap)
+    report = DemoReport(tuple(lines), gif, out / "summary.txt", time.perf_counter() - start)
     atomic_write_text(report.summary, report.text() + "\n")
     return report

@@ -21,7 +21,13 @@ from vicarious.world.config import (
     config_to_dict,
 )
 from vicarious.world.physics import wrap_angle
-from vicarious.world.render import COLOUR_RGB, compose_panels, render_world, write_gif
+from vicarious.world.render import (
+    COLOUR_RGB,
+    compose_panels,
+    render_world,
+    with_side_panel,
+    write_gif,
+)
 from vicarious.world.scenes import (
     VL_COLOURS,
     WALL_LENGTH,
@@ -78,6 +84,7 @@ __all__ = [
     "render_world",
     "wall_markers",
     "wall_slots",
+    "with_side_panel",
     "wrap_angle",
     "write_gif",
 ]

@@ -21,7 +21,7 @@ from vicarious.world.types import Arm, Colour, Fingers, FoodType
 if TYPE_CHECKING:
     from vicarious.world.world import World
 
-__all__ = ["COLOUR_RGB", "compose_panels", "render_world", "write_gif"]
+__all__ = ["COLOUR_RGB", "compose_panels", "render_world", "with_side_panel", "write_gif"]
 
 #: How each object colour is drawn.
 COLOUR_RGB: dict[Colour, tuple[int, int, int]] = {
@@ -174,4 +174,22 @@ def compose_panels(
     for tile in tiles:
         sheet.paste(tile, (x, 0))
         x += tile.width + gap
+    return np.asarray(sheet, dtype=np.uint8)
+
+
+def with_side_panel(
+    frame: npt.NDArray[np.uint8], lines: Sequence[str], *, width: int = 260
+) -> npt.NDArray[np.uint8]:
+    """``frame`` with a white panel of text ``lines`` on its right (for annotated animations)."""
+    image = Image.fromarray(frame)
+    sheet = Image.new("RGB", (image.width + width, image.height), "white")
+    sheet.paste(image, (0, 0))
+    draw = ImageDraw.Draw(sheet)
+    y = 6
+    for line in lines:
+        if y > image.height - 12:
+            draw.text((image.width + 8, y), "…", fill=(80, 80, 80))
+            break
+        draw.text((image.width + 8, y), line, fill=(20, 20, 20))
+        y += 13
     return np.asarray(sheet, dtype=np.uint8)

@@ -1,0 +1,63 @@
+"""`vicarious record` and `vicarious show` through the command line."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import imageio.v3 as iio
+import pytest
+
+from vicarious.cli import main
+from vicarious.demonstration import load_trace
+
+
+def _files(directory: Path) -> dict[str, bytes]:
+    return {
+        str(p.relative_to(directory)): p.read_bytes()
+        for p in sorted(directory.rglob("*"))
+        if p.is_file() and "cache" not in p.parts
+    }
+
+
+def test_record_list(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["record", "--list"]) == 0
+    out = capsys.readouterr().out
+    for name in ("ch-demo1", "ch-demo2", "ch-wall", "gmmh-setup-a", "gmmh-setup-b"):
+        assert name in out
+
+
+def test_record_twice_same_seed_identical_files(tmp_path: Path) -> None:
+    assert main(["record", "ch-demo1", "--seed", "7", "--out", str(tmp_path / "a")]) == 0
+    assert main(["record", "ch-demo1", "--seed", "7", "--out", str(tmp_path / "b")]) == 0
+    assert _files(tmp_path / "a") == _files(tmp_path / "b")
+    assert main(["record", "ch-demo1", "--seed", "8", "--out", str(tmp_path / "c")]) == 0
+    assert _files(tmp_path / "a") != _files(tmp_path / "c")
+    trace = load_trace(tmp_path / "a")
+    assert trace.seed == 7 and trace.completed and trace.scenario == "ch-demo1"
+
+
+def test_show_writes_an_annotated_gif(tmp_path: Path) -> None:
+    demo = tmp_path / "demo"
+    assert main(["record", "gmmh-setup-b", "--out", str(demo)]) == 0
+    gif = tmp_path / "b.gif"
+    assert main(["show", str(demo), "--out", str(gif), "--every", "5"]) == 0
+    frames = iio.imread(gif, index=None)
+    trace = load_trace(demo)
+    assert frames.shape[0] == len(range(0, len(trace), 5)) + (1 if (len(trace) - 1) % 5 else 0)
+
+
+def test_bad_inputs_are_one_line_status_2(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["record", "ch-demo9", "--out", str(tmp_path)]) == 2
+    assert main(["record"]) == 2
+    assert main(["show", str(tmp_path / "nothing"), "--out", str(tmp_path / "x.gif")]) == 2
+    demo = tmp_path / "demo"
+    assert main(["record", "ch-demo1", "--out", str(demo), "--max-steps", "50"]) == 0
+    parquet = next((demo / "data").glob("*.parquet"))
+    parquet.write_bytes(parquet.read_bytes()[:200])  # truncated
+    capsys.readouterr()
+    assert main(["show", str(demo), "--out", str(tmp_path / "y.gif")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and parquet.name in err
+    assert not (tmp_path / "y.gif").exists()
