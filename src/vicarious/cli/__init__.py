@@ -1,0 +1,50 @@
+"""The ``vicarious`` command line: one module per group of commands, joined here."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+
+from vicarious import __version__
+from vicarious.cli import demonstrations, experiments
+from vicarious.errors import VicariousError
+
+__all__ = ["COMMAND_GROUPS", "main"]
+
+#: Modules that add commands; each has ``add_commands(subparsers)`` and sets ``handler``.
+COMMAND_GROUPS = (experiments, demonstrations)
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="vicarious",
+        description="Robots that learn by watching: the CH and GMMH reproductions.",
+    )
+    parser.add_argument("--version", action="version", version=f"vicarious {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for group in COMMAND_GROUPS:
+        group.add_commands(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; return the exit status.
+
+    Bad input exits with status 2 and one line on stderr; a command may return another
+    status (``vicarious plan`` returns 1 when there is no plan).
+    """
+    args = _parser().parse_args(argv)
+    try:
+        status: int | None = args.handler(args)
+    except VicariousError as exc:
+        print(f"vicarious: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("vicarious: interrupted", file=sys.stderr)
+        return 130
+    return status or 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

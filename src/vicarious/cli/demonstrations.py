@@ -1,0 +1,67 @@
+"""Commands ``record`` and ``show``: recorded demonstrations."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+from vicarious.behaviours import SCENARIOS, scenario, scenario_seeds
+from vicarious.demonstration import FPS, animate, load_trace, record, save_trace
+from vicarious.errors import VicariousError
+
+__all__ = ["add_commands"]
+
+
+def add_commands(sub: Any) -> None:
+    """Add ``record`` and ``show`` to the subparsers ``sub``."""
+    rec = sub.add_parser("record", help="record a demonstration to DIR (Parquet + meta/info.json)")
+    rec.add_argument("scenario", nargs="?", help="scenario name (see `vicarious record --list`)")
+    rec.add_argument("--list", action="store_true", help="list the scenarios and exit")
+    rec.add_argument("--seed", type=int, default=0, help="seed of the scene and world (default 0)")
+    rec.add_argument("--out", type=Path, help="directory to write the demonstration to")
+    rec.add_argument("--max-steps", type=int, default=None, help="step cap (default: scenario's)")
+    rec.set_defaults(handler=_record)
+
+    show = sub.add_parser("show", help="animate a recorded demonstration as a GIF")
+    show.add_argument("demo", type=Path, help="a directory written by `vicarious record`")
+    show.add_argument("--out", type=Path, required=True, help="the GIF to write")
+    show.add_argument("--every", type=int, default=2, help="draw every N-th frame (default 2)")
+    show.add_argument("--fps", type=float, default=10.0, help="GIF frames per second (default 10)")
+    show.set_defaults(handler=_show)
+
+
+def _record(args: argparse.Namespace) -> None:
+    if args.list:
+        width = max(len(name) for name in SCENARIOS)
+        for name, sc in SCENARIOS.items():
+            print(f"{name:<{width}}  {sc.description}")
+        return
+    if args.scenario is None or args.out is None:
+        raise VicariousError("record: give a SCENARIO and --out DIR (or --list)")
+    sc = scenario(args.scenario)
+    max_steps = sc.max_steps if args.max_steps is None else args.max_steps
+    rng, world_seed = scenario_seeds(args.seed)
+    trace = record(
+        sc.scene(rng),
+        sc.demonstrator(),
+        seed=world_seed,
+        max_steps=max_steps,
+        scenario=sc.name,
+        progress=sys.stderr.isatty(),
+    )
+    path = save_trace(trace, args.out)
+    done = "completed" if trace.completed else f"stopped at the {max_steps}-step cap"
+    print(
+        f"{sc.name} (seed {args.seed}): {len(trace)} frames ({len(trace) / FPS:.1f} s), {done}, "
+        f"{int((trace.signal == 1).sum())} step signals, {int((trace.signal == -1).sum())} "
+        f"negative frames"
+    )
+    print(f"wrote {path}")
+
+
+def _show(args: argparse.Namespace) -> None:
+    trace = load_trace(args.demo)
+    path = animate(trace, args.out, every=args.every, fps=args.fps, progress=sys.stderr.isatty())
+    print(f"{trace.scenario}: {len(trace)} frames -> {path}")

@@ -1,0 +1,62 @@
+"""Commands ``list``, ``run`` and ``demo``: the registered experiments and the main job."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+from pathlib import Path
+from typing import Any
+
+from vicarious.errors import VicariousError
+from vicarious.experiments import EXPERIMENTS, make_config, run_experiment
+from vicarious.experiments.demo import run_demo
+
+__all__ = ["add_commands"]
+
+
+def add_commands(sub: Any) -> None:
+    """Add ``list``, ``run`` and ``demo`` to the subparsers ``sub``."""
+    lst = sub.add_parser("list", help="list the registered experiments and what each reproduces")
+    lst.set_defaults(handler=_list)
+
+    run = sub.add_parser("run", help="run one experiment and write DIR/EXPERIMENT/results.json")
+    run.add_argument("experiment", help="experiment name (see `vicarious list`)")
+    run.add_argument("--quick", action="store_true", help="a small version, for a quick look")
+    run.add_argument("--seed", type=int, default=None, help="root seed (default: the config's)")
+    run.add_argument("--out", type=Path, default=Path("runs"), help="output folder (default: runs)")
+    run.set_defaults(handler=_run)
+
+    demo = sub.add_parser("demo", help="robots in each arena, every demonstrator recorded")
+    demo.add_argument("--out", type=Path, default=Path("runs/demo"), help="default: runs/demo")
+    demo.add_argument("--seed", type=int, default=0, help="seed of the scenes (default: 0)")
+    demo.set_defaults(handler=_demo)
+
+
+def _list(args: argparse.Namespace) -> None:
+    width = max(len(name) for name in EXPERIMENTS)
+    for name, exp in EXPERIMENTS.items():
+        print(f"{name:<{width}}  {exp.paper}")
+        print(f"{'':<{width}}  {exp.summary}")
+
+
+def _run(args: argparse.Namespace) -> None:
+    if args.experiment not in EXPERIMENTS:
+        known = ", ".join(EXPERIMENTS)
+        raise VicariousError(f"unknown experiment {args.experiment!r} (known: {known})")
+    exp = EXPERIMENTS[args.experiment]
+    overrides: dict[str, object] = {"quick": args.quick}
+    if args.seed is not None:
+        overrides["seed"] = args.seed
+    config = make_config(exp, **overrides)
+    doc = run_experiment(exp, config, args.out)
+    print(f"{exp.name}: {exp.paper}")
+    print(f"config: {json.dumps(dataclasses.asdict(config))}")
+    print(json.dumps(doc["metrics"], indent=2))
+    if doc["paper_values"]:
+        print(f"paper: {json.dumps(doc['paper_values'])}")
+    print(f"wrote {args.out / exp.name / 'results.json'} ({doc['runtime_s']:.1f} s)")
+
+
+def _demo(args: argparse.Namespace) -> None:
+    print(run_demo(args.out, seed=args.seed).text())
