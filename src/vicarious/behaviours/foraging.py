@@ -96,8 +96,25 @@ FORAGE_FAST = 0.026
 FORAGE_SLOW = 0.010
 #: Heading error below which ORIENT_WITH_FOOD creeps forward (our choice).
 _ORIENT_TOLERANCE = math.radians(8.0)
+#: ORIENT_WITH_FOOD creeps forward only with the food this close, metres (our choice:
+#: D_NEXT plus the camera's lag of a few millimetres).
+_ORIENT_REACH = D_NEXT + 0.010
 #: Turn rate of searching and avoiding, rad/s (our choice).
 _SEARCH_TURN = math.radians(45.0)
+
+
+#: Front IR reading above which the travelling behaviours turn away (our choice: about
+#: 8 mm from the sensor, closer than the teacher's NEXT_TO_FOOD distance of 10 mm).
+IR_AVOID = 750.0
+
+
+def _avoid_obstacle(ir: tuple[float, ...]) -> Action | None:
+    # Sensors 1-4 look 45°, 10°, -10°, -45° (constants.IR_DIRECTIONS_DEG).
+    left, right = max(ir[1], ir[2]), max(ir[3], ir[4])
+    if max(left, right) <= IR_AVOID:
+        return None
+    turn = -_SEARCH_TURN if left >= right else _SEARCH_TURN
+    return turn_in_place(turn)
 
 
 class ForagingAgent:
@@ -151,22 +168,29 @@ class ForagingAgent:
         pose, foods = self._view(world)
         nearest = min(foods, key=lambda f: math.hypot(f[0] - pose[0], f[1] - pose[1]), default=None)
         home = room.home
-        if behaviour is Behaviour.SEARCH_FOR_FOOD:
+        if behaviour in (Behaviour.SEARCH_FOR_FOOD, Behaviour.MOVE_SLOWLY):
+            # Travelling behaviours keep the Khepera's obstacle reflex: an object right in
+            # front (food included) is turned away from. Executed next to the food, they
+            # make the robot avoid it "as an obstacle" (GMMH §7's observed failure).
+            reflex = _avoid_obstacle(me.ir)
+            if reflex is not None:
+                return reflex
             if nearest is None:
                 return turn_in_place(_SEARCH_TURN)
-            return steer_to(pose, *nearest, FORAGE_FAST)
-        if behaviour is Behaviour.MOVE_SLOWLY:
-            if nearest is None:
-                return turn_in_place(_SEARCH_TURN)
-            return steer_to(pose, *nearest, FORAGE_SLOW)
+            speed = FORAGE_FAST if behaviour is Behaviour.SEARCH_FOR_FOOD else FORAGE_SLOW
+            return steer_to(pose, *nearest, speed)
         if behaviour is Behaviour.ORIENT_WITH_FOOD:
             # Lower the arm and open the fingers, face the food, creep until the barrier breaks.
             arm = -1.0 if me.arm is Arm.UP else 0.0
             fingers = -1.0 if me.fingers is not Fingers.OPEN else 0.0
             if nearest is None:
                 return turn_in_place(_SEARCH_TURN, arm=arm, fingers=fingers)
+            # Orienting turns on the spot; it creeps forward only with the food within
+            # reach of the claw, so executed away from food it leaves the robot turning
+            # there (GMMH §7: "orienting with food ... even if there was not any food").
             err = bearing_to(pose, *nearest)
-            speed = FORAGE_SLOW if abs(err) < _ORIENT_TOLERANCE else 0.0
+            reach = math.hypot(nearest[0] - pose[0], nearest[1] - pose[1]) <= _ORIENT_REACH
+            speed = FORAGE_SLOW if reach and abs(err) < _ORIENT_TOLERANCE else 0.0
             return steer_to(pose, *nearest, speed, arm=arm, fingers=fingers)
         if behaviour is Behaviour.EXPLORE_FOOD:
             target = me.held if me.held >= 0 else me.barrier

@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
-from vicarious.experiments import demonstrators, world_crossing
+from vicarious.experiments import (
+    demonstrators,
+    foraging_series,
+    world_crossing,
+)
 from vicarious.experiments.base import (
     EXPERIMENTS,
     Experiment,
@@ -17,6 +21,7 @@ __all__ = [
     "Experiment",
     "ExperimentResult",
     "demonstrators",
+    "foraging_series",
     "make_config",
     "register",
     "run_experiment",

@@ -89,18 +89,22 @@ class ForagingState:
             return FoodDistance.CLOSE
         return FoodDistance.FAR
 
-    def vector(self, variant: StateVariant = StateVariant.EUCLIDEAN) -> npt.NDArray[np.float64]:
+    def vector(
+        self, variant: StateVariant = StateVariant.EUCLIDEAN, scale: float | None = None
+    ) -> npt.NDArray[np.float64]:
         """The state as numbers for nearest-neighbour recall (spec §8 normalisation).
 
-        Euclidean: [in gripper, food distance ÷ diagonal, home distance ÷ diagonal,
-        food type one-hot (4), gripper up]. Discretised: the two distances become
-        [food level ÷ 2, at home].
+        Euclidean: [in gripper, food distance ÷ scale, home distance ÷ scale, food type
+        one-hot (4), gripper up], ``scale`` being the room's diagonal unless given (give
+        one fixed scale when vectors from rooms of different sizes are compared).
+        Discretised: the two distances become [food level ÷ 2, at home].
         """
         one_hot = [0.0] * len(PerceivedFood)
         one_hot[int(self.food_type)] = 1.0
         if variant is StateVariant.EUCLIDEAN:
-            d_food = self.food_distance / self.diagonal
-            d_home = self.home_distance / self.diagonal
+            norm = self.diagonal if scale is None else scale
+            d_food = self.food_distance / norm
+            d_home = self.home_distance / norm
         else:
             d_food = int(self.food_level) / 2.0
             d_home = float(self.at_home)

@@ -22,6 +22,7 @@ from vicarious.world.physics import (
     drive,
     resolve_contacts,
     separate_robots,
+    wrap_angle,
 )
 from vicarious.world.sensors import camera_quantise, ir_distances, ir_response
 from vicarious.world.state import check_state
@@ -299,6 +300,30 @@ class World:
                     CameraView(int(p[0]), (float(p[1]), float(p[2]), float(p[3])), seen)
                 )
         self.np_random.bit_generator.state = copy.deepcopy(state["rng"])
+
+    def nudge(self, robot: int, dx: float, dy: float, dtheta: float) -> None:
+        """Shift robot ``robot`` by (dx, dy) and turn it by ``dtheta``, then resolve contacts.
+
+        For small corrections outside the wheels' control (GMMH §5: the learner's
+        "small correction step towards the position and the orientation of the
+        teacher"). Touching and the optical barrier are updated; IR is not re-read.
+
+        Raises:
+            ActionError: for a non-finite shift.
+        """
+        if not all(math.isfinite(v) for v in (dx, dy, dtheta)):
+            raise ActionError(f"nudge of robot {robot}: ({dx}, {dy}, {dtheta}) is not finite")
+        r = self.robots[robot]
+        r.x += dx
+        r.y += dy
+        r.theta = wrap_angle(r.theta + dtheta)
+        room = self.arena.rooms[r.room]
+        cand = self._room_objects[r.room]
+        self.touching[robot] = tuple(resolve_contacts(r, self.objects, cand, room))
+        if r.held >= 0:
+            held = self.objects[r.held]
+            held.x, held.y = r.grasp_point
+        r.barrier = claw_object(r, self.objects, cand)
 
     # -- drawing -------------------------------------------------------------
     def render(self, *, scale: float = 500.0, show_ir: bool = False) -> npt.NDArray[np.uint8]:

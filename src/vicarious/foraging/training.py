@@ -1,0 +1,129 @@
+"""GMMH §5 training: teacher and learner in twin corridors; the learner hears, stores, follows."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from vicarious.behaviours import Behaviour, ForagingAgent, correct_behaviour
+from vicarious.errors import ConfigError
+from vicarious.foraging.experience import ExperienceFile, encode
+from vicarious.perception import ForagingState, StateVariant
+from vicarious.world import World, gmmh_training_scene
+
+__all__ = [
+    "CORRECTION_ANGLE",
+    "CORRECTION_STEP",
+    "TrainingEpisode",
+    "train_episode",
+    "training_pool",
+]
+
+#: The learner's correction toward the teacher's pose per step (spec §8: ≤ 2 mm, 2°):
+#: "so small that are not even visually observed" (GMMH §5).
+CORRECTION_STEP = 0.002
+CORRECTION_ANGLE = math.radians(2.0)
+#: A training episode is cut off after this many steps (our choice).
+TRAINING_MAX_STEPS = 3000
+TEACHER, LEARNER = 0, 1
+
+
+@dataclass(frozen=True)
+class TrainingEpisode:
+    """What the learner lived through in one training episode, in both encodings.
+
+    Attributes:
+        states: The learner's state at each step.
+        heard: The behaviour the teacher shouted at each step.
+        setup: ``"A"`` or ``"B"``.
+        complete: The teacher finished the episode (setup A: cleared its corridor).
+        seed: The world seed.
+        steps: Steps taken.
+    """
+
+    states: tuple[ForagingState, ...]
+    heard: tuple[Behaviour, ...]
+    setup: str
+    complete: bool
+    seed: int
+    steps: int
+
+    def experience(self, variant: StateVariant = StateVariant.EUCLIDEAN) -> ExperienceFile:
+        """The experience file of this episode in ``variant``'s encoding."""
+        vectors = np.array([encode(s, variant) for s in self.states], dtype=np.float64)
+        behaviours = np.array([int(b) for b in self.heard], dtype=np.int8)
+        return ExperienceFile(
+            vectors.reshape(-1, 8), behaviours, variant, self.setup, self.complete, self.seed
+        )
+
+
+def _correct(world: World) -> None:
+    """Nudge the learner a little toward the teacher's pose, mapped into its own corridor."""
+    teacher, learner = world.robots[TEACHER], world.robots[LEARNER]
+    offset_x = world.arena.rooms[learner.room].x0 - world.arena.rooms[teacher.room].x0
+    offset_y = world.arena.rooms[learner.room].y0 - world.arena.rooms[teacher.room].y0
+    dx = teacher.x + offset_x - learner.x
+    dy = teacher.y + offset_y - learner.y
+    dist = math.hypot(dx, dy)
+    if dist > CORRECTION_STEP:
+        dx, dy = dx / dist * CORRECTION_STEP, dy / dist * CORRECTION_STEP
+    dth = math.remainder(teacher.theta - learner.theta, 2.0 * math.pi)
+    dth = max(-CORRECTION_ANGLE, min(CORRECTION_ANGLE, dth))
+    world.nudge(LEARNER, dx, dy, dth)
+
+
+def train_episode(
+    setup: str = "A", seed: int = 0, *, max_steps: int = TRAINING_MAX_STEPS, correct: bool = True
+) -> TrainingEpisode:
+    """Run one GMMH training episode (§5) and return the learner's experience.
+
+    Each step the teacher senses, classifies its state with the decision tree and
+    shouts the behaviour; the learner senses its own state vector, hears the shout,
+    stores the pair and executes the behaviour; both move (the teacher's step is
+    decided first); then the learner corrects a little toward the teacher's pose.
+    Setup A runs until the teacher has brought its food home; setup B stops once
+    PICK_UP_FOOD is over (the incomplete episodes of §5).
+
+    Raises:
+        ConfigError: for an unknown setup or a step cap below 1.
+    """
+    if max_steps < 1:
+        raise ConfigError(f"train_episode: max_steps must be ≥ 1, got {max_steps}")
+    world = World(gmmh_training_scene(setup), seed=seed)
+    teacher, learner = ForagingAgent(TEACHER), ForagingAgent(LEARNER)
+    states: list[ForagingState] = []
+    heard: list[Behaviour] = []
+    picked = False
+    complete = False
+    teacher_food = world.objects_in_room(world.robots[TEACHER].room)
+    while world.t < max_steps:
+        shout = correct_behaviour(teacher.state(world))
+        if setup == "B":
+            if shout is Behaviour.PICK_UP_FOOD:
+                picked = True
+            elif picked:
+                complete = True
+                break
+        if all(world.objects[j].collected for j in teacher_food):
+            complete = True
+            break
+        states.append(learner.state(world))
+        heard.append(shout)
+        world.step([teacher.act(world, shout), learner.act(world, shout)])
+        _correct(world)
+    # Setup B's episodes are incomplete by design: they stop after PICK_UP_FOOD.
+    return TrainingEpisode(
+        tuple(states), tuple(heard), setup, complete and setup == "A", seed, world.t
+    )
+
+
+def training_pool(
+    seed: int, n_complete: int = 10, n_incomplete: int = 0
+) -> tuple[TrainingEpisode, ...]:
+    """The pool of training episodes: ``n_complete`` in setup A, ``n_incomplete`` in B."""
+    seeds = np.random.SeedSequence([seed, 5]).generate_state(n_complete + n_incomplete)
+    out = [train_episode("A", int(s)) for s in seeds[:n_complete]]
+    out += [train_episode("B", int(s)) for s in seeds[n_complete:]]
+    return tuple(out)

@@ -1,0 +1,3 @@
+"""Tables and figures from experiment results."""
+
+from __future__ import annotations

@@ -1,0 +1,53 @@
+"""Figures of the reproductions, drawn with matplotlib (Agg: no display needed)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt
+
+from vicarious.fileio import atomic_path
+
+__all__ = ["plot_series"]
+
+
+def plot_series(path: str, series: int, metrics: dict[str, Any], paper: dict[str, Any]) -> None:
+    """GMMH Figures 2–5: score against training episodes, error bars = 1 sd, food above."""
+    fig, ax = plt.subplots(figsize=(6.0, 4.0), dpi=110)
+    blocks = [("ours (GMMH recall)", metrics["by_n"], "tab:blue")]
+    if "beyond" in metrics:
+        blocks.append(
+            (f"ours, {metrics['beyond']['vote']} (beyond)", metrics["beyond"]["by_n"], "tab:green")
+        )
+    for label, by_n, colour in blocks:
+        ns = [int(n) for n in by_n]
+        means = [by_n[n]["score"]["mean"] for n in by_n]
+        sds = [by_n[n]["score"]["std"] for n in by_n]
+        ax.errorbar(ns, means, yerr=sds, marker="o", capsize=4, label=label, color=colour)
+        for n, m, key in zip(ns, means, by_n, strict=True):
+            food = f"({by_n[key]['collected']}/{by_n[key]['possible']})"
+            ax.annotate(
+                food,
+                (n, m),
+                textcoords="offset points",
+                xytext=(0, 8),
+                ha="center",
+                fontsize=7,
+                color=colour,
+            )
+    pn = [int(n) for n in paper]
+    ax.plot(pn, [paper[n]["score"] for n in paper], "s--", color="tab:red", label="paper")
+    ax.set_xlabel("training episodes (experience files)")
+    ax.set_ylabel("score = 100·C/T + P")
+    ax.set_title(f"GMMH series {series}")
+    ax.set_ylim(0, 105)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png")
+    plt.close(fig)
