@@ -7,13 +7,13 @@ import sys
 from collections.abc import Sequence
 
 from vicarious import __version__
-from vicarious.cli import demonstrations, experiments, foraging
+from vicarious.cli import demonstrations, experiments, foraging, segmentation
 from vicarious.errors import VicariousError
 
 __all__ = ["COMMAND_GROUPS", "main"]
 
 #: Modules that add commands; each has ``add_commands(subparsers)`` and sets ``handler``.
-COMMAND_GROUPS = (experiments, demonstrations, foraging)
+COMMAND_GROUPS = (experiments, demonstrations, foraging, segmentation)
 
 
 def _parser() -> argparse.ArgumentParser:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from vicarious.experiments import (
     demonstrators,
     foraging_series,
+    segmentation_ch,
     world_crossing,
 )
 from vicarious.experiments.base import (
@@ -25,5 +26,6 @@ __all__ = [
     "make_config",
     "register",
     "run_experiment",
+    "segmentation_ch",
     "world_crossing",
 ]

@@ -1,0 +1,78 @@
+"""Cutting a demonstration's action stream into plan steps (CH §3.1): segmenters and metrics."""
+
+from __future__ import annotations
+
+from vicarious.segmentation import datasets, metrics
+from vicarious.segmentation._checks import SegmentationError
+from vicarious.segmentation.baselines import (
+    BottomUpSegmenter,
+    KernelLinearSegmenter,
+    KernelRbfSegmenter,
+    PeltSegmenter,
+    RupturesSegmenter,
+    WindowSegmenter,
+    starts_from_ends,
+)
+from vicarious.segmentation.metrics import (
+    f1_score,
+    f1_within_fraction,
+    matched_pairs,
+    precision_recall,
+)
+from vicarious.segmentation.restchange import RestChangeSegmenter
+from vicarious.segmentation.signal import SignalSegmenter
+from vicarious.segmentation.tango import TangoSegmenter
+
+__all__ = [
+    "BASELINES",
+    "INDUCED",
+    "SEGMENTERS",
+    "BottomUpSegmenter",
+    "KernelLinearSegmenter",
+    "KernelRbfSegmenter",
+    "PeltSegmenter",
+    "RestChangeSegmenter",
+    "RupturesSegmenter",
+    "SegmentationError",
+    "SignalSegmenter",
+    "TangoSegmenter",
+    "WindowSegmenter",
+    "datasets",
+    "f1_score",
+    "f1_within_fraction",
+    "make_segmenter",
+    "matched_pairs",
+    "metrics",
+    "precision_recall",
+    "starts_from_ends",
+]
+
+#: Every segmenter by name. ``signal`` reads demonstrator signals; the rest read actions.
+SEGMENTERS: dict[str, type] = {
+    "signal": SignalSegmenter,
+    "tango": TangoSegmenter,
+    "rest-change": RestChangeSegmenter,
+    "kernel-linear": KernelLinearSegmenter,
+    "kernel-rbf": KernelRbfSegmenter,
+    "pelt": PeltSegmenter,
+    "bottomup": BottomUpSegmenter,
+    "window": WindowSegmenter,
+}
+#: The segmenters that induce boundaries from the action stream alone.
+INDUCED = tuple(name for name in SEGMENTERS if name != "signal")
+#: The ruptures baselines.
+BASELINES = ("kernel-linear", "kernel-rbf", "pelt", "bottomup", "window")
+
+
+def make_segmenter(name: str, **params: object) -> object:
+    """A new segmenter called ``name`` with ``params``.
+
+    Raises:
+        SegmentationError: naming the known segmenters when there is none such.
+    """
+    try:
+        cls = SEGMENTERS[name]
+    except KeyError:
+        known = ", ".join(SEGMENTERS)
+        raise SegmentationError(f"unknown segmenter {name!r} (known: {known})") from None
+    return cls(**params)

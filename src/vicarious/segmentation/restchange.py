@@ -1,0 +1,169 @@
+"""Our induced segmenter: rests delimit steps; a stream that never rests is cut where it changes."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from vicarious.segmentation._checks import SegmentationError, check_stream
+
+__all__ = ["RestChangeSegmenter", "noise_scale"]
+
+#: 1.4826 × MAD estimates a Gaussian σ; first differences of white noise have σ√2.
+_MAD_TO_SIGMA = 1.4826 / math.sqrt(2.0)
+
+
+def noise_scale(x: npt.NDArray[np.float64], floor: float) -> npt.NDArray[np.float64]:
+    """Per-dimension noise σ: MAD of first differences, floored by a share of the range.
+
+    Steps and jumps are rare among the differences, so their median absolute value
+    measures the sample-to-sample noise alone. A dimension that is exactly constant
+    between jumps (quantised servo ticks, gripper commands) has a MAD of 0; the floor,
+    ``floor`` × its largest deviation from its median, keeps its jumps finite. A
+    dimension that never changes gets 0 and is ignored.
+    """
+    diffs = np.diff(x, axis=0)
+    mad = np.median(np.abs(diffs - np.median(diffs, axis=0)), axis=0) * _MAD_TO_SIGMA
+    spread = np.abs(x - np.median(x, axis=0)).max(axis=0)
+    scale: npt.NDArray[np.float64] = np.maximum(mad, floor * spread)
+    return scale
+
+
+class RestChangeSegmenter:
+    """Cut an action stream at the ends of its rests, or else at its changes of regime.
+
+    A plan step ends when its goal is reached (CH §3.1); a demonstrator that stops
+    there leaves a rest, a stretch where every dimension is still. So:
+
+    1. Each dimension is divided by its noise σ (``noise_scale``), so that "still" and
+       "a jump" mean the same in every unit.
+    2. A sample is *at rest* when every standardised |x| ≤ ``rest_level``. If the
+       stream rests at least ``min_rests`` times between movements, the rests
+       delimit the steps: a new segment starts where movement resumes after a rest.
+       Changes of regime inside a movement (turning, slowing down) are not cut: they
+       are how a step is carried out, not where it ends.
+    3. A stream that does not rest so often is cut where its mean changes: binary
+       segmentation of the squared-error cost with a BIC penalty, (d + 1) log n_samples in
+       noise units per boundary (d the dimensions that vary), ``penalty_factor`` × that.
+
+    Segments shorter than ``min_size`` are merged into the one before. The number of
+    boundaries is never given. Expects speeds or commands (0 = still), as in CH §4.1.
+
+    Args:
+        rest_level: Still-band half-width in noise σ.
+        min_rests: Interior rests needed to segment by rests.
+        penalty_factor: Multiplier of the BIC penalty of the change-point mode.
+        min_size: Shortest segment, samples.
+        scale_floor: Floor of a dimension's noise σ as a share of its largest deviation.
+
+    Attributes:
+        scale_: Noise σ per dimension.
+        mode_: ``"rest"`` or ``"change"``, how the stream was cut.
+        n_rests_: Interior rests found.
+        boundaries_: Starts of new segments, int64.
+    """
+
+    def __init__(
+        self,
+        *,
+        rest_level: float = 4.0,
+        min_rests: int = 3,
+        penalty_factor: float = 1.0,
+        min_size: int = 2,
+        scale_floor: float = 0.01,
+    ) -> None:
+        self.rest_level = rest_level
+        self.min_rests = min_rests
+        self.penalty_factor = penalty_factor
+        self.min_size = min_size
+        self.scale_floor = scale_floor
+
+    def _check(self) -> None:
+        for name in ("min_rests", "min_size"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
+                raise SegmentationError(f"rest-change: {name} must be a whole number ≥ 1")
+        for name in ("rest_level", "penalty_factor", "scale_floor"):
+            value = float(getattr(self, name))
+            if not math.isfinite(value) or value < 0:
+                raise SegmentationError(f"rest-change: {name} must be finite and ≥ 0")
+
+    def fit(self, x: Any) -> RestChangeSegmenter:
+        """Standardise, look for rests, cut; return self.
+
+        Raises:
+            SegmentationError: for a bad stream or bad settings.
+        """
+        self._check()
+        data = check_stream(x, "rest-change")
+        n_samples = data.shape[0]
+        scale = noise_scale(data, float(self.scale_floor))
+        active = scale > 0
+        z = np.zeros_like(data)
+        z[:, active] = data[:, active] / scale[active]
+        rest = np.all(np.abs(z) <= self.rest_level, axis=1)
+        # A movement resumes at t when t moves and t - 1 rests.
+        onsets = np.flatnonzero(~rest[1:] & rest[:-1]) + 1
+        first_move = np.flatnonzero(~rest)
+        interior = int(np.sum(onsets > first_move[0])) if first_move.size else 0
+        self.scale_ = scale
+        self.n_rests_ = interior
+        if interior >= self.min_rests:
+            self.mode_ = "rest"
+            cuts = onsets
+        else:
+            self.mode_ = "change"
+            d = max(int(active.sum()), 1)
+            penalty = float(self.penalty_factor) * (d + 1) * math.log(n_samples)
+            cuts = _binary_segmentation(z[:, active], penalty, int(self.min_size))
+        self.boundaries_ = _enforce_min_size(cuts, n_samples, int(self.min_size))
+        return self
+
+    def predict(self) -> npt.NDArray[np.int64]:
+        """The boundaries found by ``fit``."""
+        return self.boundaries_.copy()
+
+
+def _binary_segmentation(
+    z: npt.NDArray[np.float64], penalty: float, min_size: int
+) -> npt.NDArray[np.int64]:
+    """Split segments at their best squared-error gain while the gain beats ``penalty``."""
+    n_samples = z.shape[0]
+    csum = np.vstack([np.zeros((1, z.shape[1])), np.cumsum(z, axis=0)])
+    cuts: list[int] = []
+    stack = [(0, n_samples)]
+    while stack:
+        a, b = stack.pop()
+        if b - a < 2 * min_size:
+            continue
+        k = np.arange(a + min_size, b - min_size + 1)
+        left = csum[k] - csum[a]
+        right = csum[b] - csum[k]
+        whole = csum[b] - csum[a]
+        gain = (
+            (left**2).sum(axis=1) / (k - a)
+            + (right**2).sum(axis=1) / (b - k)
+            - float((whole**2).sum()) / (b - a)
+        )
+        best = int(np.argmax(gain))
+        if gain[best] > penalty:
+            split = int(k[best])
+            cuts.append(split)
+            stack.extend([(a, split), (split, b)])
+    return np.array(sorted(cuts), dtype=np.int64)
+
+
+def _enforce_min_size(
+    cuts: npt.NDArray[np.int64], n_samples: int, min_size: int
+) -> npt.NDArray[np.int64]:
+    """Drop each cut that would leave a segment shorter than ``min_size``."""
+    kept: list[int] = []
+    last = 0
+    for c in cuts.tolist():
+        if c - last >= min_size and n_samples - c >= min_size:
+            kept.append(c)
+            last = c
+    return np.array(kept, dtype=np.int64)

@@ -1,0 +1,86 @@
+"""The ``segmentation`` experiment (quick and paper scale) and ``vicarious segment``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from vicarious.behaviours import scenario, scenario_seeds
+from vicarious.cli import main
+from vicarious.demonstration import record, save_trace
+from vicarious.experiments import EXPERIMENTS, segmentation_ch
+from vicarious.segmentation import BASELINES, datasets
+
+
+def test_quick_experiment_shape() -> None:
+    result = segmentation_ch.run(segmentation_ch.SegmentationConfig(quick=True))
+    for name in ("khepera", "arm", "sailboat"):
+        for method in ("tango", "rest-change", *BASELINES):
+            m = result.metrics[name][method]
+            assert set(m["exact"]) == {"precision", "recall"} == set(m["pm2"])
+            assert {"f1_exact", "f1_pm2", "f1_1pct", "time_s"} <= set(m)
+    assert "PROXY" in result.metrics["proxies"]["arm"]
+    assert result.paper_values["tango"]["khepera"]["exact"]["precision"] == 1.0
+    assert "segmentation" in EXPERIMENTS
+    assert result.metrics["khepera"]["rest-change"]["f1_pm2"] >= 0.95
+
+
+@pytest.mark.slow
+def test_paper_scale_goals() -> None:
+    m = segmentation_ch.run(segmentation_ch.SegmentationConfig()).metrics
+    assert m["arm"]["tango"]["exact"]["precision"] >= 90
+    assert m["arm"]["tango"]["exact"]["recall"] >= 80
+    assert m["khepera"]["tango"]["pm2"]["precision"] < 10
+    assert m["khepera"]["tango"]["pm2"]["recall"] >= 90
+    wins = 0
+    for name in ("khepera", "arm", "sailboat"):
+        ours = m[name]["rest-change"]["f1_pm2"]
+        assert ours >= 0.95
+        wins += all(ours > m[name][b]["f1_pm2"] for b in BASELINES)
+    assert wins >= 2
+
+
+def test_cli_csv_with_boundaries(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    X, truth = datasets.robix_arm(2, n_programs=2, runs=2)
+    flags = np.zeros(len(X), dtype=int)
+    flags[truth] = 1
+    path = tmp_path / "arm.csv"
+    header = ",".join(f"s{j}" for j in range(X.shape[1])) + ",boundary"
+    rows = [",".join(f"{v:g}" for v in x) + f",{f}" for x, f in zip(X, flags, strict=True)]
+    path.write_text("\n".join([header, *rows]) + "\n")
+    png = tmp_path / "out.png"
+    assert main(["segment", str(path), "--plot", str(png)]) == 0
+    out = capsys.readouterr().out
+    assert "exact: precision 100.0 %, recall 100.0 %" in out
+    assert png.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_cli_demo_directory(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    sc = scenario("ch-wall")
+    rng, world_seed = scenario_seeds(0)
+    trace = record(sc.scene(rng), sc.demonstrator(), seed=world_seed, max_steps=600)
+    demo = tmp_path / "demo"
+    save_trace(trace, demo)
+    assert main(["segment", str(demo), "--method", "tango"]) == 0
+    assert "±2: precision" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("a,b\n1,2\n3,x\n", "row 3, column 'b'"),
+        ("a,boundary\n1,0\n2,7\n", "0 or 1"),
+        ("a\n1\n", "1 sample"),
+        ("a\n1\nnan\n", "finite"),
+    ],
+)
+def test_cli_bad_csv(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], text: str, message: str
+) -> None:
+    path = tmp_path / "bad.csv"
+    path.write_text(text)
+    assert main(["segment", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1
