@@ -5,7 +5,9 @@ from __future__ import annotations
 from vicarious.experiments import (
     demonstrators,
     foraging_series,
+    negative_signal,
     segmentation_ch,
+    vl_curves,
     world_crossing,
 )
 from vicarious.experiments.base import (
@@ -24,8 +26,10 @@ __all__ = [
     "demonstrators",
     "foraging_series",
     "make_config",
+    "negative_signal",
     "register",
     "run_experiment",
     "segmentation_ch",
+    "vl_curves",
     "world_crossing",
 ]

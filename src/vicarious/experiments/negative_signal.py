@@ -1,0 +1,128 @@
+"""``negative-signal``: does a demonstrator's −1 keep the imitator away from red? (CH Fig. 4)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from vicarious.envs import GoToGreenEnv
+from vicarious.experiments.base import Experiment, ExperimentResult, register
+from vicarious.experiments.stats import summarise
+from vicarious.experiments.vl_curves import (
+    VLCurvesConfig,
+    check_config,
+    imitator_episode,
+    make_imitator,
+)
+
+__all__ = ["CONDITIONS", "PAPER_VALUES", "NegativeSignalConfig", "run"]
+
+#: CH Figure 4's two kinds of imitator: primed with +1 only, or with +1 and −1.
+CONDITIONS: dict[str, tuple[float, ...]] = {"without": (1.0,), "with": (1.0, -1.0)}
+#: CH Figure 4 (spec §9): average distance from red (cm) and red touches over 7 episodes.
+PAPER_VALUES = {
+    "avg_distance_cm": {"without": 33.83, "with": 84.30},
+    "touches": {"without": 3.2, "with": 1.6},
+}
+
+
+@dataclass(frozen=True)
+class NegativeSignalConfig:
+    """Settings of ``negative-signal`` (the imitator and demonstration as in ``vl-curves``)."""
+
+    seed: int = 0
+    """Root seed; run k draws the demonstration, the learner and the scenes from (seed, k)."""
+    quick: bool = False
+    """Shrink the experiment for tests: 2 runs of 2 episodes."""
+    runs: int = 10
+    """Runs per condition (CH: ten)."""
+    episodes: int = 7
+    """Episodes per run (CH Fig. 4: seven)."""
+    max_steps: int = 3000
+    """Step cap of one episode (0.1 s steps)."""
+    decision_steps: int = 10
+    """World steps one chosen action is held for (as ``vl-curves``, our choice)."""
+    demonstrations: int = 1
+    """Demonstrations watched before the first episode (each bumps red, then reaches green)."""
+    epsilon: float = 0.1
+    """ε of the imitator's ε-greedy exploration (spec §6)."""
+
+    def as_vl(self) -> VLCurvesConfig:
+        """The same settings in ``vl-curves`` form."""
+        return VLCurvesConfig(
+            seed=self.seed,
+            quick=self.quick,
+            runs=self.runs,
+            episodes=self.episodes,
+            max_steps=self.max_steps,
+            decision_steps=self.decision_steps,
+            demonstrations=self.demonstrations,
+            bump_red=True,
+            epsilon=self.epsilon,
+        )
+
+
+def run(config: NegativeSignalConfig) -> ExperimentResult:
+    """Per run: the mean distance from red over every step of 7 episodes, and red touches."""
+    vl = config.as_vl()
+    check_config(vl, "negative-signal")
+    n_runs = min(config.runs, 2) if config.quick else config.runs
+    n_episodes = min(config.episodes, 2) if config.quick else config.episodes
+    stats_rng = np.random.default_rng([config.seed, 2**20])
+    records: list[dict[str, Any]] = []
+    distance: dict[str, list[float]] = {}
+    touches: dict[str, list[float]] = {}
+    for name, signals in CONDITIONS.items():
+        distance[name], touches[name] = [], []
+        for k in range(n_runs):
+            rng = np.random.default_rng([config.seed, k])
+            demo_rng = np.random.default_rng([config.seed, k, 1])
+            agent = make_imitator(vl, signals, int(rng.integers(2**63 - 1)), demo_rng)
+            env = GoToGreenEnv(max_steps=config.max_steps)
+            eps = [
+                imitator_episode(agent, env, vl, int(rng.integers(2**31 - 1)))
+                for _ in range(n_episodes)
+            ]
+            steps = sum(e["steps"] for e in eps)
+            # Step-weighted: the average distance kept over all the time spent in the arena.
+            d = sum(e["mean_distance_to_red_cm"] * e["steps"] for e in eps) / steps
+            t = sum(e["red_touches"] for e in eps)
+            distance[name].append(d)
+            touches[name].append(float(t))
+            records.append(
+                {
+                    "condition": name,
+                    "seed": k,
+                    "avg_distance_cm": d,
+                    "touches": t,
+                    "steps": steps,
+                    "reached": sum(e["reached"] for e in eps),
+                }
+            )
+    metrics: dict[str, Any] = {
+        "avg_distance_cm": {n: summarise(v, stats_rng) for n, v in distance.items()},
+        "touches": {n: summarise(v, stats_rng) for n, v in touches.items()},
+    }
+    metrics["goals"] = {
+        "farther_with": bool(
+            metrics["avg_distance_cm"]["with"]["mean"]
+            > metrics["avg_distance_cm"]["without"]["mean"]
+        ),
+        "fewer_touches_with": bool(
+            metrics["touches"]["with"]["mean"] < metrics["touches"]["without"]["mean"]
+        ),
+    }
+    return ExperimentResult(metrics=metrics, paper_values=PAPER_VALUES, records=records)
+
+
+EXPERIMENT = register(
+    Experiment(
+        name="negative-signal",
+        paper="CH Figure 4: distance from red and red touches, with and without the −1 signal",
+        summary="Primed imitators over 7 episodes: average distance from red (cm) and touches",
+        config_type=NegativeSignalConfig,
+        run=run,
+    )
+)

@@ -1,0 +1,276 @@
+"""``vl-curves``: learning to move to green, unprimed and primed vicariously (CH Figure 3)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from vicarious.behaviours import Approach
+from vicarious.behaviours.reactive import nearest_of_colour
+from vicarious.envs import GoToGreenEnv
+from vicarious.errors import ConfigError
+from vicarious.experiments.base import Experiment, ExperimentResult, register
+from vicarious.experiments.stats import summarise
+from vicarious.fileio import atomic_path
+from vicarious.perception import sector_input
+from vicarious.reactive import WatkinsQLambda
+from vicarious.world import Action, Colour, World, ch_vl_scene
+from vicarious.world import constants as WC
+
+__all__ = [
+    "CONDITIONS",
+    "VLCurvesConfig",
+    "demonstrate",
+    "imitator_episode",
+    "make_imitator",
+    "run",
+]
+
+#: The three curves of CH Figure 3: which vicarious signals prime the imitator.
+CONDITIONS: dict[str, tuple[float, ...]] = {
+    "baseline": (),
+    "positive": (1.0,),
+    "positive+negative": (1.0, -1.0),
+}
+#: Steps the demonstrator backs away after bumping red (our choice: 12 cm).
+_BACK_OFF = 30
+
+
+@dataclass(frozen=True)
+class VLCurvesConfig:
+    """Settings of ``vl-curves``."""
+
+    seed: int = 0
+    """Root seed; run k draws the demonstration, the learner and the scenes from (seed, k)."""
+    quick: bool = False
+    """Shrink the experiment for tests: 2 runs of 3 episodes."""
+    runs: int = 10
+    """Runs per condition (CH Fig. 3: ten)."""
+    episodes: int = 10
+    """Episodes per run (our choice: CH's curves flatten well within ten)."""
+    max_steps: int = 3000
+    """Step cap of one episode (0.1 s steps: 300 simulated seconds; GoToGreen-v0's default)."""
+    decision_steps: int = 10
+    """World steps (0.1 s each) one chosen action is held for (our choice: CH gives no
+    control rate; at 1 s a turn is 60°, one sector of the sector input, and forward is
+    4 cm, so the learner's γ = 0.8 per decision spans the arena instead of 4 mm)."""
+    demonstrations: int = 1
+    """Demonstrations watched before the first episode (our choice: one, as CH §4.2)."""
+    bump_red: bool = True
+    """The demonstrator first drives into red, so there is a −1 signal to prime with; the
+    same demonstration is shown in every primed condition, only the signals used differ."""
+    epsilon: float = 0.1
+    """ε of the imitator's ε-greedy exploration (spec §6), constant."""
+
+    @property
+    def n_runs(self) -> int:
+        """Runs per condition after the quick flag."""
+        return min(self.runs, 2) if self.quick else self.runs
+
+    @property
+    def n_episodes(self) -> int:
+        """Episodes per run after the quick flag."""
+        return min(self.episodes, 3) if self.quick else self.episodes
+
+
+def _touching(world: World, colour: Colour) -> bool:
+    return any(world.objects[j].colour is colour for j in world.touching[0])
+
+
+def demonstrate(
+    rng: np.random.Generator, bump_red: bool = True, max_steps: int = 4000
+) -> list[tuple[np.ndarray[Any, np.dtype[np.float64]], float]]:
+    """One demonstration in a scene of its own; the (input, signal) pairs the imitator sees.
+
+    The hand-coded demonstrator (``Approach``, then creeping on until contact) goes to
+    red first when ``bump_red``, backs off, then goes to green. At the onset of touching
+    red it signals −1, on touching green +1 (spec §3). The input paired with a signal is
+    the imitator's own sensor model placed at the demonstrator's pose (CH §3.2).
+    """
+    world = World(ch_vl_scene(rng), seed=int(rng.integers(2**63 - 1)))
+    events: list[tuple[np.ndarray[Any, np.dtype[np.float64]], float]] = []
+    was_red = _touching(world, Colour.RED)
+    for colour in (Colour.RED, Colour.GREEN) if bump_red else (Colour.GREEN,):
+        target = nearest_of_colour(world, 0, colour)
+        if target is None:
+            raise ConfigError(f"vl-curves: the scene has no {colour.name.lower()} object")
+        behaviour = Approach(0, target)
+        for _ in range(max_steps):
+            creep = Action(WC.SLOW_SPEED, WC.SLOW_SPEED)
+            world.step([creep if behaviour.finished(world) else behaviour.act(world)])
+            red = _touching(world, Colour.RED)
+            pose = world.robots[0].pose
+            if red and not was_red:
+                events.append((sector_input(world, 0, pose=pose), -1.0))
+            was_red = red
+            if colour is Colour.RED and red:
+                break
+            if _touching(world, Colour.GREEN):
+                events.append((sector_input(world, 0, pose=pose), 1.0))
+                break
+        if colour is Colour.RED:
+            for _ in range(_BACK_OFF):
+                world.step([Action(-WC.FAST_SPEED, -WC.FAST_SPEED)])
+            was_red = _touching(world, Colour.RED)
+    return events
+
+
+def make_imitator(
+    config: VLCurvesConfig, signals: tuple[float, ...], seed: int, rng: np.random.Generator
+) -> WatkinsQLambda:
+    """A fresh Q(λ) module with the paper's constants, primed by watching demonstrations.
+
+    Args:
+        config: The experiment settings.
+        signals: Which signals to prime with (+1, −1); empty for the baseline.
+        seed: The learner's exploration seed.
+        rng: The demonstrations' generator.
+    """
+    agent = WatkinsQLambda(6, 3, epsilon=config.epsilon, seed=seed)
+    agent.initialize()
+    if signals:
+        for _ in range(config.demonstrations):
+            for x_m, sigma in demonstrate(rng, config.bump_red):
+                if sigma in signals:
+                    agent.prime(x_m, sigma)
+    return agent
+
+
+def imitator_episode(
+    agent: WatkinsQLambda, env: GoToGreenEnv, config: VLCurvesConfig, seed: int
+) -> dict[str, Any]:
+    """One learning episode; steps, whether green was reached, red touches, mean distance."""
+    obs, info = env.reset(seed=seed)
+    action: int | None = agent.start(obs)
+    steps = touches = 0
+    terminated = False
+    distance = 0.0
+    while action is not None:
+        reward = 0.0
+        truncated = False
+        for _ in range(config.decision_steps):
+            obs, r, terminated, truncated, info = env.step(action)
+            steps += 1
+            reward += r
+            distance += float(info["distance_to_red"])
+            touches += r < 0.0 or (terminated and r < 1.0)
+            if steps >= config.max_steps:
+                truncated = True
+            if terminated or truncated:
+                break
+        action = agent.step(reward, obs, terminated=terminated, truncated=truncated)
+    return {
+        "steps": steps,
+        "seconds": steps * WC.DT,
+        "reached": bool(terminated),
+        "red_touches": int(touches),
+        "mean_distance_to_red_cm": 100.0 * distance / steps,
+    }
+
+
+def run_condition(config: VLCurvesConfig, name: str) -> list[dict[str, Any]]:
+    """Every run of one condition: one record per (run, episode)."""
+    records = []
+    for k in range(config.n_runs):
+        # The same stream per run in every condition: the scenes match across curves.
+        rng = np.random.default_rng([config.seed, k])
+        demo_rng = np.random.default_rng([config.seed, k, 1])
+        agent_seed = int(rng.integers(2**63 - 1))
+        agent = make_imitator(config, CONDITIONS[name], agent_seed, demo_rng)
+        env = GoToGreenEnv(max_steps=config.max_steps)
+        for e in range(config.n_episodes):
+            out = imitator_episode(agent, env, config, int(rng.integers(2**31 - 1)))
+            records.append({"condition": name, "seed": k, "episode": e + 1, **out})
+    return records
+
+
+def _figure(curves: dict[str, list[dict[str, float | int]]]) -> Callable[[str], None]:
+    def write(path: str) -> None:
+        # The object-oriented API draws on the Agg canvas without touching pyplot state.
+        fig = Figure(figsize=(6.0, 4.0))
+        ax = fig.add_subplot()
+        for name, rows in curves.items():
+            x = np.arange(1, len(rows) + 1)
+            mean = np.array([r["mean"] for r in rows]) * WC.DT
+            low = np.array([r["ci_low"] for r in rows]) * WC.DT
+            high = np.array([r["ci_high"] for r in rows]) * WC.DT
+            ax.plot(x, mean, marker="o", label=name)
+            ax.fill_between(x, low, high, alpha=0.2)
+        ax.set_xlabel("episode")
+        ax.set_ylabel("seconds to reach green (mean, 95 % CI)")
+        ax.set_title("Vicarious learning (CH Fig. 3)")
+        ax.legend()
+        fig.tight_layout()
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format="png", dpi=120)
+
+    return write
+
+
+def check_config(config: VLCurvesConfig, name: str = "vl-curves") -> None:
+    """Raise ``ConfigError`` for settings no run can use."""
+    if (
+        config.runs < 1
+        or config.episodes < 1
+        or config.max_steps < 1
+        or config.decision_steps < 1
+        or config.demonstrations < 0
+        or not 0.0 <= config.epsilon <= 1.0
+    ):
+        raise ConfigError(f"{name}: invalid config {asdict(config)}")
+
+
+def run(config: VLCurvesConfig) -> ExperimentResult:
+    """Every condition's runs; per episode the mean steps and seconds with 95 % intervals."""
+    check_config(config)
+    stats_rng = np.random.default_rng([config.seed, 2**20])
+    records: list[dict[str, Any]] = []
+    metrics: dict[str, Any] = {}
+    curves: dict[str, list[dict[str, float | int]]] = {}
+    for name in CONDITIONS:
+        rows = run_condition(config, name)
+        records.extend(rows)
+        per_episode = [
+            [float(r["steps"]) for r in rows if r["episode"] == e]
+            for e in range(1, config.n_episodes + 1)
+        ]
+        curves[name] = [summarise(v, stats_rng) for v in per_episode]
+        metrics[name] = {
+            "steps": curves[name],
+            "seconds_mean": [float(np.mean(v)) * WC.DT for v in per_episode],
+            "reached": sum(bool(r["reached"]) for r in rows),
+            "episodes": len(rows),
+        }
+    base1 = metrics["baseline"]["steps"][0]["mean"]
+    pos = [c["mean"] for c in metrics["positive"]["steps"]]
+    posneg1 = metrics["positive+negative"]["steps"][0]["mean"]
+    metrics["goals"] = {
+        "positive_ep1_over_baseline_ep1": pos[0] / base1,
+        "positive_ep2_over_final": pos[min(1, len(pos) - 1)] / pos[-1],
+        "positive+negative_ep1_between": bool(pos[0] <= posneg1 <= base1),
+    }
+    paper = {
+        "summary": "positive-primed: excellent in episode 1, converged by episode 2; "
+        "positive+negative: slower, but much faster than the baseline (CH Fig. 3, 10 runs)"
+    }
+    return ExperimentResult(
+        metrics=metrics,
+        paper_values=paper,
+        records=records,
+        figures={"vl_curves.png": _figure(curves)},
+    )
+
+
+EXPERIMENT = register(
+    Experiment(
+        name="vl-curves",
+        paper="CH Figure 3: learning curves of vicarious learning (move to green)",
+        summary="Q(λ) imitator, unprimed or primed with +1 (and −1): steps to green per episode",
+        config_type=VLCurvesConfig,
+        run=run,
+    )
+)
