@@ -194,23 +194,28 @@ def ch_demo1_scene(
 def ch_demo2_scene(
     rng: np.random.Generator, *, motor_noise: float = C.MOTOR_NOISE_SIGMA
 ) -> WorldConfig:
-    """CH §4.4, demonstrator two: green in a corner, blocked by red on its only free side.
+    """CH §4.4, demonstrator two: green against a wall, blocked by red on its open side.
 
-    In a corner only the diagonal approach gives a grasp pose inside the walls; the
-    red object sits on that diagonal, so green is not Clear until red is moved.
-    A blue object stands elsewhere (the later goal is green next to blue).
+    With a wall behind it, the only grasp poses inside the walls approach green from
+    the open side; red sits there (edge gap ``BLOCKER_GAP``), so none of the 8 approach
+    directions of Clear-X is free and green is not Clear until red is moved. A robot
+    can still reach Nextto-Green and Facing-Green at a shallow angle along the wall,
+    as CH §4.4's imitator does. A blue object stands elsewhere.
     """
     arena = ch_arena()
     room = arena.rooms[0]
-    corner = int(rng.integers(4))
-    sx = 1.0 if corner in (0, 3) else -1.0
-    sy = 1.0 if corner in (0, 1) else -1.0
-    cx = room.x0 if sx > 0 else room.x1
-    cy = room.y0 if sy > 0 else room.y1
+    side = int(rng.integers(4))  # which wall: left, bottom, right, top
     inset = C.OBJECT_RADIUS + 0.003
-    gx, gy = cx + sx * inset, cy + sy * inset
-    step = (2 * C.OBJECT_RADIUS + BLOCKER_GAP) / math.sqrt(2.0)
-    rx, ry = gx + sx * step, gy + sy * step
+    along = float(rng.uniform(0.25, 0.75))
+    gap = 2 * C.OBJECT_RADIUS + BLOCKER_GAP
+    if side in (0, 2):
+        gx = room.x0 + inset if side == 0 else room.x1 - inset
+        gy = room.y0 + along * room.height
+        rx, ry = gx + (gap if side == 0 else -gap), gy
+    else:
+        gx = room.x0 + along * room.width
+        gy = room.y0 + inset if side == 1 else room.y1 - inset
+        rx, ry = gx, gy + (gap if side == 1 else -gap)
     taken = [(gx, gy), (rx, ry)]
     bx, by = random_free_point(rng, room, 0.10, taken, 2 * DEMO_MIN_SPACING)
     taken.append((bx, by))
