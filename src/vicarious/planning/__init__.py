@@ -1,0 +1,55 @@
+"""STRIPS operators learned from segments, regression planners and PDDL in and out (CH §3.3–3.6)."""
+
+from __future__ import annotations
+
+from vicarious.planning.learning import OperatorLearner, Segment, operator_table
+from vicarious.planning.pddl import (
+    PDDLTask,
+    export_pddl,
+    load_pddl,
+    parse_plan_text,
+    plan_text,
+    sanitise,
+)
+from vicarious.planning.regression import (
+    D_MAX,
+    ChoicePoint,
+    Plan,
+    SearchOutcome,
+    SearchStats,
+    backtrack,
+    dfid,
+    regression_plan,
+)
+from vicarious.planning.search import SEARCHES, STRONGEST, gbfs, ida, search
+from vicarious.planning.strips import Operator, PDDLError, PlanningError, State, Task
+
+__all__ = [
+    "D_MAX",
+    "SEARCHES",
+    "STRONGEST",
+    "ChoicePoint",
+    "Operator",
+    "OperatorLearner",
+    "PDDLError",
+    "PDDLTask",
+    "Plan",
+    "PlanningError",
+    "SearchOutcome",
+    "SearchStats",
+    "Segment",
+    "State",
+    "Task",
+    "backtrack",
+    "dfid",
+    "export_pddl",
+    "gbfs",
+    "ida",
+    "load_pddl",
+    "operator_table",
+    "parse_plan_text",
+    "plan_text",
+    "regression_plan",
+    "sanitise",
+    "search",
+]

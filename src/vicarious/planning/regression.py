@@ -1,0 +1,317 @@
+"""The faithful regression planner: depth-first iterative deepening (CH §3.4, spec §7)."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from vicarious.planning.strips import Operator, PlanningError, State, Task, as_conditions
+
+__all__ = [
+    "D_MAX",
+    "ChoicePoint",
+    "Plan",
+    "SearchOutcome",
+    "SearchStats",
+    "backtrack",
+    "check_bound",
+    "dfid",
+    "regression_plan",
+]
+
+#: Depth bound of the iterative deepening (spec §7 [P]: the CH plans are at most 7 steps).
+D_MAX = 12
+
+#: How many expansions between two looks at the clock.
+_CLOCK_EVERY = 1024
+
+
+@dataclass(frozen=True)
+class ChoicePoint:
+    """A node of the search tree on the plan's path, where one operator was chosen.
+
+    Attributes:
+        goal: The node's goal: what must hold after ``chosen``.
+        chosen: The operator chosen to achieve part of ``goal``.
+        alternatives: The operators after ``chosen`` in index order that were not tried
+            and pass the relevance, consistency and ancestor tests at this node.
+        depth: Depth of the node (0 = the task's goal).
+        ancestors: The goals from the root down to this node, inclusive (for pruning).
+    """
+
+    goal: State
+    chosen: Operator
+    alternatives: tuple[Operator, ...]
+    depth: int
+    ancestors: tuple[State, ...]
+
+
+@dataclass(frozen=True)
+class SearchStats:
+    """What a search cost.
+
+    Attributes:
+        expansions: Goals (or states) whose successors were generated.
+        generated: Successor goals generated.
+        seconds: Wall-clock time of the search.
+        bound: The last depth (or cost) bound searched.
+    """
+
+    expansions: int
+    generated: int
+    seconds: float
+    bound: int
+
+    @property
+    def expansions_per_second(self) -> float:
+        """Expansions per second (0 when no time was measured)."""
+        return self.expansions / self.seconds if self.seconds > 0 else 0.0
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A plan: operators in execution order, their choice points and the search's cost.
+
+    Attributes:
+        operators: The operators, first to execute first.
+        choice_points: ``choice_points[i]`` is the node where ``operators[i]`` was chosen;
+            empty for searches that do not keep them.
+        stats: The search statistics.
+        search: Name of the search that found it.
+    """
+
+    operators: tuple[Operator, ...]
+    choice_points: tuple[ChoicePoint, ...]
+    stats: SearchStats
+    search: str
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """The operators' names."""
+        return tuple(op.name for op in self.operators)
+
+    def __len__(self) -> int:
+        return len(self.operators)
+
+
+@dataclass(frozen=True)
+class SearchOutcome:
+    """A search's answer: the plan (None when there is none) and its statistics.
+
+    Attributes:
+        plan: The plan, or None when none was found within the bound or the time limit.
+        stats: The search statistics.
+        timed_out: The time limit stopped the search.
+    """
+
+    plan: Plan | None
+    stats: SearchStats
+    timed_out: bool = False
+
+
+class _TimeoutError(Exception):
+    pass
+
+
+class _Counter:
+    __slots__ = ("deadline", "expansions", "generated")
+
+    def __init__(self, deadline: float | None) -> None:
+        self.expansions = 0
+        self.generated = 0
+        self.deadline = deadline
+
+    def expand(self) -> None:
+        self.expansions += 1
+        if (
+            self.deadline is not None
+            and self.expansions % _CLOCK_EVERY == 0
+            and time.perf_counter() > self.deadline
+        ):
+            raise _TimeoutError
+
+
+def check_bound(value: object, what: str = "depth bound") -> int:
+    """``value`` as a non-negative int.
+
+    Raises:
+        PlanningError: when it is not an int or is below zero.
+    """
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise PlanningError(f"{what} {value!r} is not an integer")
+    if value < 0:
+        raise PlanningError(f"{what} {value} is below zero")
+    return value
+
+
+def _successor(op: Operator, goal: State, ancestors: tuple[State, ...]) -> State | None:
+    """Regress ``goal`` through ``op``; None when irrelevant, inconsistent or pruned."""
+    regressed = op.regress(goal)
+    if regressed is None:
+        return None
+    # Spec §7: a regressed goal that contains an ancestor goal (the node's own goal
+    # included) can only need more than that ancestor did; prune it.
+    if any(anc <= regressed for anc in ancestors):
+        return None
+    return regressed
+
+
+# One frame of the path: (goal, index of the chosen operator, ancestors incl. goal, depth).
+_Frame = tuple[State, int, tuple[State, ...], int]
+
+
+def _dls(
+    ops: Sequence[Operator],
+    state: State,
+    goal: State,
+    bound: int,
+    ancestors: tuple[State, ...],
+    depth: int,
+    path: list[_Frame],
+    counter: _Counter,
+) -> bool:
+    """Spec §7's DLS; on success ``path`` holds the chosen frames from this node down."""
+    if goal <= state:
+        return True
+    if bound == 0:
+        return False
+    counter.expand()
+    here = (*ancestors, goal)
+    for index, op in enumerate(ops):  # a choice point: operators in index order
+        regressed = _successor(op, goal, here)
+        if regressed is None:
+            continue
+        counter.generated += 1
+        path.append((goal, index, here, depth))
+        if _dls(ops, state, regressed, bound - 1, here, depth + 1, path, counter):
+            return True
+        path.pop()
+    return False
+
+
+def _choice_points(ops: Sequence[Operator], path: list[_Frame]) -> list[ChoicePoint]:
+    """The plan's choice points in execution order (the deepest node acts first)."""
+    points = []
+    for goal, index, here, depth in reversed(path):
+        rest = tuple(op for op in ops[index + 1 :] if _successor(op, goal, here) is not None)
+        points.append(ChoicePoint(goal, ops[index], rest, depth, here))
+    return points
+
+
+def _deepen(
+    ops: Sequence[Operator],
+    state: State,
+    goal: State,
+    max_depth: int,
+    ancestors: tuple[State, ...],
+    depth: int,
+    counter: _Counter,
+) -> tuple[list[ChoicePoint] | None, int]:
+    bound = 0
+    for bound in range(max_depth + 1):
+        path: list[_Frame] = []
+        if _dls(ops, state, goal, bound, ancestors, depth, path, counter):
+            return _choice_points(ops, path), bound
+    return None, bound
+
+
+def dfid(task: Task, *, max_depth: int = D_MAX, time_limit: float | None = None) -> SearchOutcome:
+    """Spec §7's regression planner with depth-first iterative deepening, with statistics.
+
+    Args:
+        task: The task.
+        max_depth: The depth bound D_max.
+        time_limit: Seconds after which to give up (None: never).
+
+    Raises:
+        PlanningError: for a depth bound below zero.
+    """
+    max_depth = check_bound(max_depth)
+    counter = _Counter(None if time_limit is None else time.perf_counter() + time_limit)
+    start = time.perf_counter()
+    try:
+        points, bound = _deepen(task.operators, task.init, task.goal, max_depth, (), 0, counter)
+        timed_out = False
+    except _TimeoutError:
+        points, bound, timed_out = None, -1, True
+    stats = SearchStats(counter.expansions, counter.generated, time.perf_counter() - start, bound)
+    if points is None:
+        return SearchOutcome(None, stats, timed_out)
+    plan = Plan(tuple(p.chosen for p in points), tuple(points), stats, "dfid")
+    return SearchOutcome(plan, stats)
+
+
+def regression_plan(task: Task, *, max_depth: int = D_MAX) -> Plan | None:
+    """The faithful planner's plan for ``task``, or None when there is none within ``max_depth``."""
+    return dfid(task, max_depth=max_depth).plan
+
+
+def backtrack(
+    plan: Plan,
+    failed_step: int,
+    state: State,
+    operators: Sequence[Operator],
+    *,
+    max_depth: int = D_MAX,
+) -> Plan | None:
+    """Plan repair step 1 (CH §3.6): backtrack into the deepest choice point below a failure.
+
+    The choice points below step ``failed_step`` are those of the steps before it;
+    the deepest is tried first. At a choice point each untried alternative is
+    regressed through and the rest of the subtree is planned anew from ``state``
+    (the current state), by iterative deepening within what is left of
+    ``max_depth``. The new plan is the new subtree, the alternative, and the old
+    plan from the choice point's parent upward.
+
+    The new subtree prunes regressed goals only against its own goals, not the old
+    path's [P]: the current state usually satisfies the choice point's own goal
+    (its operator has just run), so the way round that repair must find (CH §4.4:
+    Op5 Op7 before Op8, to clear the green) always contains an old ancestor goal.
+
+    Args:
+        plan: The plan that failed (with its choice points).
+        failed_step: Index in ``plan.operators`` of the operator that failed.
+        state: The current state.
+        operators: The current operator set, in index order.
+        max_depth: The depth bound of the whole tree.
+
+    Returns:
+        The repaired plan, or None when no choice point below the failure gives one
+        (then CH repairs the operator itself).
+
+    Raises:
+        PlanningError: for a step outside the plan, a plan without choice points or a
+            bad bound.
+    """
+    max_depth = check_bound(max_depth)
+    state = as_conditions(state, "current state")
+    if not 0 <= failed_step < len(plan.operators):
+        raise PlanningError(f"failed step {failed_step} is not a step of a {len(plan)}-step plan")
+    if len(plan.choice_points) != len(plan.operators):
+        raise PlanningError(f"a plan from the {plan.search!r} search keeps no choice points")
+    ops = tuple(operators)
+    counter = _Counter(None)
+    start = time.perf_counter()
+    for i in range(failed_step - 1, -1, -1):
+        point = plan.choice_points[i]
+        for k, alt in enumerate(point.alternatives):
+            regressed = alt.regress(point.goal)
+            if regressed is None:
+                continue
+            counter.generated += 1
+            left = max_depth - point.depth - 1
+            if left < 0:
+                continue
+            below, bound = _deepen(ops, state, regressed, left, (), point.depth + 1, counter)
+            if below is None:
+                continue
+            chosen = ChoicePoint(
+                point.goal, alt, point.alternatives[k + 1 :], point.depth, point.ancestors
+            )
+            points = (*below, chosen, *plan.choice_points[i + 1 :])
+            stats = SearchStats(
+                counter.expansions, counter.generated, time.perf_counter() - start, bound
+            )
+            return Plan(tuple(p.chosen for p in points), points, stats, "dfid-backtrack")
+    return None
