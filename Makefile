@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed-stamp
 BENCH_STAMP := $(VENV)/.bench-stamp
 BENCH_ARGS  ?=
 
-.PHONY: setup demo test lint bench clean
+.PHONY: setup demo reproduce test lint bench clean
 
 setup: $(STAMP)
 
@@ -18,6 +18,10 @@ $(STAMP): pyproject.toml
 
 demo: $(STAMP)
 	$(VENV)/bin/vicarious demo --out runs/demo
+
+# Every experiment of both papers at paper scale, resumable; writes runs/reproduce/report/.
+reproduce: $(STAMP)
+	$(VENV)/bin/vicarious reproduce --out runs/reproduce
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check src tests benchmarks

@@ -7,13 +7,16 @@ import sys
 from collections.abc import Sequence
 
 from vicarious import __version__
-from vicarious.cli import demonstrations, experiments, foraging, segmentation
+from vicarious.cli import demonstrations, experiments, foraging, planning, reproduce, segmentation
 from vicarious.errors import VicariousError
+from vicarious.planning import PlanningError
+from vicarious.reactive import ReactiveError
+from vicarious.segmentation import SegmentationError
 
 __all__ = ["COMMAND_GROUPS", "main"]
 
 #: Modules that add commands; each has ``add_commands(subparsers)`` and sets ``handler``.
-COMMAND_GROUPS = (experiments, demonstrations, foraging, segmentation)
+COMMAND_GROUPS = (experiments, demonstrations, foraging, segmentation, planning, reproduce)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -37,7 +40,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         status: int | None = args.handler(args)
-    except VicariousError as exc:
+    except (VicariousError, PlanningError, SegmentationError, ReactiveError) as exc:
+        # The three stand-alone libraries have exception families of their own (they import
+        # nothing of the project); at the command line all bad input looks the same.
         print(f"vicarious: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

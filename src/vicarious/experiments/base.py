@@ -9,7 +9,14 @@ from typing import Any
 
 from vicarious.errors import ConfigError
 
-__all__ = ["EXPERIMENTS", "Experiment", "ExperimentResult", "make_config", "register"]
+__all__ = [
+    "EXPERIMENTS",
+    "Experiment",
+    "ExperimentResult",
+    "TaskKey",
+    "make_config",
+    "register",
+]
 
 
 @dataclass
@@ -31,6 +38,23 @@ class ExperimentResult:
     figures: dict[str, Callable[[str], None]] = field(default_factory=dict)
 
 
+@dataclass(frozen=True, order=True)
+class TaskKey:
+    """One unit of an experiment's work: a condition and a seed within it.
+
+    With the experiment's name and root seed (``config.seed``) it names a task
+    uniquely; the task's randomness must derive from ``config.seed`` and this key
+    alone (``numpy.random.SeedSequence``), never from which worker ran it or when.
+
+    Attributes:
+        condition: What is run, e.g. ``nearest/n=10`` or ``baseline``.
+        seed: The run (set, stream …) index within the condition.
+    """
+
+    condition: str
+    seed: int
+
+
 @dataclass(frozen=True)
 class Experiment:
     """A registered experiment.
@@ -41,6 +65,13 @@ class Experiment:
         summary: One line for ``vicarious list``.
         config_type: The frozen config dataclass; it has ``seed`` and ``quick`` fields.
         run: ``run(config) -> ExperimentResult``.
+        tasks: Optional: ``tasks(config) -> list[TaskKey]``, the independent units of
+            work. Without it ``vicarious reproduce`` runs the experiment as one task.
+        run_task: Optional (with ``tasks``): ``run_task(config, key) -> dict``, one
+            task's JSON-ready record.
+        collect: Optional (with ``tasks``): ``collect(config, records) -> ExperimentResult``
+            from every task's record, in ``tasks(config)`` order; ``run(config)`` must
+            equal ``collect(config, [run_task(config, k) for k in tasks(config)])``.
     """
 
     name: str
@@ -48,6 +79,14 @@ class Experiment:
     summary: str
     config_type: type[Any]
     run: Callable[[Any], ExperimentResult]
+    tasks: Callable[[Any], list[TaskKey]] | None = None
+    run_task: Callable[[Any, TaskKey], dict[str, Any]] | None = None
+    collect: Callable[[Any, list[dict[str, Any]]], ExperimentResult] | None = None
+
+    @property
+    def split(self) -> bool:
+        """Whether the experiment splits its work into tasks."""
+        return self.tasks is not None
 
 
 #: Every registered experiment by name, in registration order.
@@ -66,6 +105,11 @@ def register(experiment: Experiment) -> Experiment:
     missing = {"seed", "quick"} - names
     if missing:
         raise ConfigError(f"experiment {experiment.name!r}: config lacks {sorted(missing)}")
+    parts = (experiment.tasks, experiment.run_task, experiment.collect)
+    if any(p is not None for p in parts) and any(p is None for p in parts):
+        raise ConfigError(
+            f"experiment {experiment.name!r}: give all of tasks, run_task and collect, or none"
+        )
     EXPERIMENTS[experiment.name] = experiment
     return experiment
 

@@ -8,12 +8,13 @@ scores it: 100·C/T + P. Parameters are spec §8's table.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
 
 from vicarious.errors import ConfigError
-from vicarious.experiments.base import Experiment, ExperimentResult, register
+from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.experiments.stats import summarise
 from vicarious.foraging import (
     PENALTIES,
@@ -35,7 +36,10 @@ __all__ = [
     "Series3Config",
     "Series4Config",
     "SeriesConfig",
+    "collect",
     "run",
+    "run_task",
+    "tasks",
 ]
 
 
@@ -178,83 +182,135 @@ def _draw_set(pool: list[ExperienceFile], n: int, rng: np.random.Generator) -> l
             return chosen
 
 
-def _recall_all(
-    config: SeriesConfig, sets: dict[int, list[list[ExperienceFile]]], vote: str
-) -> tuple[dict[str, Any], list[dict[str, Any]]]:
-    penalty = PENALTIES[config.series]
-    stats_rng = np.random.default_rng(np.random.SeedSequence([config.seed, 77]))
+@lru_cache(maxsize=8)
+def _pool(
+    seed: int, complete: int, incomplete: int, variant: str, filtered: bool
+) -> tuple[tuple[ExperienceFile, ...], dict[str, Any]]:
+    """The experience files of the training pool and its summary (cached per process)."""
+    episodes = training_pool(seed, complete, incomplete)
+    files = [e.experience(StateVariant(variant)) for e in episodes]
+    if filtered:
+        files = [f.unique() for f in files]
+    summary = {
+        "complete": complete,
+        "incomplete": incomplete,
+        "vectors_per_file_mean": float(np.mean([len(f) for f in files])),
+        "training_steps_mean": float(np.mean([e.steps for e in episodes])),
+    }
+    return tuple(files), summary
+
+
+def _votes(cfg: SeriesConfig) -> list[str]:
+    if cfg.compare_vote is not None and cfg.compare_vote != cfg.vote:
+        return [cfg.vote, cfg.compare_vote]
+    return [cfg.vote]
+
+
+def tasks(config: SeriesConfig) -> list[TaskKey]:
+    """One task per (recall rule, n, set): the set's ``runs`` recall episodes."""
+    _check(config)
+    cfg = config.scaled()
+    _check(cfg)
+    return [
+        TaskKey(f"{vote}/n={n}", s) for vote in _votes(cfg) for n in cfg.ns for s in range(cfg.sets)
+    ]
+
+
+def run_task(config: SeriesConfig, key: TaskKey) -> dict[str, Any]:
+    """Recall with set ``key.seed`` of size n; the record holds one row per episode.
+
+    The pool is trained from ``config.seed`` and the sets are drawn in (n, set) order from
+    the stream (seed, 3), so every task sees the same sets wherever it runs; episode r of
+    set s draws from the stream (seed, n, s, r), the same for both recall rules.
+    """
+    cfg = config.scaled()
+    vote, _, n_text = key.condition.partition("/n=")
+    n, s = int(n_text), key.seed
+    files, pool_summary = _pool(
+        cfg.seed, cfg.complete_pool, cfg.incomplete_pool, cfg.variant, cfg.filtered
+    )
+    pool = list(files)
+    set_rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, 3]))
+    chosen: list[ExperienceFile] = []
+    for n_draw in cfg.ns:
+        for s_draw in range(cfg.sets):
+            drawn = _draw_set(pool, n_draw, set_rng)
+            if (n_draw, s_draw) == (n, s):
+                chosen = drawn
+        if n_draw == n:
+            break
+    penalty = PENALTIES[cfg.series]
+    learner = RecallLearner(vote=vote).fit(chosen)
+    rows: list[dict[str, Any]] = []
+    teacher: list[float] = []
+    for r in range(cfg.runs):
+        rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, n, s, r]))
+        scene = gmmh_recall_scene(rng, corridor=cfg.corridor, n_food=cfg.n_food)
+        world_seed = int(rng.integers(2**63 - 1))
+        out = recall_episode(learner, scene, world_seed, rng, cfg.max_steps)
+        value = score(out.correct, out.steps, penalty(out.total - out.collected, out.total))
+        # The teacher is deterministic in the scene: run it once, for the primary rule.
+        if cfg.teacher_steps and vote == cfg.vote:
+            teacher.append(float(teacher_episode(scene, world_seed, cfg.max_steps).steps))
+        rows.append(
+            {
+                "condition": key.condition,
+                "seed": s * cfg.runs + r,
+                "set": s,
+                "score": value,
+                "collected": out.collected,
+                "possible": out.total,
+                "steps": out.steps,
+                "correct": out.correct,
+            }
+        )
+    return {"rows": rows, "teacher_steps": teacher, "pool": pool_summary}
+
+
+def _summary(
+    cfg: SeriesConfig, vote: str, by_key: dict[tuple[str, int], dict[str, Any]]
+) -> dict[str, Any]:
+    stats_rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, 77]))
     metrics: dict[str, Any] = {}
-    records: list[dict[str, Any]] = []
-    for n in config.ns:
-        scores: list[float] = []
-        steps: list[float] = []
-        teacher: list[float] = []
-        collected = possible = 0
-        for s, files in enumerate(sets[n]):
-            learner = RecallLearner(vote=vote).fit(files)
-            for r in range(config.runs):
-                rng = np.random.default_rng(np.random.SeedSequence([config.seed, n, s, r]))
-                scene = gmmh_recall_scene(rng, corridor=config.corridor, n_food=config.n_food)
-                world_seed = int(rng.integers(2**63 - 1))
-                out = recall_episode(learner, scene, world_seed, rng, config.max_steps)
-                value = score(out.correct, out.steps, penalty(out.total - out.collected, out.total))
-                scores.append(value)
-                steps.append(float(out.steps))
-                collected += out.collected
-                possible += out.total
-                if config.teacher_steps:
-                    teacher.append(
-                        float(teacher_episode(scene, world_seed, config.max_steps).steps)
-                    )
-                records.append(
-                    {
-                        "condition": f"{vote}/n={n}",
-                        "seed": s * config.runs + r,
-                        "set": s,
-                        "score": value,
-                        "collected": out.collected,
-                        "steps": out.steps,
-                        "correct": out.correct,
-                    }
-                )
+    for n in cfg.ns:
+        parts = [by_key[(f"{vote}/n={n}", s)] for s in range(cfg.sets)]
+        rows = [row for part in parts for row in part["rows"]]
+        teacher = [t for part in parts for t in part["teacher_steps"]]
+        if not teacher and cfg.teacher_steps:
+            teacher = [
+                t
+                for s in range(cfg.sets)
+                for t in by_key[(f"{cfg.vote}/n={n}", s)]["teacher_steps"]
+            ]
         entry: dict[str, Any] = {
-            "score": summarise(scores, stats_rng),
-            "collected": collected,
-            "possible": possible,
-            "steps_mean": float(np.mean(steps)),
+            "score": summarise([float(r["score"]) for r in rows], stats_rng),
+            "collected": sum(int(r["collected"]) for r in rows),
+            "possible": sum(int(r["possible"]) for r in rows),
+            "steps_mean": float(np.mean([float(r["steps"]) for r in rows])),
         }
         if teacher:
             entry["teacher_steps_mean"] = float(np.mean(teacher))
         metrics[str(n)] = entry
-    return metrics, records
+    return metrics
 
 
-def run(config: SeriesConfig) -> ExperimentResult:
-    """Train the pool, draw the sets, recall and score (GMMH §5-§6)."""
-    _check(config)
+def collect(config: SeriesConfig, records: list[dict[str, Any]]) -> ExperimentResult:
+    """The series' results from every task's record (in ``tasks(config)`` order)."""
     cfg = config.scaled()
-    _check(cfg)
-    variant = StateVariant(cfg.variant)
-    pool_episodes = training_pool(cfg.seed, cfg.complete_pool, cfg.incomplete_pool)
-    pool = [e.experience(variant) for e in pool_episodes]
-    if cfg.filtered:
-        pool = [f.unique() for f in pool]
-    set_rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, 3]))
-    sets = {n: [_draw_set(pool, n, set_rng) for _ in range(cfg.sets)] for n in cfg.ns}
-    metrics, records = _recall_all(cfg, sets, cfg.vote)
+    keys = tasks(config)
+    if len(records) != len(keys):
+        raise ConfigError(f"forage series: {len(records)} task records for {len(keys)} tasks")
+    by_key = {(k.condition, k.seed): rec for k, rec in zip(keys, records, strict=True)}
     result_metrics: dict[str, Any] = {
-        "by_n": metrics,
-        "pool": {
-            "complete": cfg.complete_pool,
-            "incomplete": cfg.incomplete_pool,
-            "vectors_per_file_mean": float(np.mean([len(f) for f in pool])),
-            "training_steps_mean": float(np.mean([e.steps for e in pool_episodes])),
-        },
+        "by_n": _summary(cfg, cfg.vote, by_key),
+        "pool": dict(records[0]["pool"]),
     }
-    if cfg.compare_vote is not None and cfg.compare_vote != cfg.vote:
-        beyond, more = _recall_all(cfg, sets, cfg.compare_vote)
-        result_metrics["beyond"] = {"vote": cfg.compare_vote, "by_n": beyond}
-        records += more
+    votes = _votes(cfg)
+    if len(votes) > 1:
+        result_metrics["beyond"] = {"vote": votes[1], "by_n": _summary(cfg, votes[1], by_key)}
+    rows = [
+        {k: v for k, v in row.items() if k != "possible"} for rec in records for row in rec["rows"]
+    ]
     figures = {
         f"forage_series{cfg.series}.png": lambda path: plot_series(
             path, cfg.series, result_metrics, PAPER_VALUES[cfg.series]
@@ -263,9 +319,14 @@ def run(config: SeriesConfig) -> ExperimentResult:
     return ExperimentResult(
         metrics=result_metrics,
         paper_values=PAPER_VALUES[cfg.series],
-        records=records,
+        records=rows,
         figures=figures,
     )
+
+
+def run(config: SeriesConfig) -> ExperimentResult:
+    """Train the pool, draw the sets, recall and score (GMMH §5-§6): every task in turn."""
+    return collect(config, [run_task(config, key) for key in tasks(config)])
 
 
 def _register(name: str, config_type: type[SeriesConfig], what: str, figure: str) -> Experiment:
@@ -276,6 +337,9 @@ def _register(name: str, config_type: type[SeriesConfig], what: str, figure: str
             summary=what,
             config_type=config_type,
             run=run,
+            tasks=tasks,
+            run_task=run_task,
+            collect=collect,
         )
     )
 

@@ -8,7 +8,8 @@ from typing import Any
 import numpy as np
 
 from vicarious.envs import GoToGreenEnv
-from vicarious.experiments.base import Experiment, ExperimentResult, register
+from vicarious.errors import ConfigError
+from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.experiments.stats import summarise
 from vicarious.experiments.vl_curves import (
     VLCurvesConfig,
@@ -17,7 +18,15 @@ from vicarious.experiments.vl_curves import (
     make_imitator,
 )
 
-__all__ = ["CONDITIONS", "PAPER_VALUES", "NegativeSignalConfig", "run"]
+__all__ = [
+    "CONDITIONS",
+    "PAPER_VALUES",
+    "NegativeSignalConfig",
+    "collect",
+    "run",
+    "run_task",
+    "tasks",
+]
 
 #: CH Figure 4's two kinds of imitator: primed with +1 only, or with +1 and −1.
 CONDITIONS: dict[str, tuple[float, ...]] = {"without": (1.0,), "with": (1.0, -1.0)}
@@ -64,43 +73,57 @@ class NegativeSignalConfig:
         )
 
 
-def run(config: NegativeSignalConfig) -> ExperimentResult:
-    """Per run: the mean distance from red over every step of 7 episodes, and red touches."""
-    vl = config.as_vl()
-    check_config(vl, "negative-signal")
+def _sizes(config: NegativeSignalConfig) -> tuple[int, int]:
+    """Runs per condition and episodes per run after the quick flag."""
+    check_config(config.as_vl(), "negative-signal")
     n_runs = min(config.runs, 2) if config.quick else config.runs
     n_episodes = min(config.episodes, 2) if config.quick else config.episodes
+    return n_runs, n_episodes
+
+
+def tasks(config: NegativeSignalConfig) -> list[TaskKey]:
+    """One task per (condition, run)."""
+    n_runs, _ = _sizes(config)
+    return [TaskKey(name, k) for name in CONDITIONS for k in range(n_runs)]
+
+
+def run_task(config: NegativeSignalConfig, key: TaskKey) -> dict[str, Any]:
+    """Run ``key.seed`` of one condition: the step-weighted distance from red and touches."""
+    if key.condition not in CONDITIONS:
+        raise ConfigError(f"negative-signal: unknown condition {key.condition!r}")
+    vl = config.as_vl()
+    _, n_episodes = _sizes(config)
+    k = key.seed
+    rng = np.random.default_rng([config.seed, k])
+    demo_rng = np.random.default_rng([config.seed, k, 1])
+    agent = make_imitator(vl, CONDITIONS[key.condition], int(rng.integers(2**63 - 1)), demo_rng)
+    env = GoToGreenEnv(max_steps=config.max_steps)
+    eps = [
+        imitator_episode(agent, env, vl, int(rng.integers(2**31 - 1))) for _ in range(n_episodes)
+    ]
+    steps = sum(e["steps"] for e in eps)
+    # Step-weighted: the average distance kept over all the time spent in the arena.
+    d = sum(e["mean_distance_to_red_cm"] * e["steps"] for e in eps) / steps
+    return {
+        "condition": key.condition,
+        "seed": k,
+        "avg_distance_cm": d,
+        "touches": sum(e["red_touches"] for e in eps),
+        "steps": steps,
+        "reached": sum(e["reached"] for e in eps),
+    }
+
+
+def collect(config: NegativeSignalConfig, records: list[dict[str, Any]]) -> ExperimentResult:
+    """Both conditions' distances and touches with 95 % intervals, from every run's record."""
+    keys = tasks(config)
+    if len(records) != len(keys):
+        raise ConfigError(f"negative-signal: {len(records)} task records for {len(keys)} tasks")
     stats_rng = np.random.default_rng([config.seed, 2**20])
-    records: list[dict[str, Any]] = []
-    distance: dict[str, list[float]] = {}
-    touches: dict[str, list[float]] = {}
-    for name, signals in CONDITIONS.items():
-        distance[name], touches[name] = [], []
-        for k in range(n_runs):
-            rng = np.random.default_rng([config.seed, k])
-            demo_rng = np.random.default_rng([config.seed, k, 1])
-            agent = make_imitator(vl, signals, int(rng.integers(2**63 - 1)), demo_rng)
-            env = GoToGreenEnv(max_steps=config.max_steps)
-            eps = [
-                imitator_episode(agent, env, vl, int(rng.integers(2**31 - 1)))
-                for _ in range(n_episodes)
-            ]
-            steps = sum(e["steps"] for e in eps)
-            # Step-weighted: the average distance kept over all the time spent in the arena.
-            d = sum(e["mean_distance_to_red_cm"] * e["steps"] for e in eps) / steps
-            t = sum(e["red_touches"] for e in eps)
-            distance[name].append(d)
-            touches[name].append(float(t))
-            records.append(
-                {
-                    "condition": name,
-                    "seed": k,
-                    "avg_distance_cm": d,
-                    "touches": t,
-                    "steps": steps,
-                    "reached": sum(e["reached"] for e in eps),
-                }
-            )
+    distance = {
+        n: [float(r["avg_distance_cm"]) for r in records if r["condition"] == n] for n in CONDITIONS
+    }
+    touches = {n: [float(r["touches"]) for r in records if r["condition"] == n] for n in CONDITIONS}
     metrics: dict[str, Any] = {
         "avg_distance_cm": {n: summarise(v, stats_rng) for n, v in distance.items()},
         "touches": {n: summarise(v, stats_rng) for n, v in touches.items()},
@@ -114,7 +137,12 @@ def run(config: NegativeSignalConfig) -> ExperimentResult:
             metrics["touches"]["with"]["mean"] < metrics["touches"]["without"]["mean"]
         ),
     }
-    return ExperimentResult(metrics=metrics, paper_values=PAPER_VALUES, records=records)
+    return ExperimentResult(metrics=metrics, paper_values=PAPER_VALUES, records=list(records))
+
+
+def run(config: NegativeSignalConfig) -> ExperimentResult:
+    """Per run: the mean distance from red over every step of 7 episodes, and red touches."""
+    return collect(config, [run_task(config, key) for key in tasks(config)])
 
 
 EXPERIMENT = register(
@@ -124,5 +152,8 @@ EXPERIMENT = register(
         summary="Primed imitators over 7 episodes: average distance from red (cm) and touches",
         config_type=NegativeSignalConfig,
         run=run,
+        tasks=tasks,
+        run_task=run_task,
+        collect=collect,
     )
 )

@@ -13,7 +13,7 @@ from vicarious.behaviours import Approach
 from vicarious.behaviours.reactive import nearest_of_colour
 from vicarious.envs import GoToGreenEnv
 from vicarious.errors import ConfigError
-from vicarious.experiments.base import Experiment, ExperimentResult, register
+from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.experiments.stats import summarise
 from vicarious.fileio import atomic_path
 from vicarious.perception import sector_input
@@ -24,10 +24,14 @@ from vicarious.world import constants as WC
 __all__ = [
     "CONDITIONS",
     "VLCurvesConfig",
+    "collect",
     "demonstrate",
     "imitator_episode",
     "make_imitator",
     "run",
+    "run_one",
+    "run_task",
+    "tasks",
 ]
 
 #: The three curves of CH Figure 3: which vicarious signals prime the imitator.
@@ -172,20 +176,37 @@ def imitator_episode(
     }
 
 
+def run_one(config: VLCurvesConfig, name: str, k: int) -> list[dict[str, Any]]:
+    """Run k of condition ``name``: one record per episode."""
+    # The same stream per run in every condition: the scenes match across curves.
+    rng = np.random.default_rng([config.seed, k])
+    demo_rng = np.random.default_rng([config.seed, k, 1])
+    agent_seed = int(rng.integers(2**63 - 1))
+    agent = make_imitator(config, CONDITIONS[name], agent_seed, demo_rng)
+    env = GoToGreenEnv(max_steps=config.max_steps)
+    records = []
+    for e in range(config.n_episodes):
+        out = imitator_episode(agent, env, config, int(rng.integers(2**31 - 1)))
+        records.append({"condition": name, "seed": k, "episode": e + 1, **out})
+    return records
+
+
 def run_condition(config: VLCurvesConfig, name: str) -> list[dict[str, Any]]:
     """Every run of one condition: one record per (run, episode)."""
-    records = []
-    for k in range(config.n_runs):
-        # The same stream per run in every condition: the scenes match across curves.
-        rng = np.random.default_rng([config.seed, k])
-        demo_rng = np.random.default_rng([config.seed, k, 1])
-        agent_seed = int(rng.integers(2**63 - 1))
-        agent = make_imitator(config, CONDITIONS[name], agent_seed, demo_rng)
-        env = GoToGreenEnv(max_steps=config.max_steps)
-        for e in range(config.n_episodes):
-            out = imitator_episode(agent, env, config, int(rng.integers(2**31 - 1)))
-            records.append({"condition": name, "seed": k, "episode": e + 1, **out})
-    return records
+    return [r for k in range(config.n_runs) for r in run_one(config, name, k)]
+
+
+def tasks(config: VLCurvesConfig) -> list[TaskKey]:
+    """One task per (condition, run)."""
+    check_config(config)
+    return [TaskKey(name, k) for name in CONDITIONS for k in range(config.n_runs)]
+
+
+def run_task(config: VLCurvesConfig, key: TaskKey) -> dict[str, Any]:
+    """One run of one condition; its randomness comes from (seed, run) alone."""
+    if key.condition not in CONDITIONS:
+        raise ConfigError(f"vl-curves: unknown condition {key.condition!r}")
+    return {"rows": run_one(config, key.condition, key.seed)}
 
 
 def _figure(curves: dict[str, list[dict[str, float | int]]]) -> Callable[[str], None]:
@@ -224,15 +245,20 @@ def check_config(config: VLCurvesConfig, name: str = "vl-curves") -> None:
         raise ConfigError(f"{name}: invalid config {asdict(config)}")
 
 
-def run(config: VLCurvesConfig) -> ExperimentResult:
-    """Every condition's runs; per episode the mean steps and seconds with 95 % intervals."""
-    check_config(config)
+def collect(config: VLCurvesConfig, task_records: list[dict[str, Any]]) -> ExperimentResult:
+    """Per condition and episode the mean steps and seconds with 95 % intervals."""
+    keys = tasks(config)
+    if len(task_records) != len(keys):
+        raise ConfigError(f"vl-curves: {len(task_records)} task records for {len(keys)} tasks")
+    by_condition: dict[str, list[dict[str, Any]]] = {name: [] for name in CONDITIONS}
+    for key, rec in zip(keys, task_records, strict=True):
+        by_condition[key.condition].extend(rec["rows"])
     stats_rng = np.random.default_rng([config.seed, 2**20])
     records: list[dict[str, Any]] = []
     metrics: dict[str, Any] = {}
     curves: dict[str, list[dict[str, float | int]]] = {}
     for name in CONDITIONS:
-        rows = run_condition(config, name)
+        rows = by_condition[name]
         records.extend(rows)
         per_episode = [
             [float(r["steps"]) for r in rows if r["episode"] == e]
@@ -265,6 +291,11 @@ def run(config: VLCurvesConfig) -> ExperimentResult:
     )
 
 
+def run(config: VLCurvesConfig) -> ExperimentResult:
+    """Every condition's runs; per episode the mean steps and seconds with 95 % intervals."""
+    return collect(config, [run_task(config, key) for key in tasks(config)])
+
+
 EXPERIMENT = register(
     Experiment(
         name="vl-curves",
@@ -272,5 +303,8 @@ EXPERIMENT = register(
         summary="Q(λ) imitator, unprimed or primed with +1 (and −1): steps to green per episode",
         config_type=VLCurvesConfig,
         run=run,
+        tasks=tasks,
+        run_task=run_task,
+        collect=collect,
     )
 )

@@ -1,3 +1,8 @@
-"""Tables and figures from experiment results."""
+"""Tables and figures from experiment results: the reproduction report."""
 
 from __future__ import annotations
+
+from vicarious.report.build import build_report, write_report
+from vicarious.report.criteria import COMPARE, Row, Verdict, compare, verdict
+
+__all__ = ["COMPARE", "Row", "Verdict", "build_report", "compare", "verdict", "write_report"]

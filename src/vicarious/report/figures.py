@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt
 
 from vicarious.fileio import atomic_path
 
-__all__ = ["plot_series"]
+__all__ = ["plot_comparison", "plot_series"]
 
 
 def plot_series(path: str, series: int, metrics: dict[str, Any], paper: dict[str, Any]) -> None:
@@ -47,6 +47,41 @@ def plot_series(path: str, series: int, metrics: dict[str, Any], paper: dict[str
     ax.set_ylim(0, 105)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png")
+    plt.close(fig)
+
+
+def plot_comparison(path: str, title: str, rows: list[tuple[str, float, float]]) -> None:
+    """Ours beside the paper's, one pair of bars per quantity, each scaled to the paper's value.
+
+    Args:
+        path: The PNG to write.
+        title: The figure's title.
+        rows: (label, paper, ours) triples; the bars show ours / paper (1 = equal).
+    """
+    height = 1.2 + 0.35 * len(rows)
+    fig, ax = plt.subplots(figsize=(7.0, height), dpi=100)
+    ys = list(range(len(rows)))
+    ratios = [ours / paper if paper else float("nan") for _, paper, ours in rows]
+    ax.barh(ys, ratios, color="tab:blue", label="ours / paper")
+    ax.axvline(1.0, color="tab:red", linestyle="--", label="paper")
+    for y, (_, paper, ours) in zip(ys, rows, strict=True):
+        ax.annotate(
+            f"{ours:.3g} vs {paper:.3g}",
+            (0, y),
+            xytext=(3, 0),
+            textcoords="offset points",
+            va="center",
+            fontsize=7,
+            color="white",
+        )
+    ax.set_yticks(ys, [label for label, _, _ in rows], fontsize=7)
+    ax.invert_yaxis()
+    ax.set_xlabel("ours ÷ paper")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
     with atomic_path(path) as tmp:
         fig.savefig(tmp, format="png")

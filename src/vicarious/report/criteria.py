@@ -1,0 +1,331 @@
+"""Per experiment: the numbers compared with the paper's, and the coded verdict criteria.
+
+Every verdict comes from an explicit test on the results written here, never from
+hand-written conclusions. An experiment without criteria gets a generic table of the
+paper values it declares and the verdict "not judged".
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+__all__ = ["COMPARE", "Row", "Verdict", "compare", "verdict"]
+
+
+@dataclass(frozen=True)
+class Row:
+    """One quantity: the paper's value beside ours.
+
+    Attributes:
+        label: What is measured.
+        paper: The paper's value (number or words); None when the paper gives none.
+        ours: Our value (number or words); None when not measured.
+        sd: Standard deviation over the runs behind ``ours``.
+        ci: 95 % bootstrap interval of the mean.
+        n: Runs behind ``ours``.
+    """
+
+    label: str
+    paper: float | str | None
+    ours: float | str | None
+    sd: float | None = None
+    ci: tuple[float, float] | None = None
+    n: int | None = None
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """``level`` is reproduced, partly, not, n/a or not judged; ``reason`` says why."""
+
+    level: str
+    reason: str
+
+
+Doc = dict[str, Any]
+
+
+def _stat(
+    label: str, paper: float | str | None, summary: dict[str, Any], scale: float = 1.0
+) -> Row:
+    mean = summary.get("mean")
+    if mean is None:
+        return Row(label, paper, None, n=summary.get("n"))
+    low, high = summary.get("ci_low"), summary.get("ci_high")
+    ci = (low * scale, high * scale) if low is not None and high is not None else None
+    sd = summary.get("std")
+    return Row(label, paper, mean * scale, None if sd is None else sd * scale, ci, summary.get("n"))
+
+
+def _level(ok: list[bool]) -> str:
+    return "reproduced" if all(ok) else "partly" if any(ok) else "not"
+
+
+# -- GMMH foraging series -------------------------------------------------------------
+
+
+_FORAGE_EXTRA = (
+    ("collected", "food collected"),
+    ("learner_steps", "learner steps (mean)"),
+    ("teacher_steps", "teacher steps (mean)"),
+)
+
+
+def _forage_rows(doc: Doc) -> list[Row]:
+    by_n = doc["metrics"]["by_n"]
+    paper = doc["paper_values"]
+    rows: list[Row] = []
+    for n in sorted({*by_n, *paper}, key=int):
+        ours, theirs = by_n.get(n), paper.get(n, {})
+        p_score = theirs.get("score", "rising" if theirs == {} and n == "3" else None)
+        if ours is None:
+            missing = "not run (quick)"
+            rows.append(Row(f"n={n}: score", p_score, missing))
+            rows += [
+                Row(f"n={n}: {label}", theirs[key], missing)
+                for key, label in _FORAGE_EXTRA
+                if key in theirs
+            ]
+            continue
+        rows.append(_stat(f"n={n}: score", p_score, ours["score"]))
+        collected = f"{ours['collected']}/{ours['possible']}"
+        found = {"collected": collected, "learner_steps": ours["steps_mean"]}
+        found["teacher_steps"] = ours.get("teacher_steps_mean")
+        rows += [
+            Row(f"n={n}: {label}", theirs.get(key), found[key])
+            for key, label in _FORAGE_EXTRA
+            if key in theirs or key == "collected"
+        ]
+    beyond = doc["metrics"].get("beyond")
+    if beyond:
+        for n, ours in beyond["by_n"].items():
+            rows.append(
+                _stat(f"beyond, {beyond['vote']} recall, n={n}: score", None, ours["score"])
+            )
+    return rows
+
+
+def _forage_verdict(doc: Doc) -> Verdict:
+    by_n = doc["metrics"]["by_n"]
+    paper = doc["paper_values"]
+    ns = sorted(by_n, key=int)
+    first, last = by_n[ns[0]]["score"]["mean"], by_n[ns[-1]]["score"]["mean"]
+    rises = len(ns) > 1 and last > first
+    why = [f"score {'rises' if rises else 'does not rise'} with n ({first:.1f} → {last:.1f})"]
+    if doc["config"]["series"] == 3:
+        top = by_n.get("20")
+        if top is None:
+            return Verdict("partly" if rises else "not", why[0] + "; n=20 not run (quick)")
+        share = top["collected"] / top["possible"]
+        high = top["score"]["mean"] >= 88 and share >= 46 / 50
+        why.append(
+            f"n=20 scores {top['score']['mean']:.1f} with {top['collected']}/{top['possible']} "
+            f"food ({'meets' if high else 'misses'} the paper's ≥ 88 with ≥ 46/50)"
+        )
+        return Verdict(_level([rises, high]), "; ".join(why))
+    gaps = [abs(by_n[n]["score"]["mean"] - paper[n]["score"]) for n in paper if n in by_n]
+    close = bool(gaps) and max(gaps) <= 10
+    why.append(
+        f"largest gap to the paper's scores {max(gaps):.1f} points "
+        f"({'within' if close else 'beyond'} 10)"
+        if gaps
+        else "no n in common with the paper"
+    )
+    return Verdict(_level([rises, close]), "; ".join(why))
+
+
+# -- CH experiments --------------------------------------------------------------------
+
+
+def _seg_rows(doc: Doc) -> list[Row]:
+    paper = doc["paper_values"].get("tango", {})
+    rows = []
+    for name in ("arm", "khepera", "sailboat"):
+        ours = doc["metrics"].get(name, {}).get("tango")
+        tag = f"{name} (PROXY)" if name in ("arm", "sailboat") else name
+        for match, words in (("exact", "exact"), ("pm2", "±2")):
+            for what in ("precision", "recall"):
+                rows.append(
+                    Row(
+                        f"{tag}, {words}: {what} %",
+                        paper.get(name, {}).get(match, {}).get(what),
+                        None if ours is None else ours[match][what],
+                    )
+                )
+    for name in ("arm", "khepera", "sailboat"):
+        best = doc["metrics"].get(name, {}).get("rest-change")
+        if best is not None:
+            rows.append(Row(f"beyond: rest-change on {name}, F1 ±2", None, best["f1_pm2"]))
+    return rows
+
+
+def _seg_verdict(doc: Doc) -> Verdict:
+    m = doc["metrics"]
+    arm, khep = m["arm"]["tango"]["exact"], m["khepera"]["tango"]["exact"]
+    arm_ok = arm["precision"] >= 90 and arm["recall"] >= 80
+    khep_ok = khep["precision"] < 10 and khep["recall"] >= 90
+    return Verdict(
+        _level([arm_ok, khep_ok]),
+        f"arm (proxy) exact P {arm['precision']:.1f} / R {arm['recall']:.1f} "
+        f"({'meets' if arm_ok else 'misses'} P ≥ 90, R ≥ 80); Khepera exact P "
+        f"{khep['precision']:.1f} / R {khep['recall']:.1f} "
+        f"({'meets' if khep_ok else 'misses'} P < 10, R ≥ 90: the paper's over-segmentation)",
+    )
+
+
+def _vl_rows(doc: Doc) -> list[Row]:
+    m = doc["metrics"]
+    rows = [
+        _stat("baseline, episode 1: seconds to green", None, m["baseline"]["steps"][0], 0.1),
+        _stat(
+            "+1 primed, episode 1: seconds",
+            "excellent in episode 1",
+            m["positive"]["steps"][0],
+            0.1,
+        ),
+        Row(
+            "+1 primed: episode 2 / last episode",
+            "converged by episode 2",
+            m["goals"]["positive_ep2_over_final"],
+        ),
+        _stat(
+            "+1 and −1 primed, episode 1: seconds",
+            "slower than +1, much faster than baseline",
+            m["positive+negative"]["steps"][0],
+            0.1,
+        ),
+        Row("+1 primed ep. 1 / baseline ep. 1", None, m["goals"]["positive_ep1_over_baseline_ep1"]),
+    ]
+    return rows
+
+
+def _vl_verdict(doc: Doc) -> Verdict:
+    g = doc["metrics"]["goals"]
+    fast = g["positive_ep1_over_baseline_ep1"] <= 1 / 3
+    between = bool(g["positive+negative_ep1_between"])
+    return Verdict(
+        _level([fast, between]),
+        f"+1 primed episode 1 takes {g['positive_ep1_over_baseline_ep1']:.2f} of the baseline's "
+        f"({'meets' if fast else 'misses'} ≤ 1/3); +1/−1 primed episode 1 "
+        f"{'lies' if between else 'does not lie'} between the two",
+    )
+
+
+def _neg_rows(doc: Doc) -> list[Row]:
+    m, p = doc["metrics"], doc["paper_values"]
+    return [
+        _stat(f"{what} ({c} −1 signal)", p[key][c], m[key][c])
+        for key, what in (
+            ("avg_distance_cm", "average distance from red, cm"),
+            ("touches", "red touches"),
+        )
+        for c in ("without", "with")
+    ]
+
+
+def _neg_verdict(doc: Doc) -> Verdict:
+    g = doc["metrics"]["goals"]
+    return Verdict(
+        _level([g["farther_with"], g["fewer_touches_with"]]),
+        "with the −1 signal the imitator keeps "
+        + ("farther from" if g["farther_with"] else "no farther from")
+        + " red and touches it "
+        + ("less" if g["fewer_touches_with"] else "no less")
+        + " often",
+    )
+
+
+def _demo_rows(doc: Doc) -> list[Row]:
+    m = doc["metrics"]
+    rows = [
+        Row(f"{name}: succeeded", "≥ 19/20 (our bar)", f"{e['succeeded']}/{e['runs']}")
+        for name, e in m.items()
+    ]
+    if "ch-wall" in m:
+        rows.append(_stat("ch-wall demonstrator: seconds", 1015.2, m["ch-wall"]["steps"], 0.1))
+    if "gmmh-teacher" in m:
+        rows.append(
+            _stat("gmmh-teacher: steps to clear the arena", 540, m["gmmh-teacher"]["steps"])
+        )
+    return rows
+
+
+def _demo_verdict(doc: Doc) -> Verdict:
+    ok = {n: e["succeeded"] >= 0.95 * e["runs"] for n, e in doc["metrics"].items()}
+    bad = [n for n, good in ok.items() if not good]
+    return Verdict(
+        _level(list(ok.values())),
+        "every demonstrator succeeds in ≥ 95 % of runs (19/20)"
+        if not bad
+        else f"below 95 % success: {', '.join(bad)}",
+    )
+
+
+def _world_rows(doc: Doc) -> list[Row]:
+    return [
+        _stat(f"{name}: seconds to cross (ideal {e['ideal_seconds']:.1f})", None, e["seconds"])
+        for name, e in doc["metrics"].items()
+    ]
+
+
+def _world_verdict(doc: Doc) -> Verdict:
+    bad = [n for n, e in doc["metrics"].items() if e["reached"] < e["runs"]]
+    return Verdict(
+        "n/a",
+        "a world check with no paper number: "
+        + ("every crossing reached its goal" if not bad else f"missed goals in {', '.join(bad)}"),
+    )
+
+
+# -- registry and fallbacks --------------------------------------------------------------
+
+Rules = tuple[Callable[[Doc], list[Row]], Callable[[Doc], Verdict]]
+#: Coded rows and verdicts by experiment name.
+COMPARE: dict[str, Rules] = {
+    "world-crossing": (_world_rows, _world_verdict),
+    "demonstrators": (_demo_rows, _demo_verdict),
+    "segmentation": (_seg_rows, _seg_verdict),
+    "vl-curves": (_vl_rows, _vl_verdict),
+    "negative-signal": (_neg_rows, _neg_verdict),
+    **{f"forage-series{k}": (_forage_rows, _forage_verdict) for k in range(1, 5)},
+}
+
+
+def _leaves(value: Any, prefix: str = "") -> list[tuple[str, Any]]:
+    if isinstance(value, dict):
+        return [leaf for k, v in value.items() for leaf in _leaves(v, f"{prefix}{k}.")]
+    return [(prefix.rstrip("."), value)]
+
+
+def _lookup(metrics: Any, path: str) -> Any:
+    for part in path.split("."):
+        if not isinstance(metrics, dict) or part not in metrics:
+            return None
+        metrics = metrics[part]
+    if isinstance(metrics, dict) and "mean" in metrics:
+        return metrics["mean"]
+    return metrics if isinstance(metrics, int | float | str) else None
+
+
+def compare(doc: Doc) -> list[Row]:
+    """The rows of ``doc``'s experiment: coded ones, or paper values matched by key path."""
+    rules = COMPARE.get(doc["experiment"])
+    if rules is not None:
+        return rules[0](doc)
+    return [
+        Row(path, value, _lookup(doc["metrics"], path))
+        for path, value in _leaves(doc.get("paper_values", {}))
+        if isinstance(value, int | float | str) and path
+    ]
+
+
+def verdict(doc: Doc) -> Verdict:
+    """The coded verdict on ``doc``, or "not judged" when no criteria are coded."""
+    rules = COMPARE.get(doc["experiment"])
+    if rules is None:
+        return Verdict("not judged", "no verdict criteria are coded for this experiment")
+    try:
+        return rules[1](doc)
+    except (KeyError, IndexError, TypeError, ZeroDivisionError) as exc:
+        return Verdict("not judged", f"its results lack what the criteria test ({exc!r})")

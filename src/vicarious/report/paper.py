@@ -1,0 +1,182 @@
+"""What the papers did, what they found, and where our reproduction departs from them."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["DEVIATIONS", "NOT_RUN", "PAPER_SUMMARIES", "NotRun"]
+
+#: Every departure from the papers that changes results (spec §1-§8 [P] and the docs).
+DEVIATIONS: tuple[tuple[str, str], ...] = (
+    (
+        "A simulated world, not the real robots",
+        "Both papers used real Khepera robots (and GMMH an overhead camera). We simulate "
+        "them: a 55 mm differential-drive disc at 0.1 s steps with 5 % wheel noise, a "
+        "gripper as a discrete state machine, IR sensors from a lookup table and a camera "
+        "that refreshes every 3 steps at 1 mm resolution. Our behaviours fail less often "
+        "than the real robot's, so scores start higher.",
+    ),
+    (
+        "Arm and sailboat data are proxies (CH Fig. 2)",
+        "CH's Robix arm programs and sailboat race log were never published. We generate "
+        "look-alike streams (12 piecewise-constant servo velocities; course and sail "
+        "changes every ~30 s). Every number on them measures our generator, not CH's data.",
+    ),
+    (
+        "Khepera streams come from our own wall-building demonstrator (CH Fig. 2)",
+        "The Khepera segmentation stream is recorded from our simulated demonstrator, "
+        "labelled by its +1 step signals, not from CH's robot.",
+    ),
+    (
+        "Our demonstrator pauses one frame at each +1 signal",
+        "On the frame it sees a plan step complete it stands still and signals +1; the next "
+        "step starts on the next frame. This makes the true boundaries crisp in the action "
+        "stream, which the CH demonstrator may not have done.",
+    ),
+    (
+        "Vicarious learning decides once a second (CH Figs. 3-4)",
+        "CH gives no control rate. Our imitator holds each chosen action for 10 world steps "
+        "(1 s: a 60° turn is one sector of the sector input, forward is 4 cm), so γ = 0.8 "
+        "per decision spans the arena. Episodes are capped at 300 simulated seconds and a "
+        "run is 10 episodes (Fig. 3) or 7 (Fig. 4).",
+    ),
+    (
+        "Our concrete form of vicarious priming",
+        "CH says the eligibility trace is set with the model's input and a reward matching "
+        "the signal is fed in. We apply, for every action (the model's action is not "
+        "observed), one Q(λ) update toward σ at the demonstrator's sector input, then clear "
+        "the trace. One demonstration (bump red, back off, reach green) is watched first.",
+    ),
+    (
+        "ε-greedy exploration with ε = 0.1",
+        "CH does not give its exploration rate; we use ε = 0.1, constant.",
+    ),
+    (
+        "The teacher's speeds are calibrated (GMMH)",
+        "GMMH gives no speeds. We chose fast/slow = 26/10 mm/s so that the teacher needs "
+        "about 540 steps to clear the arena of 2 foods, GMMH §7's only time anchor.",
+    ),
+    (
+        "The teacher's decision tree is ours (GMMH Table 1)",
+        "GMMH names the 10 states but gives no tree; spec §3 writes one (thresholds 50 and "
+        "120 mm to food). The score's 'correct' steps are judged by this tree.",
+    ),
+    (
+        "IR obstacle reflex in the travelling behaviours (GMMH)",
+        "Our travelling behaviours keep an IR obstacle reflex, and orienting only creeps "
+        "forward with the food in reach, so that the failure modes of GMMH §7 can occur.",
+    ),
+    (
+        "A fixed distance scale in the GMMH state vector",
+        "Distances are divided by the 600 × 650 mm arena's diagonal (0.885 m) in corridor "
+        "and arena alike, and food type is one-hot, for the Euclidean recall distance; "
+        "GMMH does not say how it normalised them.",
+    ),
+    (
+        "Recall scenes and 'collected'",
+        "Robot and food are placed at random at least 100 mm from home and from each other; "
+        "a food counts as collected when it is released inside the home ellipse "
+        "(60 × 40 mm semi-axes, our choice).",
+    ),
+    (
+        "Segmentation: TANGO adapted, one-to-one matching",
+        "CH's induced segmenter is TANGO with window 4; our thresholds (ε = 0, t = 1.0, "
+        "local-maximum rule) and the one-to-one boundary matching within 0 or ±2 samples "
+        "are our reading of CH §3.1.",
+    ),
+    (
+        "More repetitions than the papers",
+        "CH had one stream of each kind; we run 5 streams per data set and pool the counts. "
+        "The demonstrators are run 20 times each.",
+    ),
+)
+
+#: Per experiment: what the paper did, and what it found.
+PAPER_SUMMARIES: dict[str, tuple[str, str]] = {
+    "world-crossing": (
+        "Neither paper: a check of our simulated world, timing a hand-driven robot "
+        "across each arena.",
+        "Nothing to compare; the crossing times anchor the time scale of the step limits.",
+    ),
+    "demonstrators": (
+        "CH §4.3 timed the wall-building demonstrator (10 runs); GMMH §7 timed the teacher "
+        "clearing the 600 × 650 mm arena of 2 foods.",
+        "Wall demonstrator 1015.2 s on average; teacher 540 steps on average.",
+    ),
+    "segmentation": (
+        "CH §4.1 ran its TANGO-style induced segmenter on a Robix arm, a Khepera "
+        "construction task and a sailboat log, scoring boundaries exact and within ±2.",
+        "Good on the arm (P 96.8 / R 83.6 exact); on Khepera almost every true boundary "
+        "found but precision 1 % (over-segmentation); poor on the sailboat.",
+    ),
+    "vl-curves": (
+        "CH §4.2 Fig. 3: a Q(λ) agent learns to move to green, unprimed or primed by "
+        "watching a demonstrator's +1 (and −1) signals; 10 runs each.",
+        "Primed with +1 the agent is excellent in episode 1 and converged by episode 2; "
+        "primed with +1 and −1 it learns more slowly but much faster than the baseline.",
+    ),
+    "negative-signal": (
+        "CH §4.2 Fig. 4: agents primed with +1 only or with +1 and −1 are compared over "
+        "7 episodes for how far they keep from red and how often they touch it.",
+        "Average distance from red 33.83 cm without / 84.30 cm with the −1 signal; red "
+        "touches 3.2 / 1.6.",
+    ),
+}
+for _k, (_arena, _n) in {
+    1: ("the 230 × 650 mm corridor, 1 food, 500 steps", "1, 3, 5, 10 (5 sets × 4 runs)"),
+    2: ("the 600 × 650 mm arena, 2 foods, 700 steps", "1, 5, 10 (3 sets × 4 runs)"),
+    3: ("the arena, 2 foods, 800 steps, filtered files + setup-B", "1-20 (5 sets × 5 runs)"),
+    4: ("as series 3 with the discretised state vector", "1, 10, 20 (5 sets × 5 runs)"),
+}.items():
+    PAPER_SUMMARIES[f"forage-series{_k}"] = (
+        f"GMMH §6 series {_k}: a learner trained by imitation recalls behaviours by nearest "
+        f"neighbour in {_arena}; n = {_n} training episodes; score = 100·C/T + P.",
+        "The score rises with the number of training episodes (Figure "
+        f"{_k + 1}); see the table for the paper's values.",
+    )
+
+
+@dataclass(frozen=True)
+class NotRun:
+    """A number of spec §9 that no registered experiment reproduces (yet).
+
+    Attributes:
+        group: The paper result it belongs to.
+        label: What is measured.
+        paper: The paper's value.
+        hint: Substrings of the experiment names that would reproduce it.
+    """
+
+    group: str
+    label: str
+    paper: str
+    hint: tuple[str, ...]
+
+
+#: Spec §9 numbers outside every experiment above.
+NOT_RUN: tuple[NotRun, ...] = (
+    NotRun(
+        "CH wall building (§4.3, 10 runs)",
+        "imitator time after one cycle",
+        "1596.9 s",
+        ("wall", "imitat"),
+    ),
+    NotRun(
+        "CH full planning (§4.4, 10 runs)",
+        "time to complete the task",
+        "3496.3 s",
+        ("planning", "plan"),
+    ),
+    NotRun(
+        "CH full planning (Fig. 7)",
+        "learned operator table",
+        "Op0-Op8 of Fig. 7",
+        ("planning", "operator"),
+    ),
+    NotRun(
+        "CH full planning (§4.4)",
+        "plan sequence with repairs",
+        "Op0 Op1 Op2 Op3 → Op4 Op8 Op1 Op2 Op3 → plan 3 with Op5, Op7",
+        ("planning", "plan"),
+    ),
+)

@@ -1,0 +1,195 @@
+"""The reproduction report: coded verdicts, the table of every spec §9 number, both formats."""
+
+from __future__ import annotations
+
+import copy
+import re
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from vicarious.cli import main
+from vicarious.report import Row, compare, verdict
+from vicarious.report.model import difference
+
+#: Every number spec §9 reports, as the report prints it in the paper column.
+SPEC_9 = [
+    # CH Fig. 2
+    "96.8",
+    "83.6",
+    "100.0",
+    "86.3",
+    "1.0",
+    "95.2",
+    "4.0",
+    "23.3",
+    "13.8",
+    "80.0",
+    # CH Figs. 3-4, wall building, full planning
+    "excellent in episode 1",
+    "converged by episode 2",
+    "33.83",
+    "84.3",
+    "3.2",
+    "1.6",
+    "1015.2",
+    "1596.9 s",
+    "3496.3 s",
+    # GMMH series 1-4
+    "53",
+    "8/20",
+    "68",
+    "74",
+    "14/20",
+    "45",
+    "7/24",
+    "61",
+    "14/24",
+    "13/24",
+    "69",
+    "25/50",
+    "rising",
+    "85",
+    "39/50",
+    "87",
+    "44/50",
+    "88",
+    "46/50",
+    "504",
+    "540",
+    "19/50",
+    "73",
+    "34/50",
+    "39/50",
+]
+
+
+#: The experiments that reproduce spec §9's numbers.
+PAPER_RESULTS = [
+    "demonstrators",
+    "segmentation",
+    "vl-curves",
+    "negative-signal",
+    *(f"forage-series{k}" for k in range(1, 5)),
+]
+
+
+def _series3(scores: dict[str, float], food: dict[str, int]) -> dict[str, Any]:
+    summary = {"n": 25, "std": 3.0, "ci_low": 0.0, "ci_high": 0.0}
+    return {
+        "experiment": "forage-series3",
+        "config": {"series": 3},
+        "paper_values": {"1": {"score": 69, "collected": "25/50"}, "20": {"score": 88}},
+        "metrics": {
+            "by_n": {
+                n: {
+                    "score": {**summary, "mean": s},
+                    "collected": food[n],
+                    "possible": 50,
+                    "steps_mean": 500.0,
+                }
+                for n, s in scores.items()
+            }
+        },
+    }
+
+
+def test_series3_verdict_follows_its_coded_criteria() -> None:
+    good = _series3({"1": 70.0, "20": 90.0}, {"1": 30, "20": 47})
+    assert verdict(good).level == "reproduced"
+    few_food = _series3({"1": 70.0, "20": 90.0}, {"1": 30, "20": 40})
+    assert verdict(few_food).level == "partly"
+    assert "misses" in verdict(few_food).reason
+    flat = _series3({"1": 95.0, "20": 80.0}, {"1": 30, "20": 40})
+    assert verdict(flat).level == "not"
+
+
+def test_segmentation_verdict_needs_arm_and_khepera() -> None:
+    def doc(arm: tuple[float, float], khepera: tuple[float, float]) -> dict[str, Any]:
+        def pr(p: float, r: float) -> dict[str, Any]:
+            cell = {"precision": p, "recall": r}
+            return {"tango": {"exact": cell, "pm2": cell}}
+
+        return {
+            "experiment": "segmentation",
+            "paper_values": {},
+            "metrics": {"arm": pr(*arm), "khepera": pr(*khepera), "sailboat": pr(5, 20)},
+        }
+
+    assert verdict(doc((96.0, 85.0), (2.0, 95.0))).level == "reproduced"
+    assert verdict(doc((96.0, 85.0), (20.0, 95.0))).level == "partly"
+    assert verdict(doc((50.0, 50.0), (20.0, 50.0))).level == "not"
+
+
+def test_unknown_experiment_gets_generic_rows_and_no_verdict() -> None:
+    doc = {
+        "experiment": "someone-elses",
+        "paper_values": {"time_s": 3496.3, "plan": {"length": 7}},
+        "metrics": {"time_s": {"mean": 3000.0}, "plan": {"length": 7}},
+    }
+    rows = compare(doc)
+    assert Row("time_s", 3496.3, 3000.0) in rows and Row("plan.length", 7, 7) in rows
+    assert verdict(doc).level == "not judged"
+    broken = copy.deepcopy(_series3({"1": 1.0}, {"1": 1}))
+    del broken["metrics"]["by_n"]
+    assert verdict(broken).level == "not judged"
+
+
+def test_difference_of_numbers_and_shares() -> None:
+    assert difference(Row("x", 53, 81.8)) == "+28.8"
+    assert difference(Row("x", "8/20", "4/4")) == "+60 pp"
+    assert difference(Row("x", "rising", 93.1)) == ""
+
+
+@pytest.fixture(scope="module")
+def quick_report(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A quick reproduction of everything; its report folder."""
+    out = tmp_path_factory.mktemp("report")
+    args = ["reproduce", "--quick", "--no-progress", "--out", str(out), "--only", *PAPER_RESULTS]
+    assert main(args) == 0
+    return out
+
+
+def test_report_shows_every_spec_9_number_in_a_table(quick_report: Path) -> None:
+    text = (quick_report / "report" / "REPORT.md").read_text()
+    cells = {
+        c.strip() for line in text.splitlines() if line.startswith("|") for c in line.split("|")
+    }
+    missing = [value for value in SPEC_9 if value not in cells and f"{value} s" not in cells]
+    assert not missing, missing
+    assert "not run: experiment not implemented" in text
+
+
+def test_report_has_deviations_verdicts_stats_and_figures(quick_report: Path) -> None:
+    text = (quick_report / "report" / "REPORT.md").read_text()
+    assert text.index("## Deviations from the papers") < text.index("## Overview")
+    assert "Khepera" in text and "proxies" in text and "pauses one frame" in text
+    assert "QUICK RUN" in text and "bootstrap" in text
+    sections = re.split(r"^## ", text, flags=re.M)
+    for section in sections:
+        if section.startswith(("forage-series", "vl-curves", "negative-signal", "segmentation")):
+            assert "**Verdict: " in section and "![" in section, section[:40]
+    for name in re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text):
+        assert (quick_report / "report" / name).stat().st_size > 1000, name
+
+
+def test_report_command_rewrites_the_same_report(quick_report: Path) -> None:
+    before = (quick_report / "report" / "REPORT.md").read_text()
+    assert main(["report", str(quick_report)]) == 0
+    assert (quick_report / "report" / "REPORT.md").read_text() == before
+    html = (quick_report / "report" / "index.html").read_text()
+    assert "data:image/png;base64," in html and 'src="http' not in html and "src='" not in html
+
+
+def test_two_root_seeds_give_statistics_over_the_seeds(tmp_path: Path) -> None:
+    names = ["negative-signal", "world-crossing"]
+    args = ["reproduce", "--quick", "--no-progress", "--seeds", "2", "--out", str(tmp_path)]
+    assert main([*args, "--only", *names]) == 0
+    for name in names:
+        for root in (0, 1):
+            assert (tmp_path / "results" / name / f"seed-{root}" / "results.json").exists()
+    text = (tmp_path / "report" / "REPORT.md").read_text()
+    assert "root seed(s) 0, 1" in text
+    row = next(line for line in text.splitlines() if line.startswith("| red touches (with"))
+    assert row.split("|")[6].strip() == "2"  # n = the two root seeds
