@@ -11,13 +11,18 @@ from vicarious.experiments.demo import RECORDED, run_demo
 
 
 def test_demo_writes_gifs_recordings_and_summary(tmp_path: Path) -> None:
-    report = run_demo(tmp_path, seed=0, max_steps=30, record_cap=40)
+    small = {"ch-demo1": 20, "ch-demo2": 20, "gmmh-setup-b": 20}
+    report = run_demo(tmp_path, seed=0, max_steps=30, imitator_time=120.0, recorded=small)
     frames = iio.imread(report.gif, index=None)
     assert frames.shape[0] >= 10 and frames.shape[-1] == 3
     text = report.summary.read_text()
     assert "CH: go to green" in text and "GMMH" in text
-    for name in RECORDED:
+    assert set(small) <= set(RECORDED)
+    for name in small:
         assert (tmp_path / f"{name}.gif").stat().st_size > 0
         trace = load_trace(tmp_path / "demonstrations" / name)
-        assert trace.scenario == name and len(trace) <= 40
+        assert trace.scenario == name and trace.completed
         assert name in text
+    assert "CH imitator" in text
+    assert (tmp_path / "imitator.gif").stat().st_size > 0
+    assert "| Op8 |" in (tmp_path / "operators.md").read_text()

@@ -5,6 +5,7 @@ from __future__ import annotations
 from vicarious.experiments import (
     demonstrators,
     foraging_series,
+    full_planning,
     negative_signal,
     planning_ch,
     segmentation_ch,
@@ -26,6 +27,7 @@ __all__ = [
     "ExperimentResult",
     "demonstrators",
     "foraging_series",
+    "full_planning",
     "make_config",
     "negative_signal",
     "planning_ch",

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 import time
 from collections.abc import Callable
@@ -9,6 +10,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import numpy.typing as npt
 
 from vicarious.behaviours import (
     SCENARIOS,
@@ -17,17 +19,22 @@ from vicarious.behaviours import (
     scenario_seeds,
     steer_to,
 )
-from vicarious.demonstration import animate, record, save_trace
+from vicarious.demonstration import Trace, animate, record, save_trace
 from vicarious.errors import ConfigError
+from vicarious.execution import MAX_TIME, Imitator, observe
+from vicarious.experiments.full_planning import COLOURS, GOAL, distinct_plans
 from vicarious.fileio import atomic_write_text
+from vicarious.planning import operator_table
 from vicarious.world import (
     Action,
     Colour,
     World,
+    ch_demo2_scene,
     ch_vl_scene,
     compose_panels,
     gmmh_recall_scene,
     gmmh_training_scene,
+    with_side_panel,
     write_gif,
 )
 from vicarious.world import constants as WC
@@ -121,7 +128,7 @@ def _scale(world: World) -> float:
 
 
 #: The demonstrations the demo records, and the frame stride of their animations.
-RECORDED = {"ch-demo1": 2, "ch-demo2": 2, "ch-wall": 6, "gmmh-setup-a": 2, "gmmh-setup-b": 2}
+RECORDED = {"ch-demo1": 3, "ch-demo2": 3, "ch-wall": 10, "gmmh-setup-a": 3, "gmmh-setup-b": 3}
 
 
 @dataclass(frozen=True)
@@ -169,9 +176,58 @@ def _overview(out: Path, seed: int, max_steps: int) -> tuple[Path, list[str]]:
     return gif, lines
 
 
-def _recordings(out: Path, seed: int, max_steps: int | None) -> list[str]:
+#: One frame of the imitator's animation every this many motor primitives (our choice).
+IMITATOR_FRAME_EVERY = 60
+
+
+def _imitator_pass(out: Path, seed: int, traces: dict[str, Trace], max_time: float) -> list[str]:
+    """CH §4.4 once: observe both demonstrators; plan, learn and repair in the blocked scene."""
+    observed = observe([traces["ch-demo1"], traces["ch-demo2"]], COLOURS, seed=seed)
+    rng = np.random.default_rng(np.random.SeedSequence([seed, 44, 0]))
+    world = World(ch_demo2_scene(rng), seed=int(rng.integers(2**63 - 1)))
+    frames: list[npt.NDArray[np.uint8]] = []
+    count = [0]
+
+    def watch(w: World, imitator: Imitator) -> None:
+        count[0] += 1
+        if count[0] % IMITATOR_FRAME_EVERY:
+            return
+        plan = imitator.plan.names if imitator.plan is not None else ()
+        lines = [
+            "CH imitator (full planning)",
+            f"t = {w.time:7.1f} s",
+            "goal: Near-GreenBlue-Collection",
+            "plan: " + " ".join(f"[{n}]" if n == imitator.current else n for n in plan),
+            "",
+            "events:",
+        ]
+        for e in imitator.log.events[-9:]:
+            what = e.detail.get("operator") or " ".join(e.detail.get("plan", []))
+            lines.append(f" {e.time:6.0f} {e.kind} {what}")
+        frames.append(with_side_panel(w.render(scale=250.0), lines, width=330))
+
+    outcome = Imitator(observed, GOAL, max_time=max_time, watch=watch).run(world)
+    if frames:
+        write_gif(out / "imitator.gif", frames, fps=8.0)
+    atomic_write_text(out / "operators.md", operator_table(observed.operators) + "\n")
+    atomic_write_text(
+        out / "imitator_events.json", json.dumps(outcome.log.to_json(), indent=1) + "\n"
+    )
+    status = "reached the goal" if outcome.success else "did not reach the goal"
+    plans = " | ".join(" ".join(p) for p in distinct_plans(outcome.plans)[:4])
+    return [
+        f"CH imitator: {status} after {outcome.time:.0f} s simulated, "
+        f"{len(outcome.log.of('step-started'))} steps attempted -> imitator.gif",
+        f"  plans: {plans}",
+    ]
+
+
+def _recordings(
+    out: Path, seed: int, max_steps: int | None, recorded: dict[str, int]
+) -> tuple[list[str], dict[str, Trace]]:
     lines = ["recorded demonstrations (vicarious show DIR --out FILE.gif redraws them):"]
-    for name, every in RECORDED.items():
+    traces: dict[str, Trace] = {}
+    for name, every in recorded.items():
         sc = SCENARIOS[name]
         rng, world_seed = scenario_seeds(seed)
         cap = sc.max_steps if max_steps is None else min(max_steps, sc.max_steps)
@@ -179,6 +235,7 @@ def _recordings(out: Path, seed: int, max_steps: int | None) -> list[str]:
             sc.scene(rng), sc.demonstrator(), seed=world_seed, max_steps=cap, scenario=name
         )
         save_trace(trace, out / "demonstrations" / name)
+        traces[name] = trace
         gif = animate(trace, out / f"{name}.gif", every=every)
         status = "completed" if trace.completed else "stopped at the cap"
         steps = int((trace.signal == 1).sum())
@@ -186,28 +243,43 @@ def _recordings(out: Path, seed: int, max_steps: int | None) -> list[str]:
             f"- {name}: {len(trace)} frames ({len(trace) / 10:.1f} s), {status}, "
             f"{steps} step signals -> {gif.name}"
         )
-    return lines
+    return lines, traces
 
 
 def run_demo(
-    out: Path, seed: int = 0, max_steps: int = DEMO_MAX_STEPS, record_cap: int | None = None
+    out: Path,
+    seed: int = 0,
+    max_steps: int = DEMO_MAX_STEPS,
+    record_cap: int | None = None,
+    imitator_time: float = MAX_TIME,
+    recorded: dict[str, int] | None = None,
 ) -> DemoReport:
     """Drive a robot in each arena and record every demonstrator; write it all under ``out``.
 
     Writes ``demo.gif`` (the three arenas side by side), one animation per recorded
-    demonstration, the recordings under ``demonstrations/``, and ``summary.txt``.
+    demonstration, the recordings under ``demonstrations/``, one pass of the CH
+    imitator (``imitator.gif`` with its event log, ``operators.md``,
+    ``imitator_events.json``), and ``summary.txt``.
 
     Args:
         out: Output folder.
         seed: Seed of every scene.
         max_steps: Step cap of the overview scenes.
         record_cap: Step cap of the recordings (default: each scenario's own).
+        imitator_time: Simulated seconds the imitator may take.
+        recorded: Scenarios to record, each with its animation's frame stride
+            (default ``RECORDED``; must include ch-demo1 and ch-demo2).
     """
     if max_steps < 1:
         raise ConfigError(f"demo: max_steps must be ≥ 1, got {max_steps}")
     start = time.perf_counter()
     gif, lines = _overview(out, seed, max_steps)
-    lines += _recordings(out, seed, record_cap)
+    chosen = RECORDED if recorded is None else recorded
+    if not {"ch-demo1", "ch-demo2"} <= set(chosen):
+        raise ConfigError("demo: the imitator needs the ch-demo1 and ch-demo2 recordings")
+    more, traces = _recordings(out, seed, record_cap, chosen)
+    lines += more
+    lines += _imitator_pass(out, seed, traces, imitator_time)
     report = DemoReport(tuple(lines), gif, out / "summary.txt", time.perf_counter() - start)
     atomic_write_text(report.summary, report.text() + "\n")
     return report

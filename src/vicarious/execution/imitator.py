@@ -1,0 +1,218 @@
+"""The CH imitator (Figure 1, §3 steps 4-6): plan, run each operator's module, monitor, repair."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from vicarious.errors import ConfigError
+from vicarious.execution.events import EventLog
+from vicarious.execution.modules import ReactiveModule, execute_primitive
+from vicarious.execution.monitor import RHO, T0, StepMonitor
+from vicarious.execution.observe import Observed
+from vicarious.perception import conditions
+from vicarious.planning import D_MAX, Operator, Plan, Task, backtrack, dfid
+from vicarious.world import World
+
+__all__ = ["Imitator", "ImitatorOutcome"]
+
+#: The imitator gives up after this many simulated seconds (our choice: 4 hours).
+MAX_TIME = 4 * 3600.0
+#: Deprecated copies are planned with under their name with this mark appended.
+DEPRECATED_MARK = "*"
+
+
+@dataclass(frozen=True)
+class ImitatorOutcome:
+    """How a run ended.
+
+    Attributes:
+        success: The goal held at the end.
+        time: Simulated seconds taken.
+        plans: Every plan made, as operator names.
+        operators: The operator set at the end (repaired copies included).
+        deprecated: The originals of the repaired operators.
+        log: Every event.
+    """
+
+    success: bool
+    time: float
+    plans: tuple[tuple[str, ...], ...]
+    operators: tuple[Operator, ...]
+    deprecated: tuple[Operator, ...]
+    log: EventLog
+
+
+def _telling(monitor: StepMonitor) -> bool:
+    """Whether a failed attempt says which effects are wrong: most of them came true."""
+    effects = monitor.operator.add
+    return 2 * len(monitor.seen & effects) > len(effects)
+
+
+class Imitator:
+    """The two-layer imitator: the planning layer picks operators, their modules act.
+
+    Args:
+        observed: Operators and primed modules from watching demonstrators.
+        goal: The conditions to achieve.
+        robot: The imitator's robot in the world.
+        t0, rho: Timeout and its shrink factor (spec §7).
+        max_depth: The planner's depth bound.
+        max_time: Give up after this many simulated seconds.
+        watch: Called after every motor primitive with the world and the imitator
+            (to draw an animation; ``current`` and ``plan`` say where it is).
+
+    Raises:
+        ConfigError: for an empty goal or one naming conditions no operator mentions.
+    """
+
+    def __init__(
+        self,
+        observed: Observed,
+        goal: frozenset[str],
+        robot: int = 0,
+        *,
+        t0: float = T0,
+        rho: float = RHO,
+        max_depth: int = D_MAX,
+        max_time: float = MAX_TIME,
+        watch: Callable[[World, Imitator], None] | None = None,
+    ) -> None:
+        if not goal:
+            raise ConfigError("imitator: the goal is empty")
+        known: set[str] = set()
+        for op in observed.operators:
+            known |= op.conditions
+        unknown = set(goal) - known
+        if unknown:
+            raise ConfigError(f"imitator: goal names unknown conditions {sorted(unknown)}")
+        self.goal = frozenset(goal)
+        self.robot = robot
+        self.t0, self.rho, self.max_depth, self.max_time = t0, rho, max_depth, max_time
+        self.operators: list[Operator] = list(observed.operators)
+        self.deprecated: list[Operator] = []
+        self.modules: dict[str, ReactiveModule] = observed.modules
+        self.log = EventLog()
+        self.watch = watch
+        self.plan: Plan | None = None
+        self.current: str = ""
+
+    # -- planning layer ------------------------------------------------------
+    def _plan(self, state: frozenset[str], world: World) -> Plan | None:
+        # CH §3.6: the deprecated originals are "a last resort when no other plan can be found".
+        spare = [
+            dataclasses.replace(o, name=o.name + DEPRECATED_MARK * (k + 1))
+            for k, o in enumerate(self.deprecated)
+        ]
+        for ops, which in ((self.operators, "current"), (self.operators + spare, "all")):
+            if which == "all" and not spare:
+                break
+            task = Task.of(ops, state, self.goal)
+            plan = dfid(task, max_depth=self.max_depth).plan
+            if plan is not None:
+                self.log.add(world.time, world.t, "plan", plan=list(plan.names), operators=which)
+                return plan
+        self.log.add(
+            world.time,
+            world.t,
+            "no-plan",
+            state=sorted(state),
+            operators=[o.name for o in self.operators],
+        )
+        return None
+
+    # -- reactive layer ------------------------------------------------------
+    def _execute(self, op: Operator, world: World, start: float) -> StepMonitor:
+        """Run ``op``'s module until its effects hold or its timeout runs out."""
+        module = self.modules[op.name.rstrip(DEPRECATED_MARK)]
+        monitor = StepMonitor(op, world.time, self.t0, self.rho)
+        self.log.add(world.time, world.t, "step-started", operator=op.name)
+        primitive = module.begin(world, self.robot)
+        self.current = op.name
+        while True:
+            execute_primitive(world, self.robot, primitive)
+            if self.watch is not None:
+                self.watch(world, self)
+            status = monitor.update(conditions(world, self.robot), world.time)
+            done = status == "succeeded"
+            if status == "failed" or world.time - start >= self.max_time:
+                module.stop()
+                self.log.add(
+                    world.time,
+                    world.t,
+                    "step-failed",
+                    operator=op.name,
+                    suspects=sorted(monitor.suspects),
+                )
+                return monitor
+            nxt = module.learn(world, self.robot, 1.0 if done else 0.0, done)
+            if done or nxt is None:
+                self.log.add(world.time, world.t, "step-succeeded", operator=op.name)
+                return monitor
+            primitive = nxt
+
+    def _repair_operator(self, op: Operator, suspects: frozenset[str], world: World) -> None:
+        """CH §3.6: keep a copy of the original as deprecated, delete the effects never seen."""
+        self.deprecated.append(op)
+        fixed = dataclasses.replace(op, add=op.add - suspects)
+        self.operators[self.operators.index(op)] = fixed
+        self.log.add(world.time, world.t, "operator-deprecated", operator=op.name)
+        self.log.add(
+            world.time, world.t, "effect-deleted", operator=op.name, effects=sorted(suspects)
+        )
+
+    # -- the loop ------------------------------------------------------------
+    def run(self, world: World) -> ImitatorOutcome:
+        """Plan, execute, monitor and repair until the goal holds or time runs out."""
+        start = world.time
+        plan = self._plan(conditions(world, self.robot), world)
+        step = 0
+        while plan is not None and world.time - start < self.max_time:
+            state = conditions(world, self.robot)
+            self.plan = plan
+            if self.goal <= state:
+                self.log.add(world.time, world.t, "goal-reached")
+                break
+            if step >= len(plan.operators):
+                plan, step = self._plan(state, world), 0
+                continue
+            op = plan.operators[step]
+            monitor = self._execute(op, world, start)
+            state = conditions(world, self.robot)
+            if op.add <= state:
+                step += 1
+                continue
+            if world.time - start >= self.max_time:
+                break
+            repaired = backtrack(plan, step, state, self.operators, max_depth=self.max_depth)
+            if repaired is not None:
+                self.log.add(
+                    world.time, world.t, "backtrack", failed=op.name, plan=list(repaired.names)
+                )
+                self.log.add(
+                    world.time, world.t, "plan", plan=list(repaired.names), operators="backtrack"
+                )
+                plan, step = repaired, 0
+                continue
+            if op.name.endswith(DEPRECATED_MARK) or not _telling(monitor):
+                # CH §3.6: only "most but not all" effects coming true hints that the rest
+                # are wrong; a step that got nowhere (or a last resort) is tried again,
+                # its module still learning (CH §3 step 6: repeat until the plan succeeds).
+                self.log.add(world.time, world.t, "retry", operator=op.name)
+                plan, step = self._plan(state, world), 0
+                continue
+            current = next(o for o in self.operators if o.name == op.name)
+            self._repair_operator(current, monitor.suspects, world)
+            plan, step = self._plan(state, world), 0
+        success = self.goal <= conditions(world, self.robot)
+        if not success:
+            self.log.add(world.time, world.t, "gave-up")
+        return ImitatorOutcome(
+            success,
+            world.time - start,
+            tuple(self.log.plans()),
+            tuple(self.operators),
+            tuple(self.deprecated),
+            self.log,
+        )

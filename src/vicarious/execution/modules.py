@@ -1,0 +1,103 @@
+"""One reactive module per operator: Watkins's Q(λ) over motor primitives (CH §2, §3.5)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import numpy.typing as npt
+
+from vicarious.execution.inputs import INPUTS_PER_COLOUR, module_input
+from vicarious.reactive import WatkinsQLambda
+from vicarious.world import Action, Colour, World
+from vicarious.world import constants as WC
+
+__all__ = ["DECISION_STEPS", "PRIMITIVES", "ReactiveModule", "execute_primitive"]
+
+#: A chosen forward primitive is held for this many 0.1 s world steps (our choice: 1 s,
+#: as in ``vl-curves``: with γ = 0.8 per decision the reward must be few decisions away),
+#: a turn for ``TURN_STEPS`` (0.3 s, 18°: fine enough to line up for a grasp).
+DECISION_STEPS = 10
+TURN_STEPS = 3
+_TURN = WC.MAX_TURN_RATE * WC.AXLE_LENGTH / 2.0
+#: Motor primitives of the operator modules (spec §6 [P]: the VL actions plus grasp and
+#: release).
+PRIMITIVES = ("forward", "turn-left", "turn-right", "grasp", "release")
+_DRIVE = {
+    0: Action(WC.FAST_SPEED, WC.FAST_SPEED),
+    1: Action(-_TURN, _TURN),
+    2: Action(_TURN, -_TURN),
+}
+
+
+def execute_primitive(world: World, robot: int, primitive: int) -> int:
+    """Carry out ``primitive`` for robot ``robot``; every other robot stands still.
+
+    Returns:
+        The world steps it took.
+    """
+    idle = [Action()] * len(world.robots)
+    if primitive in _DRIVE:
+        idle[robot] = _DRIVE[primitive]
+        steps = DECISION_STEPS if primitive == 0 else TURN_STEPS
+        for _ in range(steps):
+            world.step(idle)
+        return steps
+    # grasp: close, then raise; release: lower, then open (the world applies arm first).
+    first, second = (
+        (Action(fingers=1.0), Action(arm=1.0))
+        if primitive == 3
+        else (Action(arm=-1.0), Action(fingers=-1.0))
+    )
+    for action in (first, second):
+        idle[robot] = action
+        world.step(idle)
+    return 2
+
+
+@dataclass
+class ReactiveModule:
+    """The reactive module of one operator: a primed Q(λ) learner and its episode state.
+
+    Attributes:
+        name: The operator it belongs to.
+        colours: The colours its input covers.
+        learner: The Q(λ) learner (CH §4.2's constants).
+        primed: How many vicarious signals primed it, by sign.
+    """
+
+    name: str
+    colours: tuple[Colour, ...]
+    learner: WatkinsQLambda
+    primed: dict[int, int] = field(default_factory=lambda: {1: 0, -1: 0})
+    _action: int | None = None
+
+    @classmethod
+    def create(cls, name: str, colours: tuple[Colour, ...], seed: int) -> ReactiveModule:
+        """A fresh module for operator ``name``."""
+        n_inputs = len(colours) * INPUTS_PER_COLOUR + 2
+        return cls(name, colours, WatkinsQLambda(n_inputs, len(PRIMITIVES), seed=seed))
+
+    def sense(self, world: World, robot: int) -> npt.NDArray[np.float64]:
+        """The module's input for robot ``robot``."""
+        return module_input(world, robot, self.colours)
+
+    def prime(self, x_m: npt.NDArray[np.float64], signal: int) -> None:
+        """Vicarious priming on a demonstrator's signal at its input (CH §3.2)."""
+        self.learner.prime(x_m, signal)
+        self.primed[signal] += 1
+
+    def begin(self, world: World, robot: int) -> int:
+        """Start an attempt: the first primitive to execute."""
+        self._action = self.learner.start(self.sense(world, robot))
+        return self._action
+
+    def learn(self, world: World, robot: int, reward: float, done: bool) -> int | None:
+        """Learn from the last primitive's outcome; the next primitive, or None when done."""
+        self._action = self.learner.step(reward, self.sense(world, robot), terminated=done)
+        return self._action
+
+    def stop(self) -> None:
+        """Abandon the attempt (a timeout): the trace is cleared."""
+        self.learner.end_episode()
+        self._action = None

@@ -1,0 +1,56 @@
+"""Execution monitoring (CH §3.6, spec §7): success when every effect holds, failure by timeout."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from vicarious.planning import Operator
+
+__all__ = ["RHO", "T0", "StepMonitor"]
+
+#: Initial timeout of an operator, simulated seconds (spec §7 [P]).
+T0 = 600.0
+#: The timeout is multiplied by this each time one more expected effect becomes true
+#: (CH §3.6: "the timeout value is decreased whenever an expected effect of the operator
+#: becomes true"; the factor is spec §7's choice).
+RHO = 0.5
+
+
+@dataclass
+class StepMonitor:
+    """Watches one attempt at one operator.
+
+    Attributes:
+        operator: The operator under way (its effects are its add list).
+        started: Simulated time the attempt began.
+        timeout: The current timeout, seconds from ``started``.
+        seen: Effects seen true at least once during the attempt.
+    """
+
+    operator: Operator
+    started: float
+    t0: float = T0
+    rho: float = RHO
+    timeout: float = 0.0
+    seen: set[str] = field(default_factory=set)
+
+    def __post_init__(self) -> None:
+        self.timeout = self.t0
+
+    def update(self, state: frozenset[str], now: float) -> str:
+        """``"succeeded"``, ``"failed"`` or ``"running"`` given the state at time ``now``."""
+        effects = self.operator.add
+        if effects <= state:
+            return "succeeded"
+        new = (effects & state) - self.seen
+        for _ in new:
+            self.timeout *= self.rho
+        self.seen |= new
+        if now - self.started >= self.timeout:
+            return "failed"
+        return "running"
+
+    @property
+    def suspects(self) -> frozenset[str]:
+        """Effects never seen true: the ones repair deletes (CH §3.6)."""
+        return frozenset(self.operator.add - self.seen)

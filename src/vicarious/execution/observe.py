@@ -1,0 +1,93 @@
+"""Observation (CH §3, steps 1-3): segment demonstrations, make one operator and module each."""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from vicarious.demonstration import Trace
+from vicarious.errors import DataError
+from vicarious.execution.inputs import module_input
+from vicarious.execution.modules import ReactiveModule
+from vicarious.planning import Operator, OperatorLearner
+from vicarious.world import Colour
+
+__all__ = ["Observed", "observe", "segments_of"]
+
+
+@dataclass(frozen=True)
+class Observed:
+    """What the imitator took from its demonstrations.
+
+    Attributes:
+        operators: One operator per segment, Op0, Op1, … in observation order.
+        modules: The primed reactive module of each operator, by name.
+        sources: For each operator, (scenario, the demonstrator's step label).
+    """
+
+    operators: tuple[Operator, ...]
+    modules: dict[str, ReactiveModule]
+    sources: dict[str, tuple[str, str]]
+
+
+def segments_of(trace: Trace, boundaries: npt.NDArray[np.int64] | None = None) -> list[range]:
+    """The frame ranges of a trace's segments (default: the demonstrator's signals).
+
+    Raises:
+        DataError: if there are no segments.
+    """
+    if boundaries is None and not np.any(trace.signal == 1):
+        raise DataError(
+            f"demonstration {trace.scenario!r}: the demonstrator never signalled the end of a "
+            "step, so there are no segments to learn from"
+        )
+    cuts = trace.boundaries() if boundaries is None else np.asarray(boundaries, dtype=np.int64)
+    edges = [0, *(int(b) for b in cuts), len(trace)]
+    spans = [range(a, b) for a, b in itertools.pairwise(edges) if b > a]
+    if not spans:
+        raise DataError(f"demonstration {trace.scenario!r}: no segments to learn from")
+    return spans
+
+
+def observe(
+    traces: Sequence[Trace],
+    colours: tuple[Colour, ...],
+    seed: int,
+    boundaries: Sequence[npt.NDArray[np.int64] | None] | None = None,
+) -> Observed:
+    """Watch each demonstration; learn an operator and prime a module per segment.
+
+    CH §3.3: preconditions from the demonstrator's conditions at a segment's start,
+    effects from those at its end. CH §3.2: the module is primed with the
+    demonstrator's input (the imitator's sensor model at the demonstrator's pose) at
+    its positive signal, the segment's end, and at every negative signal within it
+    (with another segmenter, the segment's end counts as the positive signal).
+    """
+    segs: list[tuple[frozenset[str], frozenset[str]]] = []
+    spans: list[tuple[Trace, range]] = []
+    for i, trace in enumerate(traces):
+        cuts = None if boundaries is None else boundaries[i]
+        for span in segments_of(trace, cuts):
+            segs.append((trace.conditions_at(span[0]), trace.conditions_at(span[-1])))
+            spans.append((trace, span))
+    operators = OperatorLearner().fit(segs).operators_
+    modules: dict[str, ReactiveModule] = {}
+    sources: dict[str, tuple[str, str]] = {}
+    seeds = np.random.SeedSequence([seed, 11]).generate_state(len(operators))
+    for op, (trace, span), s in zip(operators, spans, seeds, strict=True):
+        module = ReactiveModule.create(op.name, colours, int(s))
+        world = trace.world_at(span[0])
+        robot = trace.demonstrator_robot
+        for t in span:
+            if trace.signal[t] < 0:
+                trace.world_at(t, world)
+                module.prime(module_input(world, robot, colours), -1)
+        trace.world_at(span[-1], world)
+        module.prime(module_input(world, robot, colours), +1)
+        modules[op.name] = module
+        sources[op.name] = (trace.scenario, trace.label_at(span[-1]))
+    return Observed(operators, modules, sources)

@@ -1,0 +1,244 @@
+"""``full-planning``: CH §4.4 — watch two demonstrators, then plan, learn, fail, repair, succeed."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from vicarious.behaviours import scenario, scenario_seeds
+from vicarious.demonstration import Trace, record
+from vicarious.errors import ConfigError
+from vicarious.execution import MAX_TIME, RHO, T0, Imitator, ImitatorOutcome, observe
+from vicarious.experiments.base import Experiment, ExperimentResult, register
+from vicarious.experiments.stats import summarise
+from vicarious.world import Colour, World, ch_demo2_scene
+
+__all__ = [
+    "FIGURE_7",
+    "FullPlanningConfig",
+    "distinct_plans",
+    "figure7_rows",
+    "plan_targets",
+    "run",
+]
+
+#: CH Figure 7: (demonstrator's step, imitator's operator, preconditions, effects).
+FIGURE_7: tuple[tuple[str, str, tuple[str, ...], tuple[str, ...]], ...] = (
+    ("Go-Green", "Op0", (), ("Nextto-Green", "Facing-Green", "Clear-Green")),
+    ("Pickup-Green", "Op1", ("Nextto-Green", "Facing-Green", "Clear-Green"), ("Holding-Green",)),
+    ("Go-Blue", "Op2", ("Holding-Green",), ("Holding-Green", "Near-Blue", "Clear-Blue")),
+    (
+        "Drop-Green",
+        "Op3",
+        ("Holding-Green", "Near-Blue", "Clear-Blue"),
+        ("Nextto-Green", "Facing-Green", "Clear-Green", "Clear-Blue", "Near-GreenBlue-Collection"),
+    ),
+    (
+        "Go-Red",
+        "Op4",
+        (),
+        ("Near-Green", "Nextto-Red", "Facing-Red", "Clear-Red", "Near-GreenRed-Collection"),
+    ),
+    (
+        "Pickup-Red",
+        "Op5",
+        ("Near-Green", "Nextto-Red", "Facing-Red", "Clear-Red", "Near-GreenRed-Collection"),
+        ("Near-Green", "Holding-Red", "Clear-Green"),
+    ),
+    ("Pull-Away", "Op6", ("Near-Green", "Holding-Red", "Clear-Green"), ("Holding-Red",)),
+    ("Drop-Red", "Op7", ("Holding-Red",), ("Nextto-Red", "Facing-Red", "Clear-Red")),
+    (
+        "Go-Green",
+        "Op8",
+        ("Nextto-Red", "Facing-Red"),
+        ("Nextto-Green", "Facing-Green", "Clear-Green"),
+    ),
+)
+#: CH §4.4's goal: "move the green object next to the blue".
+GOAL = frozenset({"Near-GreenBlue-Collection"})
+#: The colours the imitator's modules see.
+COLOURS = (Colour.GREEN, Colour.RED, Colour.BLUE)
+
+
+@dataclass(frozen=True)
+class FullPlanningConfig:
+    """Settings of ``full-planning``."""
+
+    seed: int = 0
+    """Root seed: demonstrations, test scenes and the modules' exploration."""
+    quick: bool = False
+    """Shrink for tests: 2 runs, a 1-hour cap."""
+    runs: int = 10
+    """Imitator runs (CH §4.4: 10)."""
+    t0: float = T0
+    """Initial operator timeout, simulated seconds (spec §7)."""
+    rho: float = RHO
+    """Timeout factor per newly true effect (spec §7)."""
+    max_time: float = MAX_TIME
+    """A run gives up after this many simulated seconds."""
+
+    @property
+    def n_runs(self) -> int:
+        """Runs after the quick flag."""
+        return min(self.runs, 2) if self.quick else self.runs
+
+
+def _strip_implied(conds: frozenset[str]) -> frozenset[str]:
+    # Our Nextto-X implies Near-X (spec §2.1); Figure 7 leaves the implied Near-X out.
+    return frozenset(c for c in conds if not (c.startswith("Near-") and f"Nextto-{c[5:]}" in conds))
+
+
+def figure7_rows(observed_ops: Any, sources: dict[str, tuple[str, str]]) -> list[dict[str, Any]]:
+    """Our operator table beside Figure 7, row by row (implied Near-X set aside)."""
+    rows = []
+    for op, (step, _name, pre, eff) in zip(observed_ops, FIGURE_7, strict=False):
+        ours_pre, ours_eff = _strip_implied(op.pre), _strip_implied(op.add)
+        rows.append(
+            {
+                "operator": op.name,
+                "from": sources[op.name][1],
+                "paper_step": step,
+                "preconditions": sorted(op.pre),
+                "effects": sorted(op.add),
+                "pre_matches": ours_pre == frozenset(pre),
+                "effects_match": ours_eff == frozenset(eff),
+                "extra_pre": sorted(ours_pre - frozenset(pre)),
+                "missing_pre": sorted(frozenset(pre) - ours_pre),
+                "extra_effects": sorted(ours_eff - frozenset(eff)),
+                "missing_effects": sorted(frozenset(eff) - ours_eff),
+            }
+        )
+    return rows
+
+
+def distinct_plans(plans: tuple[tuple[str, ...], ...]) -> list[tuple[str, ...]]:
+    """The plans with consecutive repeats (retries of the same plan) folded together."""
+    out: list[tuple[str, ...]] = []
+    for plan in plans:
+        if not out or out[-1] != plan:
+            out.append(plan)
+    return out
+
+
+def plan_targets(
+    plans: tuple[tuple[str, ...], ...], first_deletion: tuple[str, tuple[str, ...]] | None
+) -> dict[str, bool]:
+    """Spec §7's targets on a run's sequence of distinct plans and its first repair."""
+    seq = distinct_plans(plans)
+    first = seq[0] if seq else ()
+    second = seq[1] if len(seq) > 1 else ()
+    final = seq[-1] if seq else ()
+
+    def before(plan: tuple[str, ...], a: str, b: str) -> bool:
+        return a in plan and b in plan and plan.index(a) < plan.index(b)
+
+    return {
+        "plan1_is_op0_op1_op2_op3": first == ("Op0", "Op1", "Op2", "Op3"),
+        "first_repair_deletes_clear_green_from_op0": first_deletion == ("Op0", ("Clear-Green",)),
+        "plan2_begins_op4_uses_op8": bool(second) and second[0] == "Op4" and "Op8" in second,
+        "final_has_op5_op7_before_op8": before(final, "Op5", "Op8") and before(final, "Op7", "Op8"),
+    }
+
+
+def _demonstrations(seed: int) -> list[Trace]:
+    traces = []
+    for name in ("ch-demo1", "ch-demo2"):
+        sc = scenario(name)
+        rng, world_seed = scenario_seeds(seed)
+        traces.append(
+            record(
+                sc.scene(rng),
+                sc.demonstrator(),
+                seed=world_seed,
+                max_steps=sc.max_steps,
+                scenario=name,
+            )
+        )
+    return traces
+
+
+def _run_once(config: FullPlanningConfig, traces: list[Trace], k: int) -> ImitatorOutcome:
+    observed = observe(traces, COLOURS, seed=config.seed * 1000 + k)
+    rng = np.random.default_rng(np.random.SeedSequence([config.seed, 44, k]))
+    world = World(ch_demo2_scene(rng), seed=int(rng.integers(2**63 - 1)))
+    cap = min(config.max_time, 3600.0) if config.quick else config.max_time
+    imitator = Imitator(observed, GOAL, t0=config.t0, rho=config.rho, max_time=cap)
+    return imitator.run(world)
+
+
+def run(config: FullPlanningConfig) -> ExperimentResult:
+    """Observe both demonstrators, then run the imitator ``n_runs`` times in the blocked scene."""
+    if config.runs < 1 or not config.t0 > 0 or not 0 < config.rho <= 1 or not config.max_time > 0:
+        raise ConfigError(f"full-planning: invalid config {config}")
+    traces = _demonstrations(config.seed)
+    observed = observe(traces, COLOURS, seed=config.seed)
+    records: list[dict[str, Any]] = []
+    times: list[float] = []
+    for k in range(config.n_runs):
+        out = _run_once(config, traces, k)
+        deletions = out.log.of("effect-deleted")
+        first_deletion = (
+            (deletions[0].detail["operator"], tuple(deletions[0].detail["effects"]))
+            if deletions
+            else None
+        )
+        targets = plan_targets(out.plans, first_deletion)
+        repairs = [
+            {"kind": e.kind, "time": e.time, **e.detail}
+            for e in out.log.events
+            if e.kind in ("step-failed", "backtrack", "effect-deleted", "operator-deprecated")
+        ]
+        records.append(
+            {
+                "condition": "imitator",
+                "seed": k,
+                "success": out.success,
+                "time_s": out.time,
+                "plans": [list(p) for p in distinct_plans(out.plans)],
+                "attempts": len(out.log.of("step-started")),
+                "repairs": repairs,
+                **targets,
+            }
+        )
+        if out.success:
+            times.append(out.time)
+    stats_rng = np.random.default_rng(np.random.SeedSequence([config.seed, 45]))
+    rows = figure7_rows(observed.operators, observed.sources)
+    metrics = {
+        "operators": rows,
+        "figure7_rows_matching": sum(r["pre_matches"] and r["effects_match"] for r in rows),
+        "succeeded": sum(r["success"] for r in records),
+        "runs": config.n_runs,
+        "time_s": summarise(times, stats_rng),
+        "plan_targets_met": {
+            key: sum(bool(r[key]) for r in records) for key in plan_targets((), None)
+        },
+        "first_run_plans": records[0]["plans"] if records else [],
+    }
+    paper = {
+        "figure7": [
+            {"operator": name, "step": step, "preconditions": list(pre), "effects": list(eff)}
+            for step, name, pre, eff in FIGURE_7
+        ],
+        "plans": [
+            "Op0 Op1 Op2 Op3",
+            "Op4 Op8 Op1 Op2 Op3",
+            "a plan with Op5 and Op7 before Op8 (e.g. Op4 Op5 Op7 Op8 Op1 Op2 Op3)",
+        ],
+        "succeeded": "10/10",
+        "time_s_mean": 3496.3,
+    }
+    return ExperimentResult(metrics=metrics, paper_values=paper, records=records)
+
+
+EXPERIMENT = register(
+    Experiment(
+        name="full-planning",
+        paper="CH §4.4, Figures 7 and 8 (3496.3 s)",
+        summary="The imitator plans with learned operators, learns each step, repairs, succeeds.",
+        config_type=FullPlanningConfig,
+        run=run,
+    )
+)

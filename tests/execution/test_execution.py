@@ -1,0 +1,112 @@
+"""The CH imitator: monitoring, observation, planning with repair, and its clean stops."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from vicarious.behaviours import scenario, scenario_seeds
+from vicarious.demonstration import Trace, record
+from vicarious.errors import ConfigError, DataError
+from vicarious.execution import Imitator, Observed, StepMonitor, observe
+from vicarious.execution.modules import ReactiveModule
+from vicarious.experiments.full_planning import (
+    COLOURS,
+    FullPlanningConfig,
+    distinct_plans,
+    plan_targets,
+    run,
+)
+from vicarious.planning import Operator
+from vicarious.world import World, ch_demo2_scene
+
+
+@pytest.fixture(scope="module")
+def traces() -> list[Trace]:
+    out = []
+    for name in ("ch-demo1", "ch-demo2"):
+        sc = scenario(name)
+        rng, seed = scenario_seeds(0)
+        out.append(record(sc.scene(rng), sc.demonstrator(), seed=seed, max_steps=sc.max_steps))
+    return out
+
+
+def test_timeout_halves_with_each_new_effect_and_names_suspects() -> None:
+    op = Operator("Op0", frozenset(), frozenset({"A", "B", "C"}))
+    m = StepMonitor(op, started=0.0, t0=600.0, rho=0.5)
+    assert m.update(frozenset(), 10.0) == "running"
+    assert m.update(frozenset({"A"}), 20.0) == "running" and m.timeout == 300.0
+    assert m.update(frozenset({"A", "B"}), 30.0) == "running" and m.timeout == 150.0
+    assert m.update(frozenset({"A"}), 149.0) == "running"  # B seen once counts
+    assert m.update(frozenset({"A"}), 151.0) == "failed"
+    assert m.suspects == frozenset({"C"})
+    assert StepMonitor(op, 0.0).update(frozenset({"A", "B", "C", "D"}), 1.0) == "succeeded"
+
+
+def test_observing_both_demonstrators_gives_nine_primed_operators(traces: list[Trace]) -> None:
+    observed = observe(traces, COLOURS, seed=0)
+    assert [op.name for op in observed.operators] == [f"Op{k}" for k in range(9)]
+    assert observed.sources["Op4"] == (traces[1].scenario, "Go-Red")
+    for module in observed.modules.values():
+        assert module.primed[1] == 1
+        assert np.any(module.learner.weights_ != 0.0)
+
+
+def test_a_demonstration_without_step_signals_has_no_segments(traces: list[Trace]) -> None:
+    silent = dataclasses.replace(traces[0], signal=np.zeros_like(traces[0].signal))
+    with pytest.raises(DataError, match="never signalled"):
+        observe([silent], COLOURS, seed=0)
+
+
+def _observed(ops: list[Operator]) -> Observed:
+    modules = {op.name: ReactiveModule.create(op.name, COLOURS, k) for k, op in enumerate(ops)}
+    return Observed(tuple(ops), modules, {op.name: ("test", op.name) for op in ops})
+
+
+def test_bad_goals_are_clear_errors() -> None:
+    observed = _observed([Operator("Op0", frozenset(), frozenset({"Near-Green"}))])
+    with pytest.raises(ConfigError, match="empty"):
+        Imitator(observed, frozenset())
+    with pytest.raises(ConfigError, match="Holding-Purple"):
+        Imitator(observed, frozenset({"Holding-Purple"}))
+
+
+def test_an_unreachable_goal_stops_cleanly_with_no_plan() -> None:
+    ops = [
+        Operator("Op0", frozenset(), frozenset({"Near-Green"})),
+        Operator("Op1", frozenset({"Holding-Blue"}), frozenset({"Near-Blue"})),
+    ]
+    world = World(ch_demo2_scene(np.random.default_rng(0)), seed=0)
+    out = Imitator(_observed(ops), frozenset({"Holding-Blue"})).run(world)
+    assert not out.success and out.plans == ()
+    assert out.log.of("no-plan") and world.t == 0
+
+
+def test_a_module_that_never_succeeds_is_ended_by_its_timeout() -> None:
+    ops = [Operator("Op0", frozenset(), frozenset({"Holding-Blue"}))]
+    world = World(ch_demo2_scene(np.random.default_rng(1)), seed=1)
+    out = Imitator(_observed(ops), frozenset({"Holding-Blue"}), t0=20.0, max_time=60.0).run(world)
+    assert not out.success
+    assert 60.0 <= out.time < 90.0
+    assert len(out.log.of("step-failed")) >= 2 and out.log.of("gave-up")
+
+
+def test_plan_targets_and_distinct_plans() -> None:
+    plans = (("Op0", "Op1", "Op2", "Op3"), ("Op0", "Op1", "Op2", "Op3"), ("Op4", "Op8", "Op1"))
+    assert distinct_plans(plans) == [plans[0], plans[2]]
+    met = plan_targets(plans, ("Op0", ("Clear-Green",)))
+    assert met["plan1_is_op0_op1_op2_op3"] and met["plan2_begins_op4_uses_op8"]
+    assert met["first_repair_deletes_clear_green_from_op0"]
+    assert not met["final_has_op5_op7_before_op8"]
+
+
+def test_full_planning_quick_is_deterministic_and_repairs_op0() -> None:
+    a = run(FullPlanningConfig(quick=True))
+    b = run(FullPlanningConfig(quick=True))
+    assert a.records == b.records
+    assert a.metrics["figure7_rows_matching"] >= 6
+    first = a.records[0]
+    assert first["plans"][0] == ["Op0", "Op1", "Op2", "Op3"]
+    assert any(r["kind"] == "step-failed" and r["operator"] == "Op0" for r in first["repairs"])
