@@ -22,11 +22,12 @@ from vicarious.planning import (
     plan_text,
     search,
 )
+from vicarious.segmentation import SEGMENTERS
 
 __all__ = ["METHODS", "add_commands"]
 
 #: Segmentation methods ``learn`` accepts: the demonstrator's own step signal (CH §3.1.1).
-METHODS = ("signal",)
+METHODS = tuple(SEGMENTERS)
 
 
 def add_commands(sub: Any) -> None:
@@ -34,7 +35,12 @@ def add_commands(sub: Any) -> None:
     learn = sub.add_parser("learn", help="learn STRIPS operators from demonstrations (CH §3.3)")
     learn.add_argument("demos", nargs="+", type=Path, metavar="DEMO", help="recorded demos")
     learn.add_argument("--out", type=Path, required=True, help="directory for domain.pddl …")
-    learn.add_argument("--method", default="signal", help="segmentation method (only: signal)")
+    learn.add_argument(
+        "--method",
+        default="signal",
+        help="segmenter: signal (the demonstrator's, default) or an induced one on the "
+        "4-dim Khepera stream (" + ", ".join(n for n in SEGMENTERS if n != "signal") + ")",
+    )
     learn.set_defaults(handler=_learn)
 
     plan = sub.add_parser("plan", help="plan for a STRIPS PDDL task by goal regression")
@@ -53,14 +59,21 @@ def add_commands(sub: Any) -> None:
 
 def _learn(args: argparse.Namespace) -> None:
     if args.method not in METHODS:
-        raise VicariousError(f"learn: unknown --method {args.method!r} (known: signal)")
+        raise VicariousError(
+            f"learn: unknown --method {args.method!r} (known: {', '.join(METHODS)})"
+        )
     segments: list[tuple[frozenset[str], frozenset[str]]] = []
     labels: list[str] = []
     init: frozenset[str] = frozenset()
     goal: frozenset[str] = frozenset()
     for k, demo in enumerate(args.demos):
         trace = load_trace(demo)
-        bounds = trace.boundaries()
+        if args.method == "signal":
+            bounds = trace.boundaries()
+        else:
+            # CH §3.2: with an induced segmenter the end of a segment counts as the signal.
+            stream = trace.khepera_stream()
+            bounds = SEGMENTERS[args.method]().fit(stream).predict()
         found = segments_from_trace(trace, bounds)
         if k == 0:
             init, goal = trace.conditions_at(0), found[-1][1]

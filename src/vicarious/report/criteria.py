@@ -278,6 +278,85 @@ def _world_verdict(doc: Doc) -> Verdict:
     )
 
 
+# -- CH planning: operators, plans and the imitator ----------------------------------------
+
+_SPEC_PLANS = {
+    "plan1": "Op0 Op1 Op2 Op3",
+    "plan2": "Op4 Op8 Op1 Op2 Op3",
+    "plan3": "Op4 Op5 Op7 Op8 Op1 Op2 Op3",
+}
+
+
+def _ops_rows(doc: Doc) -> list[Row]:
+    m = doc["metrics"]
+    rows = [
+        Row(
+            f"Figure 7 row {name} (implied Near-X aside)",
+            "as in Figure 7",
+            "matches" if ok else "differs",
+        )
+        for name, ok in m["row_matches"].items()
+    ]
+    for key, target in _SPEC_PLANS.items():
+        for where in ("plans_on_figure7", "plans_on_learned"):
+            got = " ".join(m[where][key]) if m[where].get(key) else "none"
+            rows.append(Row(f"{key} on {where[9:]} operators", target, got))
+    return rows
+
+
+def _ops_verdict(doc: Doc) -> Verdict:
+    m = doc["metrics"]
+    rows_ok = sum(bool(v) for v in m["row_matches"].values())
+    plans_ok = [
+        " ".join(m[w].get(k) or []) == t
+        for w in ("plans_on_figure7", "plans_on_learned")
+        for k, t in _SPEC_PLANS.items()
+    ]
+    level = "reproduced" if rows_ok == len(m["row_matches"]) and all(plans_ok) else "partly"
+    return Verdict(
+        level,
+        f"{rows_ok}/{len(m['row_matches'])} operator rows as in Figure 7; "
+        f"{sum(plans_ok)}/{len(plans_ok)} plans as spec §7 (plan 2 from the empty state)",
+    )
+
+
+def _full_rows(doc: Doc) -> list[Row]:
+    m = doc["metrics"]
+    runs = m["runs"]
+    rows = [
+        Row(
+            "Figure 7 rows matching (implied Near-X aside)",
+            "9/9",
+            f"{m['figure7_rows_matching']}/9",
+        ),
+        Row("runs that reached the goal", "10/10", f"{m['succeeded']}/{runs}"),
+        _stat("time to complete, simulated s (successful runs)", 3496.3, m["time_s"]),
+    ]
+    labels = {
+        "plan1_is_op0_op1_op2_op3": "plan 1 = Op0 Op1 Op2 Op3",
+        "first_repair_deletes_clear_green_from_op0": "first repair: Clear-Green deleted from Op0",
+        "plan2_begins_op4_uses_op8": "plan 2 begins Op4 and uses Op8",
+        "final_has_op5_op7_before_op8": "final plan has Op5 and Op7 before Op8",
+    }
+    for key, label in labels.items():
+        rows.append(
+            Row(f"runs where {label}", "the paper's run", f"{m['plan_targets_met'][key]}/{runs}")
+        )
+    return rows
+
+
+def _full_verdict(doc: Doc) -> Verdict:
+    m = doc["metrics"]
+    runs = m["runs"]
+    met = m["plan_targets_met"]
+    ok = [m["succeeded"] == runs, *(2 * met[k] > runs for k in met)]
+    return Verdict(
+        _level(ok),
+        f"{m['succeeded']}/{runs} runs reached the goal; plan-sequence targets met in a majority "
+        f"of runs: {sum(ok[1:])}/{len(ok) - 1}",
+    )
+
+
 # -- registry and fallbacks --------------------------------------------------------------
 
 Rules = tuple[Callable[[Doc], list[Row]], Callable[[Doc], Verdict]]
@@ -288,6 +367,8 @@ COMPARE: dict[str, Rules] = {
     "segmentation": (_seg_rows, _seg_verdict),
     "vl-curves": (_vl_rows, _vl_verdict),
     "negative-signal": (_neg_rows, _neg_verdict),
+    "ch-planning-operators": (_ops_rows, _ops_verdict),
+    "full-planning": (_full_rows, _full_verdict),
     **{f"forage-series{k}": (_forage_rows, _forage_verdict) for k in range(1, 5)},
 }
 

@@ -85,6 +85,27 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "are our reading of CH §3.1.",
     ),
     (
+        "The imitator's modules and their input (CH §4.4)",
+        "CH's operator modules are Q(λ) learners whose input and actions it does not give. Ours "
+        "see, for green, red and blue, the object left / front / right / dead ahead, near, in "
+        "the claw and held, plus the optical barrier and the arm; they choose among forward "
+        "(1 s), turn left or right (0.3 s), grasp and release. Reward +1 when all the "
+        "operator's current effects hold.",
+    ),
+    (
+        "Repair only on a telling failure (CH §3.6)",
+        "CH deletes the effects that did not come true when 'most but not all' did. Our "
+        "imitator deletes them only when more than half came true; a step that got nowhere "
+        "is retried with its module still learning. Timeouts: 600 s, halved by each new "
+        "effect (spec §7).",
+    ),
+    (
+        "Demonstrator two's blocked scene",
+        "CH does not draw it. Green stands against a wall with red on its open side, so none "
+        "of Clear-X's 8 approach poses is free, yet Nextto and Facing can be reached at a "
+        "shallow angle, as CH's imitator reaches them.",
+    ),
+    (
         "More repetitions than the papers",
         "CH had one stream of each kind; we run 5 streams per data set and pool the counts. "
         "The demonstrators are run 20 times each.",
@@ -93,6 +114,21 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
 
 #: Per experiment: what the paper did, and what it found.
 PAPER_SUMMARIES: dict[str, tuple[str, str]] = {
+    "ch-planning-operators": (
+        "CH §4.4 Fig. 7: the imitator turns each step of two demonstrators into an operator "
+        "(preconditions from the start state, effects from the end state); its regression "
+        "planner then plans, and replans after repairs (Fig. 8).",
+        "The nine operators of Fig. 7; plans Op0 Op1 Op2 Op3, then Op4 Op8 Op1 Op2 Op3 after "
+        "Clear-Green is deleted from Op0, then a plan with Op5 and Op7 before Op8.",
+    ),
+    "full-planning": (
+        "CH §4.4: after watching both demonstrators the imitator is given the goal green next "
+        "to blue in the scene where red blocks green; it plans, learns each step by "
+        "reinforcement, detects failures by timeout and repairs; 10 runs.",
+        "Op0 times out with Near-, Nextto- and Facing-Green true, Clear-Green is deleted; "
+        "plan 2 starts Op4 and uses Op8, which fails again; plan 3 succeeds. Completed in "
+        "3496.3 s on average.",
+    ),
     "world-crossing": (
         "Neither paper: a check of our simulated world, timing a hand-driven robot "
         "across each arena.",
