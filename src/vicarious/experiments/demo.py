@@ -22,7 +22,8 @@ from vicarious.behaviours import (
 from vicarious.demonstration import Trace, animate, record, save_trace
 from vicarious.errors import ConfigError
 from vicarious.execution import MAX_TIME, Imitator, observe
-from vicarious.experiments.full_planning import COLOURS, GOAL, distinct_plans
+from vicarious.experiments.full_planning import COLOURS, distinct_plans
+from vicarious.experiments.planning_ch import GOAL
 from vicarious.fileio import atomic_write_text
 from vicarious.planning import operator_table
 from vicarious.world import (

@@ -7,16 +7,16 @@ from typing import Any
 
 import numpy as np
 
-from vicarious.behaviours import scenario, scenario_seeds
-from vicarious.demonstration import Trace, record
+from vicarious.demonstration import Trace
 from vicarious.errors import ConfigError
 from vicarious.execution import MAX_TIME, RHO, T0, Imitator, ImitatorOutcome, observe
 from vicarious.experiments.base import Experiment, ExperimentResult, register
+from vicarious.experiments.planning_ch import FIGURE7, GOAL, implied_aside, record_demonstration
 from vicarious.experiments.stats import summarise
 from vicarious.world import Colour, World, ch_demo2_scene
 
 __all__ = [
-    "FIGURE_7",
+    "FIGURE7",
     "FullPlanningConfig",
     "distinct_plans",
     "figure7_rows",
@@ -24,40 +24,6 @@ __all__ = [
     "run",
 ]
 
-#: CH Figure 7: (demonstrator's step, imitator's operator, preconditions, effects).
-FIGURE_7: tuple[tuple[str, str, tuple[str, ...], tuple[str, ...]], ...] = (
-    ("Go-Green", "Op0", (), ("Nextto-Green", "Facing-Green", "Clear-Green")),
-    ("Pickup-Green", "Op1", ("Nextto-Green", "Facing-Green", "Clear-Green"), ("Holding-Green",)),
-    ("Go-Blue", "Op2", ("Holding-Green",), ("Holding-Green", "Near-Blue", "Clear-Blue")),
-    (
-        "Drop-Green",
-        "Op3",
-        ("Holding-Green", "Near-Blue", "Clear-Blue"),
-        ("Nextto-Green", "Facing-Green", "Clear-Green", "Clear-Blue", "Near-GreenBlue-Collection"),
-    ),
-    (
-        "Go-Red",
-        "Op4",
-        (),
-        ("Near-Green", "Nextto-Red", "Facing-Red", "Clear-Red", "Near-GreenRed-Collection"),
-    ),
-    (
-        "Pickup-Red",
-        "Op5",
-        ("Near-Green", "Nextto-Red", "Facing-Red", "Clear-Red", "Near-GreenRed-Collection"),
-        ("Near-Green", "Holding-Red", "Clear-Green"),
-    ),
-    ("Pull-Away", "Op6", ("Near-Green", "Holding-Red", "Clear-Green"), ("Holding-Red",)),
-    ("Drop-Red", "Op7", ("Holding-Red",), ("Nextto-Red", "Facing-Red", "Clear-Red")),
-    (
-        "Go-Green",
-        "Op8",
-        ("Nextto-Red", "Facing-Red"),
-        ("Nextto-Green", "Facing-Green", "Clear-Green"),
-    ),
-)
-#: CH §4.4's goal: "move the green object next to the blue".
-GOAL = frozenset({"Near-GreenBlue-Collection"})
 #: The colours the imitator's modules see.
 COLOURS = (Colour.GREEN, Colour.RED, Colour.BLUE)
 
@@ -85,16 +51,11 @@ class FullPlanningConfig:
         return min(self.runs, 2) if self.quick else self.runs
 
 
-def _strip_implied(conds: frozenset[str]) -> frozenset[str]:
-    # Our Nextto-X implies Near-X (spec §2.1); Figure 7 leaves the implied Near-X out.
-    return frozenset(c for c in conds if not (c.startswith("Near-") and f"Nextto-{c[5:]}" in conds))
-
-
 def figure7_rows(observed_ops: Any, sources: dict[str, tuple[str, str]]) -> list[dict[str, Any]]:
     """Our operator table beside Figure 7, row by row (implied Near-X set aside)."""
     rows = []
-    for op, (step, _name, pre, eff) in zip(observed_ops, FIGURE_7, strict=False):
-        ours_pre, ours_eff = _strip_implied(op.pre), _strip_implied(op.add)
+    for op, (step, _name, pre, eff) in zip(observed_ops, FIGURE7, strict=False):
+        ours_pre, ours_eff = implied_aside(op.pre), implied_aside(op.add)
         rows.append(
             {
                 "operator": op.name,
@@ -143,20 +104,7 @@ def plan_targets(
 
 
 def _demonstrations(seed: int) -> list[Trace]:
-    traces = []
-    for name in ("ch-demo1", "ch-demo2"):
-        sc = scenario(name)
-        rng, world_seed = scenario_seeds(seed)
-        traces.append(
-            record(
-                sc.scene(rng),
-                sc.demonstrator(),
-                seed=world_seed,
-                max_steps=sc.max_steps,
-                scenario=name,
-            )
-        )
-    return traces
+    return [record_demonstration(name, seed) for name in ("ch-demo1", "ch-demo2")]
 
 
 def _run_once(config: FullPlanningConfig, traces: list[Trace], k: int) -> ImitatorOutcome:
@@ -220,7 +168,7 @@ def run(config: FullPlanningConfig) -> ExperimentResult:
     paper = {
         "figure7": [
             {"operator": name, "step": step, "preconditions": list(pre), "effects": list(eff)}
-            for step, name, pre, eff in FIGURE_7
+            for step, name, pre, eff in FIGURE7
         ],
         "plans": [
             "Op0 Op1 Op2 Op3",

@@ -24,7 +24,9 @@ __all__ = [
     "GOAL",
     "PlanningCHConfig",
     "figure7_operators",
+    "implied_aside",
     "matches_figure7",
+    "record_demonstration",
     "run",
     "segments_from_trace",
 ]
@@ -112,7 +114,7 @@ def segments_from_trace(
     ]
 
 
-def _implied_aside(conds: frozenset[str]) -> frozenset[str]:
+def implied_aside(conds: frozenset[str]) -> frozenset[str]:
     return frozenset(
         c for c in conds if not any(c == f"Near-{x}" and f"Nextto-{x}" in conds for x in _COLOURS)
     )
@@ -121,10 +123,10 @@ def _implied_aside(conds: frozenset[str]) -> frozenset[str]:
 def matches_figure7(op: Operator, row: int) -> bool:
     """Whether ``op`` equals Figure 7's row ``row``, Near-X entries implied by Nextto-X aside."""
     _, _, pre, eff = FIGURE7[row]
-    return (_implied_aside(op.pre), _implied_aside(op.add)) == (frozenset(pre), frozenset(eff))
+    return (implied_aside(op.pre), implied_aside(op.add)) == (frozenset(pre), frozenset(eff))
 
 
-def _record(name: str, seed: int) -> Trace:
+def record_demonstration(name: str, seed: int) -> Trace:
     sc = scenario(name)
     rng, world_seed = scenario_seeds(seed)
     return record(
@@ -135,7 +137,7 @@ def _record(name: str, seed: int) -> Trace:
 def _learn(seed: int) -> tuple[tuple[Operator, ...], list[str]]:
     segments, labels = [], []
     for name in ("ch-demo1", "ch-demo2"):
-        trace = _record(name, seed)
+        trace = record_demonstration(name, seed)
         starts = [0, *trace.boundaries()]
         segments += segments_from_trace(trace, trace.boundaries())
         labels += [trace.label_at(s) for s in starts]
