@@ -25,4 +25,5 @@ def test_demo_writes_gifs_recordings_and_summary(tmp_path: Path) -> None:
         assert name in text
     assert "CH imitator" in text
     assert (tmp_path / "imitator.gif").stat().st_size > 0
+    assert (tmp_path / "recall.gif").stat().st_size > 0 and "GMMH learner" in text
     assert "| Op8 |" in (tmp_path / "operators.md").read_text()

@@ -25,6 +25,7 @@ from vicarious.execution import MAX_TIME, Imitator, observe
 from vicarious.experiments.full_planning import COLOURS, distinct_plans
 from vicarious.experiments.planning_ch import GOAL
 from vicarious.fileio import atomic_write_text
+from vicarious.foraging import PENALTIES, RecallLearner, encode, score, training_pool
 from vicarious.planning import operator_table
 from vicarious.world import (
     Action,
@@ -223,6 +224,45 @@ def _imitator_pass(out: Path, seed: int, traces: dict[str, Trace], max_time: flo
     ]
 
 
+#: Training episodes the demo's GMMH learner follows before foraging alone (our choice).
+RECALL_TRAINING = (3, 2)
+
+
+def _recall_pass(out: Path, seed: int) -> list[str]:
+    """GMMH once: train on a few episodes, then forage alone in the arena (series 3 rules)."""
+    pool = training_pool(seed, *RECALL_TRAINING)
+    files = [episode.experience().unique() for episode in pool]
+    learner = RecallLearner().fit(files)
+    rng = np.random.default_rng(np.random.SeedSequence([seed, 61]))
+    scene = gmmh_recall_scene(rng)
+    world = World(scene, seed=int(rng.integers(2**63 - 1)))
+    agent = ForagingAgent(0)
+    frames: list[npt.NDArray[np.uint8]] = []
+    correct = 0
+    while world.t < 800 and not all(o.collected for o in world.objects):
+        state = agent.state(world)
+        chosen = learner.predict(encode(state, learner.variant_), rng)
+        teacher = correct_behaviour(state)
+        correct += chosen is teacher
+        if world.t % 4 == 0:
+            lines = [
+                "GMMH learner, recall",
+                f"step {world.t}",
+                f"recalled: {chosen.name}",
+                f"teacher would: {teacher.name}",
+                f"correct so far: {correct}/{world.t + 1}",
+            ]
+            frames.append(with_side_panel(world.render(scale=500.0), lines, width=240))
+        world.step([agent.act(world, chosen)])
+    collected = sum(o.collected for o in world.objects)
+    value = score(correct, max(world.t, 1), PENALTIES[3](len(world.objects) - collected, 2))
+    write_gif(out / "recall.gif", frames, fps=10.0)
+    return [
+        f"GMMH learner ({len(files)} filtered experience files): score {value:.1f}, "
+        f"food {collected}/{len(world.objects)} in {world.t} steps -> recall.gif"
+    ]
+
+
 def _recordings(
     out: Path, seed: int, max_steps: int | None, recorded: dict[str, int]
 ) -> tuple[list[str], dict[str, Trace]]:
@@ -260,7 +300,8 @@ def run_demo(
     Writes ``demo.gif`` (the three arenas side by side), one animation per recorded
     demonstration, the recordings under ``demonstrations/``, one pass of the CH
     imitator (``imitator.gif`` with its event log, ``operators.md``,
-    ``imitator_events.json``), and ``summary.txt``.
+    ``imitator_events.json``), one GMMH recall episode (``recall.gif``), and
+    ``summary.txt``.
 
     Args:
         out: Output folder.
@@ -281,6 +322,7 @@ def run_demo(
     more, traces = _recordings(out, seed, record_cap, chosen)
     lines += more
     lines += _imitator_pass(out, seed, traces, imitator_time)
+    lines += _recall_pass(out, seed)
     report = DemoReport(tuple(lines), gif, out / "summary.txt", time.perf_counter() - start)
     atomic_write_text(report.summary, report.text() + "\n")
     return report
