@@ -17,8 +17,9 @@ from vicarious.world import World
 
 __all__ = ["Imitator", "ImitatorOutcome"]
 
-#: The imitator gives up after this many simulated seconds (our choice: 4 hours).
-MAX_TIME = 4 * 3600.0
+#: The imitator gives up after this many simulated seconds (our choice: 8 hours; CH gives
+#: no limit, and its runs took about an hour on average).
+MAX_TIME = 8 * 3600.0
 #: Deprecated copies are planned with under their name with this mark appended.
 DEPRECATED_MARK = "*"
 
