@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 
+from vicarious.perception import body_fits
 from vicarious.world import World
 from vicarious.world import constants as WC
 from vicarious.world.arena import Room
@@ -33,23 +34,8 @@ def pose_is_free(
     world: World, robot: int, x: float, y: float, ignore: tuple[int, ...] = (), margin: float = 0.0
 ) -> bool:
     """Whether robot ``robot``'s body fits at (x, y): inside its walls, off other bodies."""
-    me = world.robots[robot]
-    room = world.arena.rooms[me.room]
-    r = WC.ROBOT_RADIUS + margin
-    if not room.contains_disc(x, y, r):
-        return False
-    for j in world.objects_in_room(me.room):
-        o = world.objects[j]
-        if j in ignore or not o.active:
-            continue
-        if math.hypot(o.x - x, o.y - y) < r + o.radius:
-            return False
-    for k in world.robots_in_room(me.room):
-        if k != robot:
-            other = world.robots[k]
-            if math.hypot(other.x - x, other.y - y) < r + WC.ROBOT_RADIUS:
-                return False
-    return True
+    room = world.robots[robot].room
+    return body_fits(world, room, x, y, skip_objects=ignore, skip_robot=robot, margin=margin)
 
 
 def approach_direction(

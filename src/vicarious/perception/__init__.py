@@ -5,6 +5,7 @@ from __future__ import annotations
 from vicarious.perception.conditions import (
     NEAR_RADIUS,
     PERCEPTION_RADIUS,
+    body_fits,
     collection_name,
     condition_vocabulary,
     conditions,
@@ -33,6 +34,7 @@ __all__ = [
     "ForagingState",
     "PerceivedFood",
     "StateVariant",
+    "body_fits",
     "collection_name",
     "condition_vocabulary",
     "conditions",

@@ -16,6 +16,7 @@ __all__ = [
     "NEAR_RADIUS",
     "NEXTTO_TOLERANCE",
     "PERCEPTION_RADIUS",
+    "body_fits",
     "collection_name",
     "condition_vocabulary",
     "conditions",
@@ -53,6 +54,35 @@ def condition_vocabulary(colours: tuple[Colour, ...] = tuple(Colour)) -> tuple[s
     return tuple(names)
 
 
+def body_fits(
+    world: World,
+    room: int,
+    x: float,
+    y: float,
+    *,
+    skip_objects: tuple[int, ...] = (),
+    skip_robot: int = -1,
+    margin: float = 0.0,
+) -> bool:
+    """Whether a robot body (radius + ``margin``) at (x, y) fits in ``room``.
+
+    It must stay inside the walls and off every object on the floor and every robot,
+    apart from the objects in ``skip_objects`` and the robot ``skip_robot``.
+    """
+    r = WC.ROBOT_RADIUS + margin
+    if not world.arena.rooms[room].contains_disc(x, y, r):
+        return False
+    for j in world.objects_in_room(room):
+        o = world.objects[j]
+        if j not in skip_objects and o.active and math.hypot(o.x - x, o.y - y) < r + o.radius:
+            return False
+    for k in world.robots_in_room(room):
+        other = world.robots[k]
+        if k != skip_robot and math.hypot(other.x - x, other.y - y) < r + WC.ROBOT_RADIUS:
+            return False
+    return True
+
+
 def is_clear(world: World, obj: int, observer: int) -> bool:
     """CH Figure 6 Clear-X: some approach direction gives a collision-free grasp pose.
 
@@ -63,25 +93,12 @@ def is_clear(world: World, obj: int, observer: int) -> bool:
     o = world.objects[obj]
     if not o.can_lift or not o.active:
         return False
-    room = world.arena.rooms[o.room]
-    others = [
-        world.objects[j]
-        for j in world.objects_in_room(o.room)
-        if j != obj and world.objects[j].active
-    ]
-    robots = [world.robots[k] for k in world.robots_in_room(o.room) if k != observer]
-    r = WC.ROBOT_RADIUS
     for k in range(CLEAR_APPROACHES):
         a = 2.0 * math.pi * k / CLEAR_APPROACHES
         x = o.x + WC.GRASP_DISTANCE * math.cos(a)
         y = o.y + WC.GRASP_DISTANCE * math.sin(a)
-        if not room.contains_disc(x, y, r):
-            continue
-        if any(math.hypot(x - b.x, y - b.y) < r + b.radius for b in others):
-            continue
-        if any(math.hypot(x - b.x, y - b.y) < 2 * r for b in robots):
-            continue
-        return True
+        if body_fits(world, o.room, x, y, skip_objects=(obj,), skip_robot=observer):
+            return True
     return False
 
 
