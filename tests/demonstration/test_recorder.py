@@ -9,8 +9,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from vicarious.behaviours import scenario, scenario_seeds
 from vicarious.behaviours.demonstrator import Decision, Demonstrator
-from vicarious.demonstration import Trace, record, save_trace
+from vicarious.demonstration import RecordingWorld, Trace, record, save_trace
 from vicarious.errors import ActionError, ConfigError, DataError
 from vicarious.perception import condition_vocabulary, conditions
 from vicarious.world import Action, World, WorldConfig
@@ -134,3 +135,35 @@ def test_bad_settings(config: WorldConfig) -> None:
     one_robot = dataclasses.replace(config, robots=config.robots[:1])
     with pytest.raises(DataError, match="2 actions for 1 robots"):
         record(one_robot, Broken(99, ok), seed=0, max_steps=5)
+
+
+def test_a_recording_world_keeps_the_frames_record_would() -> None:
+    sc = scenario("ch-demo1")
+    rng, seed = scenario_seeds(3)
+    config = sc.scene(rng)
+    reference = record(config, sc.demonstrator(), seed=seed, max_steps=40)
+    world = RecordingWorld(config, seed)
+    demonstrator = sc.demonstrator()
+    demonstrator.reset(world)
+    labels, signals = [], []
+    for _ in range(39):
+        decision = demonstrator.decide(world)
+        labels.append(decision.label)
+        signals.append(decision.signal)
+        world.step(decision.actions)
+    decision = demonstrator.decide(world)
+    trace = world.trace(
+        [*labels, decision.label],
+        [*signals, decision.signal],
+        vocabulary=tuple(demonstrator.labels),
+        scenario=reference.scenario,
+        completed=False,
+    )
+    assert world.n_frames == 40 == len(trace)
+    assert np.array_equal(trace.robot_pose, reference.robot_pose)
+    assert np.array_equal(trace.conditions, reference.conditions)
+    assert np.array_equal(trace.action[:-1], reference.action[:-1])
+    with pytest.raises(DataError, match="labels"):
+        world.trace(["nope"] * 40, [0] * 40, vocabulary=("a",), scenario="x", completed=False)
+    with pytest.raises(DataError, match="40 frames"):
+        world.trace([], [], vocabulary=("a",), scenario="x", completed=False)

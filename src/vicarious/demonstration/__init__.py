@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from vicarious.demonstration.animate import animate, annotation
 from vicarious.demonstration.npzfile import load_npz, save_npz
-from vicarious.demonstration.recorder import record
+from vicarious.demonstration.recorder import RecordingWorld, record
 from vicarious.demonstration.schema import (
     CACHE_PATH,
     DATA_PATH,
@@ -24,6 +24,7 @@ __all__ = [
     "FPS",
     "INFO_PATH",
     "Column",
+    "RecordingWorld",
     "Trace",
     "TraceError",
     "animate",

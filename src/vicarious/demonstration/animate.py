@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -48,6 +49,7 @@ def animate(
     fps: float = 10.0,
     scale: float | None = None,
     progress: bool = False,
+    annotate: Callable[[Trace, int], list[str]] = annotation,
 ) -> Path:
     """Write an annotated GIF of ``trace``: every ``every``-th frame, and always the last.
 
@@ -58,6 +60,8 @@ def animate(
         fps: Frames per second of the GIF.
         scale: Pixels per metre (default: about 400 px across the arena).
         progress: Show a progress bar on stderr.
+        annotate: The text lines beside frame t (default ``annotation``; an imitator
+            run adds its plan and events, see ``vicarious.execution.event_panel``).
 
     Raises:
         ConfigError: if ``every`` or ``fps`` is not positive.
@@ -73,5 +77,5 @@ def animate(
         indices.append(len(trace) - 1)
     for t in tqdm(indices, disable=not progress, file=sys.stderr, desc="frames", unit="frame"):
         trace.world_at(t, world)
-        frames.append(with_side_panel(world.render(scale=scale), annotation(trace, t)))
+        frames.append(with_side_panel(world.render(scale=scale), annotate(trace, t)))
     return write_gif(path, frames, fps=fps)

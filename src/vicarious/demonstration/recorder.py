@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import sys
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -12,9 +14,9 @@ from vicarious.behaviours.demonstrator import Decision, Demonstrator
 from vicarious.demonstration.trace import FPS, Trace
 from vicarious.errors import ConfigError, DataError
 from vicarious.perception import condition_vocabulary, conditions
-from vicarious.world import World, WorldConfig, config_to_dict
+from vicarious.world import Action, World, WorldConfig, config_to_dict
 
-__all__ = ["record"]
+__all__ = ["RecordingWorld", "record"]
 
 _SIGNALS = (-1, 0, 1)
 
@@ -148,27 +150,172 @@ def record(
                 break
             if t + 1 < max_steps:
                 world.step(decision.actions)
-    frames = np.arange(length, dtype=np.int64)
-    return Trace(
-        frame_index=frames,
-        timestamp=frames / FPS,
-        robot_pose=robots[:length, :, 0:3].copy(),
-        robot_arm=robots[:length, :, 3].astype(np.int8),
-        robot_fingers=robots[:length, :, 4].astype(np.int8),
-        robot_held=robots[:length, :, 5].astype(np.int16),
-        object_xy=objects[:length, :, 0:2].copy(),
-        object_held_by=objects[:length, :, 2].astype(np.int16),
-        object_collected=objects[:length, :, 3].astype(bool),
-        action=action[:length].copy(),
-        signal=signal[:length].copy(),
-        label=label[:length].copy(),
-        conditions=multi_hot[:length].copy(),
+    return _assemble(
+        robots[:length],
+        objects[:length],
+        action[:length],
+        signal[:length],
+        label[:length],
+        multi_hot[:length],
         labels=labels,
         condition_names=names,
         scenario=demonstrator.name if scenario is None else scenario,
+        seed=seed,
+        robot=robot,
+        completed=completed,
+        config=config,
+        episode_index=episode_index,
+    )
+
+
+def _assemble(
+    robots: npt.NDArray[np.float64],
+    objects: npt.NDArray[np.float64],
+    action: npt.NDArray[np.float64],
+    signal: npt.NDArray[np.int8],
+    label: npt.NDArray[np.int16],
+    multi_hot: npt.NDArray[np.bool_],
+    *,
+    labels: tuple[str, ...],
+    condition_names: tuple[str, ...],
+    scenario: str,
+    seed: int,
+    robot: int,
+    completed: bool,
+    config: WorldConfig,
+    episode_index: int,
+) -> Trace:
+    """A Trace from per-frame ``get_state`` rows (robots (T, n, 7), objects (T, m, 4))."""
+    frames = np.arange(len(robots), dtype=np.int64)
+    return Trace(
+        frame_index=frames,
+        timestamp=frames / FPS,
+        robot_pose=robots[:, :, 0:3].copy(),
+        robot_arm=robots[:, :, 3].astype(np.int8),
+        robot_fingers=robots[:, :, 4].astype(np.int8),
+        robot_held=robots[:, :, 5].astype(np.int16),
+        object_xy=objects[:, :, 0:2].copy(),
+        object_held_by=objects[:, :, 2].astype(np.int16),
+        object_collected=objects[:, :, 3].astype(bool),
+        action=action.copy(),
+        signal=signal.copy(),
+        label=label.copy(),
+        conditions=multi_hot.copy(),
+        labels=labels,
+        condition_names=condition_names,
+        scenario=scenario,
         seed=seed,
         demonstrator_robot=robot,
         completed=completed,
         world_config=config_to_dict(config),
         episode_index=episode_index,
     )
+
+
+class RecordingWorld(World):
+    """A world that keeps every frame it steps through, to be turned into a Trace.
+
+    For agents that run their own loop over a world (the CH imitator's motor
+    primitives step it several times per decision): each ``step`` first stores the
+    world as it is and the actions about to be taken, exactly as ``record`` stores a
+    demonstrator's frames, together with robot ``robot``'s conditions.
+
+    Args:
+        config: The scene.
+        seed: Seed of the world.
+        robot: The robot whose conditions are kept (the "demonstrator" of the trace).
+    """
+
+    def __init__(self, config: WorldConfig, seed: int, *, robot: int = 0) -> None:
+        super().__init__(config, seed=seed)
+        if not 0 <= robot < len(self.robots):
+            raise ConfigError(
+                f"RecordingWorld: robot {robot} is not one of the {len(self.robots)} robots"
+            )
+        self.recorded_robot = robot
+        self.seed = seed
+        self._names = condition_vocabulary()
+        self._cond_index = {name: k for k, name in enumerate(self._names)}
+        self._robots: list[npt.NDArray[np.float64]] = []
+        self._objects: list[npt.NDArray[np.float64]] = []
+        self._actions: list[npt.NDArray[np.float64]] = []
+        self._conditions: list[npt.NDArray[np.bool_]] = []
+
+    def _keep(self, actions: npt.NDArray[np.float64]) -> None:
+        state = self.get_state()
+        self._robots.append(state["robots"])
+        self._objects.append(state["objects"])
+        self._actions.append(actions)
+        row = np.zeros(len(self._names), dtype=bool)
+        for name in conditions(self, self.recorded_robot):
+            row[self._cond_index[name]] = True
+        self._conditions.append(row)
+
+    def step(
+        self, actions: Sequence[Action] | Sequence[Sequence[float]] | npt.NDArray[Any]
+    ) -> None:
+        """Store the frame, then advance the world by one control step."""
+        rows = np.array([[float(v) for v in a] for a in actions], dtype=np.float64)
+        self._keep(rows.reshape(len(self.robots), 4))
+        super().step(actions)
+
+    def trace(
+        self,
+        labels: Sequence[str],
+        signals: Sequence[int],
+        *,
+        vocabulary: tuple[str, ...],
+        scenario: str,
+        completed: bool,
+    ) -> Trace:
+        """The recorded frames, plus the world as it is now (idle), as a Trace.
+
+        Args:
+            labels: One label per frame (``n_frames`` of them).
+            signals: One signal in {-1, 0, +1} per frame.
+            vocabulary: Every label used.
+            scenario: The trace's name.
+            completed: Whether the agent finished what it set out to do.
+
+        Raises:
+            DataError: for label or signal sequences of the wrong length or content.
+        """
+        self._keep(np.zeros((len(self.robots), 4)))
+        try:
+            n = len(self._robots)
+            if len(labels) != n or len(signals) != n:
+                raise DataError(
+                    f"RecordingWorld.trace: {n} frames but {len(labels)} labels and "
+                    f"{len(signals)} signals"
+                )
+            index = _index(vocabulary, "label")
+            unknown = sorted(set(labels) - set(index))
+            if unknown:
+                raise DataError(f"RecordingWorld.trace: labels {unknown} are not in the vocabulary")
+            bad = sorted(set(signals) - set(_SIGNALS))
+            if bad:
+                raise DataError(f"RecordingWorld.trace: signals {bad} are not -1, 0 or +1")
+            return _assemble(
+                np.array(self._robots),
+                np.array(self._objects),
+                np.array(self._actions),
+                np.array(signals, dtype=np.int8),
+                np.array([index[name] for name in labels], dtype=np.int16),
+                np.array(self._conditions),
+                labels=vocabulary,
+                condition_names=self._names,
+                scenario=scenario,
+                seed=self.seed,
+                robot=self.recorded_robot,
+                completed=completed,
+                config=self.config,
+                episode_index=0,
+            )
+        finally:
+            for kept in (self._robots, self._objects, self._actions, self._conditions):
+                kept.pop()
+
+    @property
+    def n_frames(self) -> int:
+        """Frames a trace made now would hold: the steps taken, plus the current state."""
+        return len(self._robots) + 1
