@@ -61,3 +61,19 @@ def test_bad_inputs_are_one_line_status_2(
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and parquet.name in err
     assert not (tmp_path / "y.gif").exists()
+
+
+def test_imitate_writes_a_run_that_show_draws_with_its_events(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    run = tmp_path / "run"
+    gif = tmp_path / "run.gif"
+    args = ["imitate", "--out", str(run), "--max-time", "300", "--gif", str(gif), "--every", "500"]
+    assert main(args) == 0
+    assert "full-planning run 0" in capsys.readouterr().out
+    assert (run / "meta" / "events.json").exists() and iio.imread(gif, index=None).shape[0] > 2
+    shown = tmp_path / "shown.gif"
+    assert main(["show", str(run), "--out", str(shown), "--every", "500"]) == 0
+    assert "events ->" in capsys.readouterr().out
+    assert iio.imread(shown, index=None).shape == iio.imread(gif, index=None).shape
+    assert main(["imitate", "--out", str(run), "--every", "0"]) == 2

@@ -25,5 +25,7 @@ def test_demo_writes_gifs_recordings_and_summary(tmp_path: Path) -> None:
         assert name in text
     assert "CH imitator" in text
     assert (tmp_path / "imitator.gif").stat().st_size > 0
+    run = load_trace(tmp_path / "imitator")
+    assert len(run) > 1200 and (tmp_path / "imitator" / "meta" / "events.json").exists()
     assert (tmp_path / "recall.gif").stat().st_size > 0 and "GMMH learner" in text
     assert "| Op8 |" in (tmp_path / "operators.md").read_text()

@@ -7,7 +7,15 @@ import sys
 from collections.abc import Sequence
 
 from vicarious import __version__
-from vicarious.cli import demonstrations, experiments, foraging, planning, reproduce, segmentation
+from vicarious.cli import (
+    demonstrations,
+    experiments,
+    foraging,
+    imitation,
+    planning,
+    reproduce,
+    segmentation,
+)
 from vicarious.errors import VicariousError
 from vicarious.planning import PlanningError
 from vicarious.reactive import ReactiveError
@@ -16,7 +24,15 @@ from vicarious.segmentation import SegmentationError
 __all__ = ["COMMAND_GROUPS", "main"]
 
 #: Modules that add commands; each has ``add_commands(subparsers)`` and sets ``handler``.
-COMMAND_GROUPS = (experiments, demonstrations, foraging, segmentation, planning, reproduce)
+COMMAND_GROUPS = (
+    experiments,
+    demonstrations,
+    foraging,
+    segmentation,
+    planning,
+    imitation,
+    reproduce,
+)
 
 
 def _parser() -> argparse.ArgumentParser:

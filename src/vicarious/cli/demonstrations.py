@@ -8,8 +8,9 @@ from pathlib import Path
 from typing import Any
 
 from vicarious.behaviours import SCENARIOS, scenario, scenario_seeds
-from vicarious.demonstration import FPS, animate, load_trace, record, save_trace
+from vicarious.demonstration import FPS, animate, annotation, load_trace, record, save_trace
 from vicarious.errors import VicariousError
+from vicarious.execution import event_panel, load_events
 
 __all__ = ["add_commands"]
 
@@ -24,8 +25,10 @@ def add_commands(sub: Any) -> None:
     rec.add_argument("--max-steps", type=int, default=None, help="step cap (default: scenario's)")
     rec.set_defaults(handler=_record)
 
-    show = sub.add_parser("show", help="animate a recorded demonstration as a GIF")
-    show.add_argument("demo", type=Path, help="a directory written by `vicarious record`")
+    show = sub.add_parser("show", help="animate a recorded demonstration or imitator run as a GIF")
+    show.add_argument(
+        "demo", type=Path, help="a directory written by `vicarious record` or `vicarious imitate`"
+    )
     show.add_argument("--out", type=Path, required=True, help="the GIF to write")
     show.add_argument("--every", type=int, default=2, help="draw every N-th frame (default 2)")
     show.add_argument("--fps", type=float, default=10.0, help="GIF frames per second (default 10)")
@@ -63,5 +66,17 @@ def _record(args: argparse.Namespace) -> None:
 
 def _show(args: argparse.Namespace) -> None:
     trace = load_trace(args.demo)
-    path = animate(trace, args.out, every=args.every, fps=args.fps, progress=sys.stderr.isatty())
-    print(f"{trace.scenario}: {len(trace)} frames -> {path}")
+    # An imitator run carries its event log: the plan and the latest events are drawn
+    # beside each frame (CH §3.6's failures, backtracks and repairs, as they happen).
+    log = load_events(args.demo)
+    annotate = annotation if log is None else event_panel(log, annotation)
+    path = animate(
+        trace,
+        args.out,
+        every=args.every,
+        fps=args.fps,
+        progress=sys.stderr.isatty(),
+        annotate=annotate,
+    )
+    extra = "" if log is None else f" and {len(log.events)} events"
+    print(f"{trace.scenario}: {len(trace)} frames{extra} -> {path}")

@@ -8,9 +8,20 @@ from vicarious.execution.inputs import input_names, module_input
 from vicarious.execution.modules import DECISION_STEPS, PRIMITIVES, ReactiveModule
 from vicarious.execution.monitor import RHO, T0, StepMonitor
 from vicarious.execution.observe import Observed, observe, segments_of
+from vicarious.execution.recording import (
+    EVENTS_PATH,
+    IDLE_LABEL,
+    event_panel,
+    frame_labels,
+    load_events,
+    record_run,
+    save_run,
+)
 
 __all__ = [
     "DECISION_STEPS",
+    "EVENTS_PATH",
+    "IDLE_LABEL",
     "MAX_TIME",
     "PRIMITIVES",
     "RHO",
@@ -22,8 +33,13 @@ __all__ = [
     "Observed",
     "ReactiveModule",
     "StepMonitor",
+    "event_panel",
+    "frame_labels",
     "input_names",
+    "load_events",
     "module_input",
     "observe",
+    "record_run",
+    "save_run",
     "segments_of",
 ]

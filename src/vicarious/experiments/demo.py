@@ -19,9 +19,9 @@ from vicarious.behaviours import (
     scenario_seeds,
     steer_to,
 )
-from vicarious.demonstration import Trace, animate, record, save_trace
+from vicarious.demonstration import RecordingWorld, Trace, animate, annotation, record, save_trace
 from vicarious.errors import ConfigError
-from vicarious.execution import MAX_TIME, Imitator, observe
+from vicarious.execution import MAX_TIME, Imitator, event_panel, observe, record_run, save_run
 from vicarious.experiments.full_planning import COLOURS, distinct_plans
 from vicarious.experiments.planning_ch import GOAL
 from vicarious.fileio import atomic_write_text
@@ -178,39 +178,29 @@ def _overview(out: Path, seed: int, max_steps: int) -> tuple[Path, list[str]]:
     return gif, lines
 
 
-#: One frame of the imitator's animation every this many motor primitives (our choice).
-IMITATOR_FRAME_EVERY = 60
+#: One frame of the imitator's animation every this many world steps (our choice: 60 s).
+IMITATOR_FRAME_EVERY = 600
 
 
 def _imitator_pass(out: Path, seed: int, traces: dict[str, Trace], max_time: float) -> list[str]:
-    """CH §4.4 once: observe both demonstrators; plan, learn and repair in the blocked scene."""
+    """CH §4.4 once: observe both demonstrators; plan, learn and repair in the blocked scene.
+
+    The run is kept frame by frame in ``imitator/`` with its event log, so
+    ``vicarious show out/imitator`` draws it again; ``imitator.gif`` is that drawing.
+    """
     observed = observe([traces["ch-demo1"], traces["ch-demo2"]], COLOURS, seed=seed)
     rng = np.random.default_rng(np.random.SeedSequence([seed, 44, 0]))
-    world = World(ch_demo2_scene(rng), seed=int(rng.integers(2**63 - 1)))
-    frames: list[npt.NDArray[np.uint8]] = []
-    count = [0]
-
-    def watch(w: World, imitator: Imitator) -> None:
-        count[0] += 1
-        if count[0] % IMITATOR_FRAME_EVERY:
-            return
-        plan = imitator.plan.names if imitator.plan is not None else ()
-        lines = [
-            "CH imitator (full planning)",
-            f"t = {w.time:7.1f} s",
-            "goal: Near-GreenBlue-Collection",
-            "plan: " + " ".join(f"[{n}]" if n == imitator.current else n for n in plan),
-            "",
-            "events:",
-        ]
-        for e in imitator.log.events[-9:]:
-            what = e.detail.get("operator") or " ".join(e.detail.get("plan", []))
-            lines.append(f" {e.time:6.0f} {e.kind} {what}")
-        frames.append(with_side_panel(w.render(scale=250.0), lines, width=330))
-
-    outcome = Imitator(observed, GOAL, max_time=max_time, watch=watch).run(world)
-    if frames:
-        write_gif(out / "imitator.gif", frames, fps=8.0)
+    world = RecordingWorld(ch_demo2_scene(rng), int(rng.integers(2**63 - 1)))
+    imitator = Imitator(observed, GOAL, max_time=max_time)
+    outcome, trace = record_run(imitator, world, "CH imitator (full planning)")
+    save_run(trace, outcome.log, out / "imitator")
+    animate(
+        trace,
+        out / "imitator.gif",
+        every=IMITATOR_FRAME_EVERY,
+        fps=8.0,
+        annotate=event_panel(outcome.log, annotation),
+    )
     atomic_write_text(out / "operators.md", operator_table(observed.operators) + "\n")
     atomic_write_text(
         out / "imitator_events.json", json.dumps(outcome.log.to_json(), indent=1) + "\n"
@@ -219,7 +209,8 @@ def _imitator_pass(out: Path, seed: int, traces: dict[str, Trace], max_time: flo
     plans = " | ".join(" ".join(p) for p in distinct_plans(outcome.plans)[:4])
     return [
         f"CH imitator: {status} after {outcome.time:.0f} s simulated, "
-        f"{len(outcome.log.of('step-started'))} steps attempted -> imitator.gif",
+        f"{len(outcome.log.of('step-started'))} steps attempted -> imitator.gif "
+        "(vicarious show imitator --out FILE.gif redraws it)",
         f"  plans: {plans}",
     ]
 
@@ -299,8 +290,8 @@ def run_demo(
 
     Writes ``demo.gif`` (the three arenas side by side), one animation per recorded
     demonstration, the recordings under ``demonstrations/``, one pass of the CH
-    imitator (``imitator.gif`` with its event log, ``operators.md``,
-    ``imitator_events.json``), one GMMH recall episode (``recall.gif``), and
+    imitator (the run in ``imitator/``, ``imitator.gif`` with its event log,
+    ``operators.md``, ``imitator_events.json``), one GMMH recall episode (``recall.gif``), and
     ``summary.txt``.
 
     Args:

@@ -7,13 +7,21 @@ from typing import Any
 
 import numpy as np
 
-from vicarious.demonstration import Trace
+from vicarious.demonstration import RecordingWorld, Trace
 from vicarious.errors import ConfigError
-from vicarious.execution import MAX_TIME, RHO, T0, Imitator, ImitatorOutcome, observe
+from vicarious.execution import (
+    MAX_TIME,
+    RHO,
+    T0,
+    Imitator,
+    ImitatorOutcome,
+    observe,
+    record_run,
+)
 from vicarious.experiments.base import Experiment, ExperimentResult, register
 from vicarious.experiments.planning_ch import FIGURE7, GOAL, implied_aside, record_demonstration
 from vicarious.experiments.stats import summarise
-from vicarious.world import Colour, World, ch_demo2_scene
+from vicarious.world import Colour, World, WorldConfig, ch_demo2_scene
 
 __all__ = [
     "FIGURE7",
@@ -21,6 +29,7 @@ __all__ = [
     "distinct_plans",
     "figure7_rows",
     "plan_targets",
+    "record_imitator_run",
     "run",
 ]
 
@@ -107,13 +116,35 @@ def _demonstrations(seed: int) -> list[Trace]:
     return [record_demonstration(name, seed) for name in ("ch-demo1", "ch-demo2")]
 
 
-def _run_once(config: FullPlanningConfig, traces: list[Trace], k: int) -> ImitatorOutcome:
+def _imitator_and_scene(
+    config: FullPlanningConfig, traces: list[Trace], k: int
+) -> tuple[Imitator, WorldConfig, int]:
+    """Run k's imitator (its modules primed by both demonstrations) and blocked scene."""
     observed = observe(traces, COLOURS, seed=config.seed * 1000 + k)
     rng = np.random.default_rng(np.random.SeedSequence([config.seed, 44, k]))
-    world = World(ch_demo2_scene(rng), seed=int(rng.integers(2**63 - 1)))
+    scene = ch_demo2_scene(rng)
+    world_seed = int(rng.integers(2**63 - 1))
     cap = min(config.max_time, 3600.0) if config.quick else config.max_time
     imitator = Imitator(observed, GOAL, t0=config.t0, rho=config.rho, max_time=cap)
-    return imitator.run(world)
+    return imitator, scene, world_seed
+
+
+def _run_once(config: FullPlanningConfig, traces: list[Trace], k: int) -> ImitatorOutcome:
+    imitator, scene, world_seed = _imitator_and_scene(config, traces, k)
+    return imitator.run(World(scene, seed=world_seed))
+
+
+def record_imitator_run(config: FullPlanningConfig, k: int = 0) -> tuple[ImitatorOutcome, Trace]:
+    """Run k of ``full-planning`` with every frame kept: its outcome and its Trace.
+
+    The run is the experiment's own run k (same demonstrations, scene and seeds), so
+    ``save_run`` on the result lets ``vicarious show`` draw it with its event log.
+    """
+    if k < 0:
+        raise ConfigError(f"full-planning: run index must be ≥ 0, got {k}")
+    imitator, scene, world_seed = _imitator_and_scene(config, _demonstrations(config.seed), k)
+    world = RecordingWorld(scene, world_seed, robot=imitator.robot)
+    return record_run(imitator, world, f"full-planning run {k}")
 
 
 def run(config: FullPlanningConfig) -> ExperimentResult:

@@ -1,0 +1,60 @@
+"""Command ``imitate``: one CH imitator run (CH §4.4), kept frame by frame with its event log."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+from vicarious.demonstration import animate, annotation
+from vicarious.errors import ConfigError
+from vicarious.execution import MAX_TIME, event_panel, save_run
+from vicarious.experiments.full_planning import FullPlanningConfig, record_imitator_run
+
+__all__ = ["add_commands"]
+
+
+def add_commands(sub: Any) -> None:
+    """Add ``imitate`` to the subparsers ``sub``."""
+    cmd = sub.add_parser(
+        "imitate",
+        help="run the full-planning imitator once and keep the run (draw it with `show`)",
+    )
+    cmd.add_argument("--out", type=Path, required=True, help="run directory to write")
+    cmd.add_argument("--seed", type=int, default=0, help="root seed of full-planning (default 0)")
+    cmd.add_argument(
+        "--run", type=int, default=0, help="which of the experiment's runs (default 0)"
+    )
+    cmd.add_argument(
+        "--max-time",
+        type=float,
+        default=MAX_TIME,
+        help=f"give up after this many simulated seconds (default {MAX_TIME:.0f})",
+    )
+    cmd.add_argument("--gif", type=Path, help="also write the animation with its event log")
+    cmd.add_argument("--every", type=int, default=300, help="GIF: every N-th frame (default 300)")
+    cmd.set_defaults(handler=_imitate)
+
+
+def _imitate(args: argparse.Namespace) -> None:
+    if args.every < 1:
+        raise ConfigError(f"imitate: --every must be ≥ 1, got {args.every}")
+    config = FullPlanningConfig(seed=args.seed, max_time=args.max_time)
+    outcome, trace = record_imitator_run(config, args.run)
+    path = save_run(trace, outcome.log, args.out)
+    status = "reached the goal" if outcome.success else "gave up"
+    print(
+        f"full-planning run {args.run} (seed {args.seed}): {status} after {outcome.time:.0f} s "
+        f"simulated, {len(outcome.plans)} plans, {len(outcome.log.of('step-failed'))} failed steps"
+    )
+    print(f"wrote {path.parent.parent} ({len(trace)} frames)")
+    if args.gif is not None:
+        gif = animate(
+            trace,
+            args.gif,
+            every=args.every,
+            annotate=event_panel(outcome.log, annotation),
+            progress=sys.stderr.isatty(),
+        )
+        print(f"wrote {gif}")
