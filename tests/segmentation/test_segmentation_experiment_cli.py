@@ -16,12 +16,13 @@ from vicarious.segmentation import BASELINES, datasets
 
 def test_quick_experiment_shape() -> None:
     result = segmentation_ch.run(segmentation_ch.SegmentationConfig(quick=True))
-    for name in ("khepera", "arm", "sailboat"):
-        for method in ("tango", "rest-change", *BASELINES):
+    for name in ("khepera", "arm", "sailboat", "motion"):
+        for method in ("tango", "rest-change", "normal-change", *BASELINES):
             m = result.metrics[name][method]
             assert set(m["exact"]) == {"precision", "recall"} == set(m["pm2"])
             assert {"f1_exact", "f1_pm2", "f1_1pct", "time_s"} <= set(m)
     assert "PROXY" in result.metrics["proxies"]["arm"]
+    assert "REAL" in result.metrics["proxies"]["motion"]
     assert result.paper_values["tango"]["khepera"]["exact"]["precision"] == 1.0
     assert "segmentation" in EXPERIMENTS
     assert result.metrics["khepera"]["rest-change"]["f1_pm2"] >= 0.95

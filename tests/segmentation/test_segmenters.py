@@ -9,6 +9,7 @@ import pytest
 from vicarious.segmentation import (
     INDUCED,
     SEGMENTERS,
+    NormalChangeSegmenter,
     RestChangeSegmenter,
     SegmentationError,
     SignalSegmenter,
@@ -145,3 +146,33 @@ def test_faithful_tango_over_segments_sailboat_proxy() -> None:
     X, truth = datasets.sailboat(0)
     pred = TangoSegmenter().fit(X).predict()
     assert pred.size > 2 * truth.size
+
+
+def test_the_normal_cost_finds_a_change_of_agitation_the_mean_cost_shatters() -> None:
+    rng = np.random.default_rng(4)
+    # Same mean, ten times the spread from sample 300: walking, then running.
+    x = np.vstack([rng.normal(0, 1, (300, 3)), rng.normal(0, 10, (300, 3))])
+    mean_cuts = RestChangeSegmenter(mode="change").fit(x).predict()
+    normal_cuts = RestChangeSegmenter(mode="change", cost="normal").fit(x).predict()
+    # In noise units the agitated half looks like a string of level changes to the
+    # squared-error cost, cut over and over; the Gaussian cost sees one change.
+    assert mean_cuts.size > 10
+    assert normal_cuts.size == 1 and abs(int(normal_cuts[0]) - 300) <= 2
+    assert np.array_equal(NormalChangeSegmenter().fit(x).predict(), normal_cuts)
+    # A plain change of level is still found by both.
+    y = np.vstack([rng.normal(0, 1, (200, 2)), rng.normal(8, 1, (200, 2))])
+    for seg in (RestChangeSegmenter(mode="change"), NormalChangeSegmenter()):
+        assert [abs(int(c) - 200) <= 1 for c in seg.fit(y).predict()] == [True]
+
+
+def test_rest_change_modes_can_be_forced() -> None:
+    x = np.zeros((60, 2))
+    x[10:25, 0] = 1.0
+    x[30:50, 1] = -1.0
+    seg = RestChangeSegmenter(mode="rest").fit(x)
+    assert seg.mode_ == "rest" and seg.predict().tolist() == [10, 30]
+    assert RestChangeSegmenter(mode="change").fit(x).mode_ == "change"
+    with pytest.raises(SegmentationError, match="mode"):
+        RestChangeSegmenter(mode="sometimes").fit(x)
+    with pytest.raises(SegmentationError, match="cost"):
+        RestChangeSegmenter(cost="l1").fit(x)

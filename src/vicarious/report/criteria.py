@@ -157,6 +157,15 @@ def _seg_rows(doc: Doc) -> list[Row]:
         best = doc["metrics"].get(name, {}).get("rest-change")
         if best is not None:
             rows.append(Row(f"beyond: rest-change on {name}, F1 ±2", None, best["f1_pm2"]))
+    # Real smart-watch data (BasicMotions): no paper value, every method side by side.
+    for method, ours in doc["metrics"].get("motion", {}).items():
+        rows.append(
+            Row(
+                f"beyond: {method} on motion (REAL), F1 ±2 / ±1 %",
+                None,
+                f"{ours['f1_pm2']:.2f} / {ours['f1_1pct']:.2f}",
+            )
+        )
     return rows
 
 

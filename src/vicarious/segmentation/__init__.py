@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from vicarious.segmentation import datasets, metrics
+from vicarious.segmentation import datasets, metrics, realdata
 from vicarious.segmentation._checks import SegmentationError
 from vicarious.segmentation.baselines import (
     BottomUpSegmenter,
@@ -19,7 +19,7 @@ from vicarious.segmentation.metrics import (
     matched_pairs,
     precision_recall,
 )
-from vicarious.segmentation.restchange import RestChangeSegmenter
+from vicarious.segmentation.restchange import NormalChangeSegmenter, RestChangeSegmenter
 from vicarious.segmentation.signal import SignalSegmenter
 from vicarious.segmentation.tango import TangoSegmenter
 
@@ -30,6 +30,7 @@ __all__ = [
     "BottomUpSegmenter",
     "KernelLinearSegmenter",
     "KernelRbfSegmenter",
+    "NormalChangeSegmenter",
     "PeltSegmenter",
     "RestChangeSegmenter",
     "RupturesSegmenter",
@@ -44,6 +45,7 @@ __all__ = [
     "matched_pairs",
     "metrics",
     "precision_recall",
+    "realdata",
     "starts_from_ends",
 ]
 
@@ -52,6 +54,7 @@ SEGMENTERS: dict[str, type] = {
     "signal": SignalSegmenter,
     "tango": TangoSegmenter,
     "rest-change": RestChangeSegmenter,
+    "normal-change": NormalChangeSegmenter,
     "kernel-linear": KernelLinearSegmenter,
     "kernel-rbf": KernelRbfSegmenter,
     "pelt": PeltSegmenter,

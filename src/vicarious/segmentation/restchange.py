@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -10,8 +11,13 @@ import numpy.typing as npt
 
 from vicarious.segmentation._checks import SegmentationError, check_stream
 
-__all__ = ["RestChangeSegmenter", "noise_scale"]
+__all__ = ["COSTS", "MODES", "NormalChangeSegmenter", "RestChangeSegmenter", "noise_scale"]
 
+#: How a stream is cut: by its rests when it rests often enough ("auto"), or always one way.
+MODES = ("auto", "rest", "change")
+#: Segment costs of the change mode: squared error about the mean (a change of level), or
+#: the Gaussian cost of mean and variance (a change of level or of agitation).
+COSTS = ("mean", "normal")
 #: 1.4826 × MAD estimates a Gaussian σ; first differences of white noise have σ√2.
 _MAD_TO_SIGMA = 1.4826 / math.sqrt(2.0)
 
@@ -48,6 +54,9 @@ class RestChangeSegmenter:
     3. A stream that does not rest so often is cut where its mean changes: binary
        segmentation of the squared-error cost with a BIC penalty, (d + 1) log n_samples in
        noise units per boundary (d the dimensions that vary), ``penalty_factor`` × that.
+       With ``cost="normal"`` the cost is Gaussian in mean *and* variance (each
+       dimension's variance floored at its noise variance), penalised (2d + 1) log
+       n_samples: changes of agitation (walking to running) are found as well.
 
     Segments shorter than ``min_size`` are merged into the one before. The number of
     boundaries is never given. Expects speeds or commands (0 = still), as in CH §4.1.
@@ -58,6 +67,9 @@ class RestChangeSegmenter:
         penalty_factor: Multiplier of the BIC penalty of the change-point mode.
         min_size: Shortest segment, samples.
         scale_floor: Floor of a dimension's noise σ as a share of its largest deviation.
+        mode: ``"auto"`` (rests if there are ``min_rests``, else changes), ``"rest"``
+            or ``"change"``.
+        cost: Change-mode cost, ``"mean"`` or ``"normal"`` (see 3).
 
     Attributes:
         scale_: Noise σ per dimension.
@@ -74,14 +86,22 @@ class RestChangeSegmenter:
         penalty_factor: float = 1.0,
         min_size: int = 2,
         scale_floor: float = 0.01,
+        mode: str = "auto",
+        cost: str = "mean",
     ) -> None:
         self.rest_level = rest_level
         self.min_rests = min_rests
         self.penalty_factor = penalty_factor
         self.min_size = min_size
         self.scale_floor = scale_floor
+        self.mode = mode
+        self.cost = cost
 
     def _check(self) -> None:
+        if self.mode not in MODES:
+            raise SegmentationError(f"rest-change: mode must be one of {MODES}, got {self.mode!r}")
+        if self.cost not in COSTS:
+            raise SegmentationError(f"rest-change: cost must be one of {COSTS}, got {self.cost!r}")
         for name in ("min_rests", "min_size"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
@@ -111,14 +131,17 @@ class RestChangeSegmenter:
         interior = int(np.sum(onsets > first_move[0])) if first_move.size else 0
         self.scale_ = scale
         self.n_rests_ = interior
-        if interior >= self.min_rests:
+        by_rests = interior >= self.min_rests if self.mode == "auto" else self.mode == "rest"
+        if by_rests:
             self.mode_ = "rest"
             cuts = onsets
         else:
             self.mode_ = "change"
             d = max(int(active.sum()), 1)
-            penalty = float(self.penalty_factor) * (d + 1) * math.log(n_samples)
-            cuts = _binary_segmentation(z[:, active], penalty, int(self.min_size))
+            params = 2 * d + 1 if self.cost == "normal" else d + 1
+            penalty = float(self.penalty_factor) * params * math.log(n_samples)
+            gain = _normal_gain if self.cost == "normal" else _mean_gain
+            cuts = _binary_segmentation(z[:, active], penalty, int(self.min_size), gain)
         self.boundaries_ = _enforce_min_size(cuts, n_samples, int(self.min_size))
         return self
 
@@ -127,12 +150,68 @@ class RestChangeSegmenter:
         return self.boundaries_.copy()
 
 
+#: A split's gain: cost(a, b) − cost(a, k) − cost(k, b) for every candidate k at once,
+#: from the prefix sums of z and z².
+Gain = Callable[
+    [npt.NDArray[np.float64], npt.NDArray[np.float64], int, int, npt.NDArray[np.int64]],
+    npt.NDArray[np.float64],
+]
+
+
+def _mean_gain(
+    c1: npt.NDArray[np.float64],
+    c2: npt.NDArray[np.float64],
+    a: int,
+    b: int,
+    k: npt.NDArray[np.int64],
+) -> npt.NDArray[np.float64]:
+    """Squared-error gain: the drop in the sum of squares about each segment's mean."""
+    left = c1[k] - c1[a]
+    right = c1[b] - c1[k]
+    whole = c1[b] - c1[a]
+    gain: npt.NDArray[np.float64] = (
+        (left**2).sum(axis=1) / (k - a)
+        + (right**2).sum(axis=1) / (b - k)
+        - float((whole**2).sum()) / (b - a)
+    )
+    return gain
+
+
+def _log_var_cost(
+    s: npt.NDArray[np.float64], q: npt.NDArray[np.float64], m: npt.NDArray[np.float64]
+) -> npt.NDArray[np.float64]:
+    """m Σ_d log(var_d + 1): Gaussian cost of segments of m samples, sums s and q of z, z²."""
+    var = np.maximum(q / m[:, None] - (s / m[:, None]) ** 2, 0.0) + 1.0
+    cost: npt.NDArray[np.float64] = m * np.log(var).sum(axis=1)
+    return cost
+
+
+def _normal_gain(
+    c1: npt.NDArray[np.float64],
+    c2: npt.NDArray[np.float64],
+    a: int,
+    b: int,
+    k: npt.NDArray[np.int64],
+) -> npt.NDArray[np.float64]:
+    """Gaussian gain in mean and variance; the + 1 floors each variance at the noise's."""
+    m = (k - a).astype(np.float64)
+    whole = _log_var_cost(
+        (c1[b] - c1[a])[None, :], (c2[b] - c2[a])[None, :], np.array([float(b - a)])
+    )
+    left = _log_var_cost(c1[k] - c1[a], c2[k] - c2[a], m)
+    right = _log_var_cost(c1[b] - c1[k], c2[b] - c2[k], (b - k).astype(np.float64))
+    gain: npt.NDArray[np.float64] = whole[0] - left - right
+    return gain
+
+
 def _binary_segmentation(
-    z: npt.NDArray[np.float64], penalty: float, min_size: int
+    z: npt.NDArray[np.float64], penalty: float, min_size: int, gain_of: Gain = _mean_gain
 ) -> npt.NDArray[np.int64]:
-    """Split segments at their best squared-error gain while the gain beats ``penalty``."""
+    """Split segments at their best gain while the gain beats ``penalty``."""
     n_samples = z.shape[0]
-    csum = np.vstack([np.zeros((1, z.shape[1])), np.cumsum(z, axis=0)])
+    zero = np.zeros((1, z.shape[1]))
+    c1 = np.vstack([zero, np.cumsum(z, axis=0)])
+    c2 = np.vstack([zero, np.cumsum(z * z, axis=0)])
     cuts: list[int] = []
     stack = [(0, n_samples)]
     while stack:
@@ -140,14 +219,7 @@ def _binary_segmentation(
         if b - a < 2 * min_size:
             continue
         k = np.arange(a + min_size, b - min_size + 1)
-        left = csum[k] - csum[a]
-        right = csum[b] - csum[k]
-        whole = csum[b] - csum[a]
-        gain = (
-            (left**2).sum(axis=1) / (k - a)
-            + (right**2).sum(axis=1) / (b - k)
-            - float((whole**2).sum()) / (b - a)
-        )
+        gain = gain_of(c1, c2, a, b, k)
         best = int(np.argmax(gain))
         if gain[best] > penalty:
             split = int(k[best])
@@ -167,3 +239,34 @@ def _enforce_min_size(
             kept.append(c)
             last = c
     return np.array(kept, dtype=np.int64)
+
+
+class NormalChangeSegmenter(RestChangeSegmenter):
+    """``rest-change`` set for sensor streams that never truly rest (accelerometers, IMUs).
+
+    Always the change mode, with the Gaussian mean-and-variance cost: a person walking,
+    then running, changes how much the signal moves more than its mean. The same
+    noise standardisation, BIC penalty and minimum segment length as ``rest-change``
+    (``min_size`` 5 samples: half a second at 10 Hz).
+    """
+
+    def __init__(
+        self,
+        *,
+        rest_level: float = 4.0,
+        min_rests: int = 3,
+        penalty_factor: float = 1.0,
+        min_size: int = 5,
+        scale_floor: float = 0.01,
+        mode: str = "change",
+        cost: str = "normal",
+    ) -> None:
+        super().__init__(
+            rest_level=rest_level,
+            min_rests=min_rests,
+            penalty_factor=penalty_factor,
+            min_size=min_size,
+            scale_floor=scale_floor,
+            mode=mode,
+            cost=cost,
+        )
