@@ -1,4 +1,4 @@
-"""Segmentation speed: tango and rest-change against ruptures' KernelCPD-linear, one run."""
+"""Segmentation speed: tango, rest-change and normal-change against ruptures' KernelCPD-linear."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import numpy as np
 import numpy.typing as npt
 import ruptures as rpt
 
-from vicarious.segmentation import RestChangeSegmenter, TangoSegmenter
+from vicarious.segmentation import NormalChangeSegmenter, RestChangeSegmenter, TangoSegmenter
 
 NAME = "segmentation"
 
@@ -62,6 +62,7 @@ def run(quick: bool) -> dict[str, Any]:
         "rest_change_change_mode": best_time(
             lambda: RestChangeSegmenter(min_rests=SAMPLES).fit(x).predict(), repeats
         ),
+        "normal_change": best_time(lambda: NormalChangeSegmenter().fit(x).predict(), repeats),
         "kernelcpd_linear": best_time(
             lambda: rpt.KernelCPD(kernel="linear", min_size=2).fit(z).predict(pen=pen), repeats
         ),
@@ -70,7 +71,7 @@ def run(quick: bool) -> dict[str, Any]:
     out: dict[str, Any] = {"samples": SAMPLES, "dims": DIMS, "repeats": repeats}
     for name, (best, median) in timings.items():
         out[name] = {"best_s": round(best, 5), "median_s": round(median, 5)}
-    for name in ("tango", "rest_change", "rest_change_change_mode"):
+    for name in ("tango", "rest_change", "rest_change_change_mode", "normal_change"):
         best = timings[name][0]
         out[name]["ratio_vs_kernelcpd_linear"] = round(best / ref, 3)
         out[name]["meets_goal"] = best < GOAL_SECONDS and best <= GOAL_RATIO * ref

@@ -177,13 +177,19 @@ def _mean_gain(
     return gain
 
 
-def _log_var_cost(
+def _log_var_sum(
     s: npt.NDArray[np.float64], q: npt.NDArray[np.float64], m: npt.NDArray[np.float64]
 ) -> npt.NDArray[np.float64]:
-    """m Σ_d log(var_d + 1): Gaussian cost of segments of m samples, sums s and q of z, z²."""
-    var = np.maximum(q / m[:, None] - (s / m[:, None]) ** 2, 0.0) + 1.0
-    cost: npt.NDArray[np.float64] = m * np.log(var).sum(axis=1)
-    return cost
+    """Σ_d log(var_d + 1) of segments of m samples with sums s and q of z and z², in place."""
+    s /= m  # the mean
+    q /= m
+    s *= s
+    q -= s  # the variance
+    np.maximum(q, 0.0, out=q)
+    q += 1.0
+    np.log(q, out=q)
+    out: npt.NDArray[np.float64] = q.sum(axis=1)
+    return out
 
 
 def _normal_gain(
@@ -193,13 +199,20 @@ def _normal_gain(
     b: int,
     k: npt.NDArray[np.int64],
 ) -> npt.NDArray[np.float64]:
-    """Gaussian gain in mean and variance; the + 1 floors each variance at the noise's."""
-    m = (k - a).astype(np.float64)
-    whole = _log_var_cost(
-        (c1[b] - c1[a])[None, :], (c2[b] - c2[a])[None, :], np.array([float(b - a)])
-    )
-    left = _log_var_cost(c1[k] - c1[a], c2[k] - c2[a], m)
-    right = _log_var_cost(c1[b] - c1[k], c2[b] - c2[k], (b - k).astype(np.float64))
+    """Gaussian gain in mean and variance; the + 1 floors each variance at the noise's.
+
+    The cost of a segment of m samples is m Σ_d log(var_d + 1). ``k`` is a run of
+    consecutive candidates, so the prefix sums are read as slices, not gathered.
+    """
+    lo, hi = int(k[0]), int(k[-1]) + 1
+    s_all, q_all = c1[b] - c1[a], c2[b] - c2[a]
+    s_left, q_left = c1[lo:hi] - c1[a], c2[lo:hi] - c2[a]
+    s_right, q_right = s_all - s_left, q_all - q_left
+    m_left = (k - a).astype(np.float64)
+    m_right = (b - k).astype(np.float64)
+    whole = (b - a) * _log_var_sum(s_all[None, :], q_all[None, :], np.array([[float(b - a)]]))
+    left = m_left * _log_var_sum(s_left, q_left, m_left[:, None])
+    right = m_right * _log_var_sum(s_right, q_right, m_right[:, None])
     gain: npt.NDArray[np.float64] = whole[0] - left - right
     return gain
 
