@@ -210,7 +210,7 @@ def _imitator_pass(out: Path, seed: int, traces: dict[str, Trace], max_time: flo
     return [
         f"CH imitator: {status} after {outcome.time:.0f} s simulated, "
         f"{len(outcome.log.of('step-started'))} steps attempted -> imitator.gif "
-        "(vicarious show imitator --out FILE.gif redraws it)",
+        f"(vicarious show {out / 'imitator'} --out FILE.gif redraws it)",
         f"  plans: {plans}",
     ]
 
