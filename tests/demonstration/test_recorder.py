@@ -167,3 +167,17 @@ def test_a_recording_world_keeps_the_frames_record_would() -> None:
         world.trace(["nope"] * 40, [0] * 40, vocabulary=("a",), scenario="x", completed=False)
     with pytest.raises(DataError, match="40 frames"):
         world.trace([], [], vocabulary=("a",), scenario="x", completed=False)
+
+
+def test_a_recording_world_keeps_nothing_of_a_bad_step_and_forgets_on_reset() -> None:
+    sc = scenario("ch-demo1")
+    rng, seed = scenario_seeds(3)
+    world = RecordingWorld(sc.scene(rng), seed)
+    world.step([Action(0.01, 0.01)])
+    with pytest.raises(ActionError):
+        world.step([Action(5.0, 5.0)])
+    assert world.n_frames == 2
+    world.reset()
+    assert world.n_frames == 1 and world.t == 0
+    with pytest.raises(ConfigError, match="robot 3"):
+        RecordingWorld(sc.scene(rng), seed, robot=3)

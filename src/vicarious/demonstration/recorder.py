@@ -241,6 +241,17 @@ class RecordingWorld(World):
         self._actions: list[npt.NDArray[np.float64]] = []
         self._conditions: list[npt.NDArray[np.bool_]] = []
 
+    def reset(self, seed: int | None = None) -> None:
+        """Reset the world (``World.reset``) and forget the frames kept so far."""
+        super().reset(seed=seed)
+        if hasattr(self, "_robots"):  # World.__init__ resets before the lists exist
+            for kept in self._kept:
+                kept.clear()
+
+    @property
+    def _kept(self) -> tuple[list[Any], ...]:
+        return (self._robots, self._objects, self._actions, self._conditions)
+
     def _keep(self, actions: npt.NDArray[np.float64]) -> None:
         state = self.get_state()
         self._robots.append(state["robots"])
@@ -254,10 +265,20 @@ class RecordingWorld(World):
     def step(
         self, actions: Sequence[Action] | Sequence[Sequence[float]] | npt.NDArray[Any]
     ) -> None:
-        """Store the frame, then advance the world by one control step."""
-        rows = np.array([[float(v) for v in a] for a in actions], dtype=np.float64)
-        self._keep(rows.reshape(len(self.robots), 4))
-        super().step(actions)
+        """Store the frame, then advance the world by one control step.
+
+        Raises:
+            ActionError: as ``World.step`` for bad actions; nothing is kept then.
+        """
+        self._keep(np.zeros((len(self.robots), 4)))
+        try:
+            super().step(actions)
+        except Exception:
+            for kept in self._kept:
+                kept.pop()
+            raise
+        # The world has checked the actions: they are (left, right, arm, fingers) each.
+        self._actions[-1] = np.array([[float(v) for v in a] for a in actions], dtype=np.float64)
 
     def trace(
         self,
@@ -312,7 +333,7 @@ class RecordingWorld(World):
                 episode_index=0,
             )
         finally:
-            for kept in (self._robots, self._objects, self._actions, self._conditions):
+            for kept in self._kept:
                 kept.pop()
 
     @property
