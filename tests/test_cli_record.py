@@ -77,3 +77,6 @@ def test_imitate_writes_a_run_that_show_draws_with_its_events(
     assert "events ->" in capsys.readouterr().out
     assert iio.imread(shown, index=None).shape == iio.imread(gif, index=None).shape
     assert main(["imitate", "--out", str(run), "--every", "0"]) == 2
+    for bad in (["--max-time", "0"], ["--seed", "-1"], ["--run", "-1"]):
+        assert main(["imitate", "--out", str(tmp_path / "bad"), *bad]) == 2
+        assert not (tmp_path / "bad").exists()

@@ -112,6 +112,20 @@ def plan_targets(
     }
 
 
+def _check(config: FullPlanningConfig) -> None:
+    """ConfigError naming the first setting that cannot be run."""
+    problems = {
+        "seed must be ≥ 0": config.seed < 0,
+        "runs must be ≥ 1": config.runs < 1,
+        "t0 must be > 0": not config.t0 > 0,
+        "rho must be in (0, 1]": not 0 < config.rho <= 1,
+        "max_time must be > 0": not config.max_time > 0,
+    }
+    for what, bad in problems.items():
+        if bad:
+            raise ConfigError(f"full-planning: {what} (config {config})")
+
+
 def _demonstrations(seed: int) -> list[Trace]:
     return [record_demonstration(name, seed) for name in ("ch-demo1", "ch-demo2")]
 
@@ -140,6 +154,7 @@ def record_imitator_run(config: FullPlanningConfig, k: int = 0) -> tuple[Imitato
     The run is the experiment's own run k (same demonstrations, scene and seeds), so
     ``save_run`` on the result lets ``vicarious show`` draw it with its event log.
     """
+    _check(config)
     if k < 0:
         raise ConfigError(f"full-planning: run index must be ≥ 0, got {k}")
     imitator, scene, world_seed = _imitator_and_scene(config, _demonstrations(config.seed), k)
@@ -149,8 +164,7 @@ def record_imitator_run(config: FullPlanningConfig, k: int = 0) -> tuple[Imitato
 
 def run(config: FullPlanningConfig) -> ExperimentResult:
     """Observe both demonstrators, then run the imitator ``n_runs`` times in the blocked scene."""
-    if config.runs < 1 or not config.t0 > 0 or not 0 < config.rho <= 1 or not config.max_time > 0:
-        raise ConfigError(f"full-planning: invalid config {config}")
+    _check(config)
     traces = _demonstrations(config.seed)
     observed = observe(traces, COLOURS, seed=config.seed)
     records: list[dict[str, Any]] = []
