@@ -50,3 +50,19 @@ def test_unwritable_output_is_an_error_not_a_traceback(tmp_path: Path) -> None:
     )
     assert proc.returncode == 2, proc.stderr
     assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
+
+
+def test_negative_seeds_and_usage_errors_are_one_line_status_2(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    for argv in (
+        ["record", "ch-demo1", "--seed", "-1", "--out", "x"],
+        ["run", "vl-curves", "--seed", "-1"],
+        ["demo", "--seed", "-3"],
+        ["forage", "train", "--seed", "-1", "--out", "x"],
+        ["imitate", "--seed", "-2", "--out", "x"],
+        ["record", "--max-steps", "abc"],
+    ):
+        assert main(argv) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and "error:" in err

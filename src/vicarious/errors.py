@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 __all__ = [
     "ActionError",
     "ConfigError",
     "DataError",
     "StateError",
     "VicariousError",
+    "check_seed",
 ]
 
 
@@ -33,3 +36,14 @@ class StateError(VicariousError, ValueError):
 
 class DataError(VicariousError, ValueError):
     """A file or record on disk is malformed."""
+
+
+def check_seed(seed: object, where: str) -> int:
+    """``seed`` as an int if it is a whole number ≥ 0 (numpy's SeedSequence takes no other).
+
+    Raises:
+        ConfigError: naming ``where`` and the bad value.
+    """
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
+        raise ConfigError(f"{where}: seed must be a whole number ≥ 0, got {seed!r}")
+    return int(seed)

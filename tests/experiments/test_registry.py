@@ -42,6 +42,12 @@ def test_unknown_config_field_is_named() -> None:
         make_config(exp, wobble=3)
 
 
+@pytest.mark.parametrize("name", sorted(EXPERIMENTS))
+def test_a_negative_root_seed_is_refused_for_every_experiment(name: str) -> None:
+    with pytest.raises(ConfigError, match="seed must be a whole number"):
+        make_config(EXPERIMENTS[name], seed=-1)
+
+
 def test_register_rejects_duplicates_and_configs_without_seed() -> None:
     exp = EXPERIMENTS["world-crossing"]
     with pytest.raises(ConfigError, match="twice"):

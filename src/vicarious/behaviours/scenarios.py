@@ -11,7 +11,7 @@ from vicarious.behaviours.ch_demonstrators import demonstrator_one, demonstrator
 from vicarious.behaviours.demonstrator import Demonstrator
 from vicarious.behaviours.foraging import Behaviour
 from vicarious.behaviours.teacher import ForagingTeacher
-from vicarious.errors import ConfigError
+from vicarious.errors import ConfigError, check_seed
 from vicarious.world import (
     WorldConfig,
     ch_demo1_scene,
@@ -117,4 +117,5 @@ def scenario_seeds(seed: int) -> tuple[np.random.Generator, int]:
     The world is seeded with ``seed`` itself (so a trace's ``seed`` is the one given on
     the command line); the scene draws from the independent stream (seed, 1).
     """
+    seed = check_seed(seed, "scenario_seeds")
     return np.random.default_rng(np.random.SeedSequence([seed, 1])), seed

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 from collections.abc import Sequence
+from typing import NoReturn
 
 from vicarious import __version__
 from vicarious.cli import (
@@ -35,8 +36,16 @@ COMMAND_GROUPS = (
 )
 
 
+class _OneLineParser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line (the project's rule for bad input)."""
+
+    def error(self, message: str) -> NoReturn:
+        """Print ``PROG: error: MESSAGE`` and exit with status 2."""
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _OneLineParser(
         prog="vicarious",
         description="Robots that learn by watching: the CH and GMMH reproductions.",
     )
@@ -53,7 +62,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     Bad input exits with status 2 and one line on stderr; a command may return another
     status (``vicarious plan`` returns 1 when there is no plan).
     """
-    args = _parser().parse_args(argv)
+    try:
+        args = _parser().parse_args(argv)
+    except SystemExit as exc:  # --help, --version, or a usage error already printed
+        return exc.code if isinstance(exc.code, int) else 2
     try:
         status: int | None = args.handler(args)
     except (VicariousError, PlanningError, SegmentationError, ReactiveError) as exc:

@@ -8,6 +8,7 @@ import json
 from pathlib import Path
 from typing import Any
 
+from vicarious.cli._args import seed
 from vicarious.errors import VicariousError
 from vicarious.experiments import EXPERIMENTS, make_config, run_experiment
 from vicarious.experiments.demo import run_demo
@@ -23,13 +24,13 @@ def add_commands(sub: Any) -> None:
     run = sub.add_parser("run", help="run one experiment and write DIR/EXPERIMENT/results.json")
     run.add_argument("experiment", help="experiment name (see `vicarious list`)")
     run.add_argument("--quick", action="store_true", help="a small version, for a quick look")
-    run.add_argument("--seed", type=int, default=None, help="root seed (default: the config's)")
+    run.add_argument("--seed", type=seed, default=None, help="root seed (default: the config's)")
     run.add_argument("--out", type=Path, default=Path("runs"), help="output folder (default: runs)")
     run.set_defaults(handler=_run)
 
     demo = sub.add_parser("demo", help="robots in each arena, every demonstrator recorded")
     demo.add_argument("--out", type=Path, default=Path("runs/demo"), help="default: runs/demo")
-    demo.add_argument("--seed", type=int, default=0, help="seed of the scenes (default: 0)")
+    demo.add_argument("--seed", type=seed, default=0, help="seed of the scenes (default: 0)")
     demo.set_defaults(handler=_demo)
 
 

@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 
 from vicarious.behaviours import Behaviour
+from vicarious.cli._args import seed
 from vicarious.errors import ConfigError
 from vicarious.foraging import (
     PENALTIES,
@@ -36,7 +37,7 @@ def add_commands(sub: Any) -> None:
     train.add_argument("--setup", choices=("A", "B"), default="A", help="GMMH §5 setup")
     train.add_argument("--variant", choices=[v.value for v in StateVariant], default="euclidean")
     train.add_argument("--filtered", action="store_true", help="keep unique vectors only")
-    train.add_argument("--seed", type=int, default=0, help="root seed (default 0)")
+    train.add_argument("--seed", type=seed, default=0, help="root seed (default 0)")
     train.add_argument("--out", type=Path, required=True, help="directory for the files")
     train.set_defaults(handler=_train)
 
@@ -45,7 +46,7 @@ def add_commands(sub: Any) -> None:
     recall.add_argument("--series", type=int, choices=(1, 2, 3, 4), default=3)
     recall.add_argument("--runs", type=int, default=5, help="recall episodes (default 5)")
     recall.add_argument("--vote", choices=("nearest", "knn"), default="nearest")
-    recall.add_argument("--seed", type=int, default=0, help="seed of the recall scenes")
+    recall.add_argument("--seed", type=seed, default=0, help="seed of the recall scenes")
     recall.set_defaults(handler=_recall)
 
 

@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from vicarious.cli._args import seed
 from vicarious.demonstration import animate, annotation
 from vicarious.errors import ConfigError
 from vicarious.execution import MAX_TIME, event_panel, save_run
@@ -22,7 +23,7 @@ def add_commands(sub: Any) -> None:
         help="run the full-planning imitator once and keep the run (draw it with `show`)",
     )
     cmd.add_argument("--out", type=Path, required=True, help="run directory to write")
-    cmd.add_argument("--seed", type=int, default=0, help="root seed of full-planning (default 0)")
+    cmd.add_argument("--seed", type=seed, default=0, help="root seed of full-planning (default 0)")
     cmd.add_argument(
         "--run", type=int, default=0, help="which of the experiment's runs (default 0)"
     )

@@ -10,7 +10,7 @@ import numpy as np
 import numpy.typing as npt
 
 from vicarious.demonstration import Trace
-from vicarious.errors import DataError
+from vicarious.errors import DataError, check_seed
 from vicarious.execution.inputs import module_input
 from vicarious.execution.modules import ReactiveModule
 from vicarious.planning import Operator, OperatorLearner
@@ -77,7 +77,7 @@ def observe(
     operators = OperatorLearner().fit(segs).operators_
     modules: dict[str, ReactiveModule] = {}
     sources: dict[str, tuple[str, str]] = {}
-    seeds = np.random.SeedSequence([seed, 11]).generate_state(len(operators))
+    seeds = np.random.SeedSequence([check_seed(seed, "observe"), 11]).generate_state(len(operators))
     for op, (trace, span), s in zip(operators, spans, seeds, strict=True):
         module = ReactiveModule.create(op.name, colours, int(s))
         world = trace.world_at(span[0])

@@ -7,7 +7,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from vicarious.errors import ConfigError
+from vicarious.errors import ConfigError, check_seed
 
 __all__ = [
     "EXPERIMENTS",
@@ -123,4 +123,7 @@ def make_config(experiment: Experiment, **overrides: Any) -> Any:
             f"experiment {experiment.name!r}: unknown config field(s) {unknown}; "
             f"known: {sorted(names)}"
         )
+    # Every experiment's randomness grows from its root seed through numpy's
+    # SeedSequence, which takes whole numbers ≥ 0 only.
+    check_seed(overrides.get("seed", 0), f"experiment {experiment.name!r}")
     return experiment.config_type(**overrides)

@@ -20,7 +20,7 @@ from vicarious.behaviours import (
     steer_to,
 )
 from vicarious.demonstration import RecordingWorld, Trace, animate, annotation, record, save_trace
-from vicarious.errors import ConfigError
+from vicarious.errors import ConfigError, check_seed
 from vicarious.execution import MAX_TIME, Imitator, event_panel, observe, record_run, save_run
 from vicarious.experiments.full_planning import COLOURS, distinct_plans
 from vicarious.experiments.planning_ch import GOAL
@@ -305,6 +305,7 @@ def run_demo(
     """
     if max_steps < 1:
         raise ConfigError(f"demo: max_steps must be ≥ 1, got {max_steps}")
+    seed = check_seed(seed, "demo")
     start = time.perf_counter()
     gif, lines = _overview(out, seed, max_steps)
     chosen = RECORDED if recorded is None else recorded

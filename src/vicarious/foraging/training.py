@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from vicarious.behaviours import Behaviour, ForagingAgent, correct_behaviour
-from vicarious.errors import ConfigError
+from vicarious.errors import ConfigError, check_seed
 from vicarious.foraging.experience import ExperienceFile, encode
 from vicarious.perception import ForagingState, StateVariant
 from vicarious.world import World, gmmh_training_scene
@@ -123,6 +123,7 @@ def training_pool(
     seed: int, n_complete: int = 10, n_incomplete: int = 0
 ) -> tuple[TrainingEpisode, ...]:
     """The pool of training episodes: ``n_complete`` in setup A, ``n_incomplete`` in B."""
+    seed = check_seed(seed, "training_pool")
     seeds = np.random.SeedSequence([seed, 5]).generate_state(n_complete + n_incomplete)
     out = [train_episode("A", int(s)) for s in seeds[:n_complete]]
     out += [train_episode("B", int(s)) for s in seeds[n_complete:]]
