@@ -8,6 +8,7 @@ import imageio.v3 as iio
 import pytest
 
 from vicarious.cli import main
+from vicarious.cli.demonstrations import default_stride
 from vicarious.demonstration import load_trace
 
 
@@ -80,3 +81,7 @@ def test_imitate_writes_a_run_that_show_draws_with_its_events(
     for bad in (["--max-time", "0"], ["--seed", "-1"], ["--run", "-1"]):
         assert main(["imitate", "--out", str(tmp_path / "bad"), *bad]) == 2
         assert not (tmp_path / "bad").exists()
+
+
+def test_show_draws_at_most_about_a_thousand_frames_by_default() -> None:
+    assert [default_stride(n) for n in (10, 2000, 2001, 149_902)] == [2, 2, 3, 150]

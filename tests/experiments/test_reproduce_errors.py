@@ -128,6 +128,8 @@ def test_bad_numbers_are_refused(tmp_path: Path) -> None:
     assert run(tmp_path, "--only", "world-crossing", "--seeds", "0") == 2
     assert run(tmp_path, "--only", "world-crossing", "--jobs", "0") == 2
     assert run(tmp_path, "--only", "world-crossing", "--scheduler", "tcp://x:1") == 2
+    # Refused before anything is written: no store is started for a run that cannot run.
+    assert not any(tmp_path.iterdir())
 
 
 def test_report_of_an_empty_directory_is_refused(tmp_path: Path) -> None:

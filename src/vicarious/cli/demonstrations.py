@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
 from typing import Any
@@ -13,7 +14,10 @@ from vicarious.demonstration import FPS, animate, annotation, load_trace, record
 from vicarious.errors import VicariousError
 from vicarious.execution import event_panel, load_events
 
-__all__ = ["add_commands"]
+__all__ = ["MAX_SHOWN", "add_commands", "default_stride"]
+
+#: ``show`` draws at most about this many frames unless ``--every`` is given.
+MAX_SHOWN = 1000
 
 
 def add_commands(sub: Any) -> None:
@@ -31,9 +35,22 @@ def add_commands(sub: Any) -> None:
         "demo", type=Path, help="a directory written by `vicarious record` or `vicarious imitate`"
     )
     show.add_argument("--out", type=Path, required=True, help="the GIF to write")
-    show.add_argument("--every", type=int, default=2, help="draw every N-th frame (default 2)")
+    show.add_argument(
+        "--every",
+        type=int,
+        default=None,
+        help=f"draw every N-th frame (default 2, or more to draw at most {MAX_SHOWN:,} frames)",
+    )
     show.add_argument("--fps", type=float, default=10.0, help="GIF frames per second (default 10)")
     show.set_defaults(handler=_show)
+
+
+def default_stride(n_frames: int) -> int:
+    """``show``'s frame stride: 2, or more so that at most ``MAX_SHOWN`` frames are drawn.
+
+    An imitator run is about 150,000 frames; drawing every other one would take an hour.
+    """
+    return max(2, math.ceil(n_frames / MAX_SHOWN))
 
 
 def _record(args: argparse.Namespace) -> None:
@@ -71,13 +88,14 @@ def _show(args: argparse.Namespace) -> None:
     # beside each frame (CH §3.6's failures, backtracks and repairs, as they happen).
     log = load_events(args.demo)
     annotate = annotation if log is None else event_panel(log, annotation)
+    every = default_stride(len(trace)) if args.every is None else args.every
     path = animate(
         trace,
         args.out,
-        every=args.every,
+        every=every,
         fps=args.fps,
         progress=sys.stderr.isatty(),
         annotate=annotate,
     )
     extra = "" if log is None else f" and {len(log.events)} events"
-    print(f"{trace.scenario}: {len(trace)} frames{extra} -> {path}")
+    print(f"{trace.scenario}: {len(trace)} frames{extra}, every {every} drawn -> {path}")

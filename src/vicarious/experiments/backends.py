@@ -14,7 +14,7 @@ from joblib import Parallel, delayed
 from vicarious.errors import ConfigError
 from vicarious.experiments.tasks import Job, execute
 
-__all__ = ["BACKENDS", "CONNECT_TIMEOUT_S", "run_dask", "run_jobs", "run_local"]
+__all__ = ["BACKENDS", "CONNECT_TIMEOUT_S", "check_backend", "run_dask", "run_jobs", "run_local"]
 
 #: Seconds to wait for a Dask scheduler before giving up (our choice: fail fast).
 CONNECT_TIMEOUT_S = 5.0
@@ -88,17 +88,26 @@ def run_jobs(
     """Run ``jobs`` on ``backend`` (``local`` or ``dask``).
 
     Raises:
+        ConfigError: as ``check_backend``.
+    """
+    check_backend(backend, n_jobs, scheduler)
+    if backend == "local":
+        return run_local(jobs, n_jobs)
+    return run_dask(jobs, n_jobs, scheduler)
+
+
+def check_backend(backend: str, n_jobs: int, scheduler: str | None) -> None:
+    """Refuse settings no backend can run, before anything is started or written.
+
+    Raises:
         ConfigError: for an unknown backend, ``n_jobs`` < 1, or a scheduler with ``local``.
     """
     if n_jobs < 1:
         raise ConfigError(f"--jobs must be ≥ 1, got {n_jobs}")
-    if backend == "local":
-        if scheduler is not None:
-            raise ConfigError("--scheduler needs --backend dask")
-        return run_local(jobs, n_jobs)
-    if backend == "dask":
-        return run_dask(jobs, n_jobs, scheduler)
-    raise ConfigError(f"unknown backend {backend!r} (known: {', '.join(BACKENDS)})")
+    if backend not in BACKENDS:
+        raise ConfigError(f"unknown backend {backend!r} (known: {', '.join(BACKENDS)})")
+    if backend == "local" and scheduler is not None:
+        raise ConfigError("--scheduler needs --backend dask")
 
 
 #: The backends by name.

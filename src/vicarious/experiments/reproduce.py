@@ -22,7 +22,7 @@ from tqdm import tqdm
 
 from vicarious import __version__
 from vicarious.errors import ConfigError, DataError, VicariousError
-from vicarious.experiments.backends import run_jobs
+from vicarious.experiments.backends import check_backend, run_jobs
 from vicarious.experiments.base import EXPERIMENTS, make_config
 from vicarious.experiments.results import RESULTS_SCHEMA_VERSION, to_json
 from vicarious.experiments.store import STORE_NAME, STORE_VERSION, TaskStore
@@ -228,6 +228,7 @@ def reproduce(options: ReproduceOptions) -> tuple[list[Finalized], list[str]]:
     Returns:
         The finalized experiments and notes for the user (repairs, counts).
     """
+    check_backend(options.backend, options.jobs, options.scheduler)
     jobs = plan_jobs(options.only, options.quick, options.seeds)
     store = _open_run(options, jobs)
     notes = list(store.warnings)
