@@ -75,7 +75,7 @@ def test_imitate_writes_a_run_that_show_draws_with_its_events(
     assert (run / "meta" / "events.json").exists() and iio.imread(gif, index=None).shape[0] > 2
     shown = tmp_path / "shown.gif"
     assert main(["show", str(run), "--out", str(shown), "--every", "500"]) == 0
-    assert "events ->" in capsys.readouterr().out
+    assert "events, every 500 drawn ->" in capsys.readouterr().out
     assert iio.imread(shown, index=None).shape == iio.imread(gif, index=None).shape
     assert main(["imitate", "--out", str(run), "--every", "0"]) == 2
     for bad in (["--max-time", "0"], ["--seed", "-1"], ["--run", "-1"]):
