@@ -36,6 +36,7 @@ def test_mixed_variants_and_missing_files_are_errors(
     err = capsys.readouterr().err
     assert "variant" in err and err.count("\n") == 1
     assert main(["forage", "recall", str(tmp_path / "none")]) == 2
+    assert main(["forage", "recall", str(a), "--runs", "0"]) == 2
     b = tmp_path / "b"
     assert main(["forage", "train", "--episodes", "1", "--setup", "B", "--out", str(b)]) == 0
     assert main(["forage", "recall", str(b), "--runs", "1"]) == 2  # only incomplete files

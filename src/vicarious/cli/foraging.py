@@ -70,6 +70,8 @@ _SERIES = {1: (True, 1, 500), 2: (False, 2, 700), 3: (False, 2, 800), 4: (False,
 
 
 def _recall(args: argparse.Namespace) -> None:
+    if args.runs < 1:
+        raise ConfigError(f"forage recall: --runs must be ≥ 1, got {args.runs}")
     files = [f for d in args.dirs for f in load_experience_dir(d)]
     learner = RecallLearner(vote=args.vote).fit(files)
     counts = Counter(Behaviour(int(b)).name for f in files for b in f.behaviours)
