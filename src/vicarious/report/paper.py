@@ -31,7 +31,17 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "Our demonstrator pauses one frame at each +1 signal",
         "On the frame it sees a plan step complete it stands still and signals +1; the next "
         "step starts on the next frame. This makes the true boundaries crisp in the action "
-        "stream, which the CH demonstrator may not have done.",
+        "stream, which the CH demonstrator may not have done. Our rest-change segmenter "
+        "relies on these rests (without them its Khepera F1 falls to 0.10); tango's exact "
+        "recall does not gain from removing them (its misses come from the 2-frame pick-up "
+        "and drop steps, shorter than its window of 4).",
+    ),
+    (
+        "Beyond the paper: real smart-watch recordings (segmentation)",
+        "A fourth data set, motion, is REAL: BasicMotions (UEA archive), bouts of standing, "
+        "walking, running and badminton joined end to end. It has no paper value; it shows "
+        "which segmenters hold up on sensor data nobody here generated (normal-change does, "
+        "rest-change's rest mode does not).",
     ),
     (
         "Vicarious learning decides once a second (CH Figs. 3-4)",
