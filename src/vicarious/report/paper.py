@@ -32,7 +32,7 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "On the frame it sees a plan step complete it stands still and signals +1; the next "
         "step starts on the next frame. This makes the true boundaries crisp in the action "
         "stream, which the CH demonstrator may not have done. Our rest-change segmenter "
-        "relies on these rests (without them its Khepera F1 falls to 0.10); tango's exact "
+        "relies on these rests (without them its Khepera F1 at ±2 falls to 0.19); tango's exact "
         "recall does not gain from removing them (its misses come from the 2-frame pick-up "
         "and drop steps, shorter than its window of 4).",
     ),
