@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from typing import Any, ClassVar
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -263,9 +263,25 @@ class NormalChangeSegmenter(RestChangeSegmenter):
     5 samples (half a second at 10 Hz).
     """
 
-    #: The settings that differ from ``rest-change``'s.
-    DEFAULTS: ClassVar[dict[str, Any]] = {"mode": "change", "cost": "normal", "min_size": 5}
-
-    def __init__(self, **settings: Any) -> None:
-        """Take any of ``RestChangeSegmenter``'s settings; ``DEFAULTS`` fill the rest."""
-        super().__init__(**{**self.DEFAULTS, **settings})
+    # Explicit keyword settings with their defaults, as every learner here has
+    # (architecture: scikit-learn's estimator shape), rather than **kwargs.
+    def __init__(
+        self,
+        *,
+        rest_level: float = 4.0,
+        min_rests: int = 3,
+        penalty_factor: float = 1.0,
+        min_size: int = 5,
+        scale_floor: float = 0.01,
+        mode: str = "change",
+        cost: str = "normal",
+    ) -> None:
+        super().__init__(
+            rest_level=rest_level,
+            min_rests=min_rests,
+            penalty_factor=penalty_factor,
+            min_size=min_size,
+            scale_floor=scale_floor,
+            mode=mode,
+            cost=cost,
+        )
