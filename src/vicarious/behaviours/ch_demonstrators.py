@@ -15,6 +15,7 @@ from vicarious.behaviours.reactive import (
     nearest_of_colour,
 )
 from vicarious.errors import ConfigError
+from vicarious.perception.wall import wall_blocks, wall_complete
 from vicarious.world import WALL_LENGTH, Colour, World, wall_slots
 
 __all__ = [
@@ -29,8 +30,6 @@ __all__ = [
 #: Gap left between a carried object and the one it is brought to, metres (our choice):
 #: dropped there it makes a Near-XY-Collection (edge gap ≤ 2 cm).
 DROP_GAP = 0.006
-#: A wall block counts as placed within this distance of its slot (our choice).
-SLOT_TOLERANCE = 0.015
 #: The builder waits this far in front of the wall before placing (our choice).
 WALL_APPROACH = 0.20
 
@@ -105,32 +104,21 @@ def demonstrator_two() -> PlanDemonstrator:
     )
 
 
-def wall_complete(world: World) -> bool:
-    """Every wall slot holds a white block (CH §4.3, spec §3: a wall of 5)."""
-    room = world.arena.rooms[0]
-    blocks = [o for o in world.objects if o.colour is Colour.WHITE and o.active]
-    return all(
-        any(math.hypot(o.x - sx, o.y - sy) <= SLOT_TOLERANCE for o in blocks)
-        for sx, sy in wall_slots(room)
-    )
-
-
-def wall_builder() -> PlanDemonstrator:
+def wall_builder(cycles: int = WALL_LENGTH) -> PlanDemonstrator:
     """CH §4.3: go to a block, pick it up, bring it to the wall, move to the end, drop — ×5.
 
     The wall grows from the left marker; each block is put down from the arena side,
-    facing the wall.
+    facing the wall. ``cycles`` < 5 places only that many blocks (the imitator of CH
+    §4.3 watches one cycle).
+
+    Raises:
+        ConfigError: unless 1 ≤ ``cycles`` ≤ ``WALL_LENGTH``.
     """
+    if not 1 <= cycles <= WALL_LENGTH:
+        raise ConfigError(f"wall building: cycles must be in 1..{WALL_LENGTH}, got {cycles}")
 
     def go_block(world: World) -> Approach:
-        room = world.arena.rooms[0]
-        slots = wall_slots(room)
-        in_wall = {
-            j
-            for j, o in enumerate(world.objects)
-            if any(math.hypot(o.x - sx, o.y - sy) <= SLOT_TOLERANCE for sx, sy in slots)
-        }
-        target = nearest_of_colour(world, 0, Colour.WHITE, exclude=tuple(in_wall))
+        target = nearest_of_colour(world, 0, Colour.WHITE, exclude=tuple(wall_blocks(world)))
         if target is None:
             raise ConfigError("wall building: no loose white block left")
         return Approach(0, target)
@@ -148,7 +136,7 @@ def wall_builder() -> PlanDemonstrator:
         return make
 
     steps: list[PlanStep] = []
-    for k in range(WALL_LENGTH):
+    for k in range(cycles):
         steps += [
             PlanStep("Go-Block", go_block),
             PlanStep("Pickup-Block", lambda w: PickUp(0)),

@@ -4,10 +4,16 @@ from __future__ import annotations
 
 from vicarious.execution.events import Event, EventLog
 from vicarious.execution.imitator import MAX_TIME, Imitator, ImitatorOutcome
-from vicarious.execution.inputs import input_names, module_input
+from vicarious.execution.inputs import (
+    ColourSensor,
+    ModuleSensor,
+    WallSensor,
+    input_names,
+    module_input,
+)
 from vicarious.execution.modules import DECISION_STEPS, PRIMITIVES, ReactiveModule
 from vicarious.execution.monitor import RHO, T0, StepMonitor
-from vicarious.execution.observe import Observed, observe, segments_of
+from vicarious.execution.observe import Observed, Perceive, observe, segments_of
 from vicarious.execution.recording import (
     EVENTS_PATH,
     IDLE_LABEL,
@@ -17,6 +23,8 @@ from vicarious.execution.recording import (
     record_run,
     save_run,
 )
+from vicarious.execution.sequence import SequenceImitator, resume_step
+from vicarious.execution.step import execute_step
 
 __all__ = [
     "DECISION_STEPS",
@@ -26,20 +34,27 @@ __all__ = [
     "PRIMITIVES",
     "RHO",
     "T0",
+    "ColourSensor",
     "Event",
     "EventLog",
     "Imitator",
     "ImitatorOutcome",
+    "ModuleSensor",
     "Observed",
+    "Perceive",
     "ReactiveModule",
+    "SequenceImitator",
     "StepMonitor",
+    "WallSensor",
     "event_panel",
+    "execute_step",
     "frame_labels",
     "input_names",
     "load_events",
     "module_input",
     "observe",
     "record_run",
+    "resume_step",
     "save_run",
     "segments_of",
 ]

@@ -8,9 +8,10 @@ from dataclasses import dataclass
 
 from vicarious.errors import ConfigError
 from vicarious.execution.events import EventLog
-from vicarious.execution.modules import ReactiveModule, execute_primitive
+from vicarious.execution.modules import ReactiveModule
 from vicarious.execution.monitor import RHO, T0, StepMonitor
 from vicarious.execution.observe import Observed
+from vicarious.execution.step import execute_step
 from vicarious.perception import conditions
 from vicarious.planning import D_MAX, Operator, Plan, Task, backtrack, dfid
 from vicarious.world import World
@@ -126,32 +127,20 @@ class Imitator:
     # -- reactive layer ------------------------------------------------------
     def _execute(self, op: Operator, world: World, start: float) -> StepMonitor:
         """Run ``op``'s module until its effects hold or its timeout runs out."""
-        module = self.modules[op.name.rstrip(DEPRECATED_MARK)]
-        monitor = StepMonitor(op, world.time, self.t0, self.rho)
-        self.log.add(world.time, world.t, "step-started", operator=op.name)
-        primitive = module.begin(world, self.robot)
         self.current = op.name
-        while True:
-            execute_primitive(world, self.robot, primitive)
-            if self.watch is not None:
-                self.watch(world, self)
-            status = monitor.update(conditions(world, self.robot), world.time)
-            done = status == "succeeded"
-            if status == "failed" or world.time - start >= self.max_time:
-                module.stop()
-                self.log.add(
-                    world.time,
-                    world.t,
-                    "step-failed",
-                    operator=op.name,
-                    suspects=sorted(monitor.suspects),
-                )
-                return monitor
-            nxt = module.learn(world, self.robot, 1.0 if done else 0.0, done)
-            if done or nxt is None:
-                self.log.add(world.time, world.t, "step-succeeded", operator=op.name)
-                return monitor
-            primitive = nxt
+        watch = self.watch
+        return execute_step(
+            op,
+            self.modules[op.name.rstrip(DEPRECATED_MARK)],
+            world,
+            self.robot,
+            t0=self.t0,
+            rho=self.rho,
+            perceive=conditions,
+            log=self.log,
+            deadline=start + self.max_time,
+            watch=None if watch is None else (lambda w: watch(w, self)),
+        )
 
     def _repair_operator(self, op: Operator, suspects: frozenset[str], world: World) -> None:
         """CH §3.6: keep a copy of the original as deprecated, delete the effects never seen."""

@@ -3,15 +3,25 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 import numpy.typing as npt
 
 from vicarious.perception import NEAR_RADIUS, SECTORS
-from vicarious.world import Arm, Colour, World
+from vicarious.perception.wall import next_free_slot, wall_blocks
+from vicarious.world import Arm, Colour, Robot, World
 from vicarious.world.physics import wrap_angle
 
-__all__ = ["INPUTS_PER_COLOUR", "input_names", "module_input"]
+__all__ = [
+    "INPUTS_PER_COLOUR",
+    "ColourSensor",
+    "ModuleSensor",
+    "WallSensor",
+    "input_names",
+    "module_input",
+]
 
 #: Per colour: object left / front / right (CH §4.2's sectors), dead ahead (±10°), near
 #: (within 15 cm), in the claw (at the grasp point), held. The VL task's input extended
@@ -20,46 +30,129 @@ __all__ = ["INPUTS_PER_COLOUR", "input_names", "module_input"]
 INPUTS_PER_COLOUR = 7
 _CLAW = 0.015
 _AHEAD = math.radians(10.0)
+_PARTS = ("left", "front", "right", "ahead", "near", "claw", "held")
+
+
+class ModuleSensor(Protocol):
+    """What a reactive module reads: a fixed-length vector for a robot of a world."""
+
+    @property
+    def n_inputs(self) -> int:
+        """Length of the vector."""
+        ...
+
+    def __call__(self, world: World, robot: int) -> npt.NDArray[np.float64]:
+        """The input of robot ``robot``."""
+        ...
 
 
 def input_names(colours: tuple[Colour, ...]) -> tuple[str, ...]:
     """Names of the input's components for ``colours``."""
-    parts = ("left", "front", "right", "ahead", "near", "claw", "held")
-    names = [f"{c.name.lower()}-{p}" for c in colours for p in parts]
+    names = [f"{c.name.lower()}-{p}" for c in colours for p in _PARTS]
     return (*names, "barrier", "arm-up")
 
 
-def module_input(world: World, robot: int, colours: tuple[Colour, ...]) -> npt.NDArray[np.float64]:
+def _point(
+    out: npt.NDArray[np.float64], base: int, me: Robot, x: float, y: float, radius: float
+) -> None:
+    """Set group ``base``'s left/front/right, ahead, near and claw inputs for a point."""
+    bearing = wrap_angle(math.atan2(y - me.y, x - me.x) - me.theta)
+    for s, (lo, hi) in enumerate(SECTORS):
+        if lo <= bearing <= hi:
+            out[base + s] = 1.0
+    if abs(bearing) <= _AHEAD:
+        out[base + 3] = 1.0
+    if math.hypot(x - me.x, y - me.y) - radius <= NEAR_RADIUS:
+        out[base + 4] = 1.0
+    gx, gy = me.grasp_point
+    if math.hypot(x - gx, y - gy) <= _CLAW:
+        out[base + 5] = 1.0
+
+
+def _gripper(out: npt.NDArray[np.float64], me: Robot) -> None:
+    out[-2] = 1.0 if me.barrier >= 0 else 0.0
+    out[-1] = 1.0 if me.arm is Arm.UP else 0.0
+
+
+def module_input(
+    world: World,
+    robot: int,
+    colours: tuple[Colour, ...],
+    *,
+    exclude: frozenset[int] = frozenset(),
+) -> npt.NDArray[np.float64]:
     """The input of robot ``robot``'s modules, read with the map sensor (CH §4).
 
     Applied to the demonstrator's index it is the imitator's own sensor model placed at
-    the demonstrator's pose, which is what vicarious priming feeds (CH §3.2).
+    the demonstrator's pose, which is what vicarious priming feeds (CH §3.2). Objects in
+    ``exclude`` are not seen.
     """
     me = world.robots[robot]
-    gx, gy = me.grasp_point
     out = np.zeros(len(colours) * INPUTS_PER_COLOUR + 2)
     index = {c: k for k, c in enumerate(colours)}
     for j in world.objects_in_room(me.room):
         o = world.objects[j]
         k = index.get(o.colour)
-        if k is None:
+        if k is None or j in exclude:
             continue
         base = k * INPUTS_PER_COLOUR
         if o.held_by == robot:
             out[base + 6] = 1.0
-            continue
-        if not o.active:
-            continue
-        bearing = wrap_angle(math.atan2(o.y - me.y, o.x - me.x) - me.theta)
-        for s, (lo, hi) in enumerate(SECTORS):
-            if lo <= bearing <= hi:
-                out[base + s] = 1.0
-        if abs(bearing) <= _AHEAD:
-            out[base + 3] = 1.0
-        if math.hypot(o.x - me.x, o.y - me.y) - o.radius <= NEAR_RADIUS:
-            out[base + 4] = 1.0
-        if math.hypot(o.x - gx, o.y - gy) <= _CLAW:
-            out[base + 5] = 1.0
-    out[-2] = 1.0 if me.barrier >= 0 else 0.0
-    out[-1] = 1.0 if me.arm is Arm.UP else 0.0
+        elif o.active:
+            _point(out, base, me, o.x, o.y, o.radius)
+    _gripper(out, me)
     return out
+
+
+@dataclass(frozen=True)
+class ColourSensor:
+    """``module_input`` for a fixed tuple of colours (the full-planning modules)."""
+
+    colours: tuple[Colour, ...]
+
+    @property
+    def n_inputs(self) -> int:
+        """Seven inputs per colour and two for the gripper."""
+        return len(self.colours) * INPUTS_PER_COLOUR + 2
+
+    def __call__(self, world: World, robot: int) -> npt.NDArray[np.float64]:
+        """The input of robot ``robot``."""
+        return module_input(world, robot, self.colours)
+
+
+@dataclass(frozen=True)
+class WallSensor:
+    """The wall builder's input: loose blocks, markers, the wall's blocks, its end [P].
+
+    The colour groups of ``module_input`` for white (blocks not in the wall) and yellow
+    (the markers), a group for the wall's blocks, and one for the wall's end (the next
+    free slot, "in the claw" when the grasp point is there), then the gripper.
+    """
+
+    @property
+    def n_inputs(self) -> int:
+        """Four groups of seven and two for the gripper."""
+        return 4 * INPUTS_PER_COLOUR + 2
+
+    def __call__(self, world: World, robot: int) -> npt.NDArray[np.float64]:
+        """The input of robot ``robot``."""
+        in_wall = wall_blocks(world)
+        out = np.zeros(self.n_inputs)
+        out[: 2 * INPUTS_PER_COLOUR] = module_input(
+            world, robot, (Colour.WHITE, Colour.YELLOW), exclude=in_wall
+        )[:-2]
+        me = world.robots[robot]
+        for j in in_wall:
+            o = world.objects[j]
+            _point(out, 2 * INPUTS_PER_COLOUR, me, o.x, o.y, o.radius)
+        end = next_free_slot(world)
+        if end is not None:
+            _point(out, 3 * INPUTS_PER_COLOUR, me, end[0], end[1], 0.0)
+        _gripper(out, me)
+        return out
+
+    @staticmethod
+    def names() -> tuple[str, ...]:
+        """Names of the input's components."""
+        groups = ("white", "yellow", "wall", "wall-end")
+        return (*(f"{g}-{p}" for g in groups for p in _PARTS), "barrier", "arm-up")

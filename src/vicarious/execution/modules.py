@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
 import numpy.typing as npt
 
-from vicarious.execution.inputs import INPUTS_PER_COLOUR, module_input
+from vicarious.execution.inputs import ColourSensor, ModuleSensor
 from vicarious.reactive import WatkinsQLambda
 from vicarious.world import Action, Colour, World
 from vicarious.world import constants as WC
@@ -30,8 +31,15 @@ _DRIVE = {
 }
 
 
-def execute_primitive(world: World, robot: int, primitive: int) -> int:
+def execute_primitive(
+    world: World, robot: int, primitive: int, until: Callable[[World], bool] | None = None
+) -> int:
     """Carry out ``primitive`` for robot ``robot``; every other robot stands still.
+
+    Args:
+        until: Checked after each world step of a drive primitive; when it becomes
+            true the primitive stops there (the planning layer watching the
+            operator's effects at the world's rate; off for the full-planning run).
 
     Returns:
         The world steps it took.
@@ -40,8 +48,10 @@ def execute_primitive(world: World, robot: int, primitive: int) -> int:
     if primitive in _DRIVE:
         idle[robot] = _DRIVE[primitive]
         steps = DECISION_STEPS if primitive == 0 else TURN_STEPS
-        for _ in range(steps):
+        for k in range(steps):
             world.step(idle)
+            if until is not None and until(world):
+                return k + 1
         return steps
     # grasp: close, then raise; release: lower, then open (the world applies arm first).
     first, second = (
@@ -61,26 +71,29 @@ class ReactiveModule:
 
     Attributes:
         name: The operator it belongs to.
-        colours: The colours its input covers.
+        sensor: What its input reads (``ColourSensor`` for the full-planning modules).
         learner: The Q(λ) learner (CH §4.2's constants).
         primed: How many vicarious signals primed it, by sign.
     """
 
     name: str
-    colours: tuple[Colour, ...]
+    sensor: ModuleSensor
     learner: WatkinsQLambda
     primed: dict[int, int] = field(default_factory=lambda: {1: 0, -1: 0})
     _action: int | None = None
 
     @classmethod
-    def create(cls, name: str, colours: tuple[Colour, ...], seed: int) -> ReactiveModule:
-        """A fresh module for operator ``name``."""
-        n_inputs = len(colours) * INPUTS_PER_COLOUR + 2
-        return cls(name, colours, WatkinsQLambda(n_inputs, len(PRIMITIVES), seed=seed))
+    def create(
+        cls, name: str, sensor: ModuleSensor | tuple[Colour, ...], seed: int
+    ) -> ReactiveModule:
+        """A fresh module for operator ``name`` reading ``sensor`` (or those colours)."""
+        if isinstance(sensor, tuple):
+            sensor = ColourSensor(sensor)
+        return cls(name, sensor, WatkinsQLambda(sensor.n_inputs, len(PRIMITIVES), seed=seed))
 
     def sense(self, world: World, robot: int) -> npt.NDArray[np.float64]:
         """The module's input for robot ``robot``."""
-        return module_input(world, robot, self.colours)
+        return self.sensor(world, robot)
 
     def prime(self, x_m: npt.NDArray[np.float64], signal: int) -> None:
         """Vicarious priming on a demonstrator's signal at its input (CH §3.2)."""

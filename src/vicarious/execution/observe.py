@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -11,12 +11,15 @@ import numpy.typing as npt
 
 from vicarious.demonstration import Trace
 from vicarious.errors import DataError, check_seed
-from vicarious.execution.inputs import module_input
+from vicarious.execution.inputs import ColourSensor, ModuleSensor
 from vicarious.execution.modules import ReactiveModule
 from vicarious.planning import Operator, OperatorLearner
-from vicarious.world import Colour
+from vicarious.world import Colour, World
 
-__all__ = ["Observed", "observe", "segments_of"]
+__all__ = ["Observed", "Perceive", "observe", "segments_of"]
+
+#: A domain's conditions: the names that hold for a robot of a world.
+Perceive = Callable[[World, int], frozenset[str]]
 
 
 @dataclass(frozen=True)
@@ -55,9 +58,11 @@ def segments_of(trace: Trace, boundaries: npt.NDArray[np.int64] | None = None) -
 
 def observe(
     traces: Sequence[Trace],
-    colours: tuple[Colour, ...],
+    colours: tuple[Colour, ...] | ModuleSensor,
     seed: int,
     boundaries: Sequence[npt.NDArray[np.int64] | None] | None = None,
+    *,
+    perceive: Perceive | None = None,
 ) -> Observed:
     """Watch each demonstration; learn an operator and prime a module per segment.
 
@@ -66,28 +71,40 @@ def observe(
     demonstrator's input (the imitator's sensor model at the demonstrator's pose) at
     its positive signal, the segment's end, and at every negative signal within it
     (with another segmenter, the segment's end counts as the positive signal).
+
+    Args:
+        colours: The colours the modules see, or the modules' sensor.
+        perceive: The domain's conditions of a robot in a world (default: the
+            conditions recorded in the trace, Figure 6's).
     """
+    sensor = ColourSensor(colours) if isinstance(colours, tuple) else colours
+
+    def conditions_at(trace: Trace, t: int) -> frozenset[str]:
+        if perceive is None:
+            return trace.conditions_at(t)
+        return perceive(trace.world_at(t), trace.demonstrator_robot)
+
     segs: list[tuple[frozenset[str], frozenset[str]]] = []
     spans: list[tuple[Trace, range]] = []
     for i, trace in enumerate(traces):
         cuts = None if boundaries is None else boundaries[i]
         for span in segments_of(trace, cuts):
-            segs.append((trace.conditions_at(span[0]), trace.conditions_at(span[-1])))
+            segs.append((conditions_at(trace, span[0]), conditions_at(trace, span[-1])))
             spans.append((trace, span))
     operators = OperatorLearner().fit(segs).operators_
     modules: dict[str, ReactiveModule] = {}
     sources: dict[str, tuple[str, str]] = {}
     seeds = np.random.SeedSequence([check_seed(seed, "observe"), 11]).generate_state(len(operators))
     for op, (trace, span), s in zip(operators, spans, seeds, strict=True):
-        module = ReactiveModule.create(op.name, colours, int(s))
+        module = ReactiveModule.create(op.name, sensor, int(s))
         world = trace.world_at(span[0])
         robot = trace.demonstrator_robot
         for t in span:
             if trace.signal[t] < 0:
                 trace.world_at(t, world)
-                module.prime(module_input(world, robot, colours), -1)
+                module.prime(module.sense(world, robot), -1)
         trace.world_at(span[-1], world)
-        module.prime(module_input(world, robot, colours), +1)
+        module.prime(module.sense(world, robot), +1)
         modules[op.name] = module
         sources[op.name] = (trace.scenario, trace.label_at(span[-1]))
     return Observed(operators, modules, sources)

@@ -10,6 +10,7 @@ from vicarious.perception.conditions import (
     condition_vocabulary,
     conditions,
     is_clear,
+    object_conditions,
 )
 from vicarious.perception.foraging import (
     D_CLOSE,
@@ -22,14 +23,27 @@ from vicarious.perception.foraging import (
     perceived_food,
 )
 from vicarious.perception.sectors import SECTOR_NAMES, SECTORS, sector_input
+from vicarious.perception.wall import (
+    AT_WALL_END,
+    SLOT_TOLERANCE,
+    WALL,
+    next_free_slot,
+    wall_blocks,
+    wall_complete,
+    wall_condition_vocabulary,
+    wall_conditions,
+)
 
 __all__ = [
+    "AT_WALL_END",
     "D_CLOSE",
     "D_NEXT",
     "NEAR_RADIUS",
     "PERCEPTION_RADIUS",
     "SECTORS",
     "SECTOR_NAMES",
+    "SLOT_TOLERANCE",
+    "WALL",
     "FoodDistance",
     "ForagingState",
     "PerceivedFood",
@@ -40,6 +54,12 @@ __all__ = [
     "conditions",
     "foraging_state",
     "is_clear",
+    "next_free_slot",
+    "object_conditions",
     "perceived_food",
     "sector_input",
+    "wall_blocks",
+    "wall_complete",
+    "wall_condition_vocabulary",
+    "wall_conditions",
 ]

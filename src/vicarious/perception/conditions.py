@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Collection
 from itertools import combinations
 
 from vicarious.world import World
@@ -21,6 +22,7 @@ __all__ = [
     "condition_vocabulary",
     "conditions",
     "is_clear",
+    "object_conditions",
 ]
 
 #: CH Figure 6: "Robot within fifteen cm of an object colored X" (centre to object edge).
@@ -102,37 +104,53 @@ def is_clear(world: World, obj: int, observer: int) -> bool:
     return False
 
 
-def conditions(world: World, robot: int) -> frozenset[str]:
+def object_conditions(world: World, robot: int, obj: int, name: str) -> set[str]:
+    """Near-, Nextto- and Facing-``name`` that object ``obj`` gives robot ``robot``.
+
+    Empty beyond ``PERCEPTION_RADIUS``; Clear-X and collections are left to ``conditions``.
+    """
+    me = world.robots[robot]
+    o = world.objects[obj]
+    d = math.hypot(o.x - me.x, o.y - me.y)
+    out: set[str] = set()
+    if d - o.radius > PERCEPTION_RADIUS:
+        return out
+    if d - o.radius <= NEAR_RADIUS:
+        out.add(f"Near-{name}")
+    gx, gy = me.grasp_point
+    if math.hypot(o.x - gx, o.y - gy) <= NEXTTO_TOLERANCE:
+        out.add(f"Nextto-{name}")
+        out.add(f"Near-{name}")
+    bearing = math.atan2(o.y - me.y, o.x - me.x) - me.theta
+    bearing = (bearing + math.pi) % (2.0 * math.pi) - math.pi
+    if abs(bearing) <= FACING_HALF_ANGLE:
+        out.add(f"Facing-{name}")
+    return out
+
+
+def conditions(world: World, robot: int, *, exclude: Collection[int] = ()) -> frozenset[str]:
     """The CH conditions that hold for robot ``robot``, as a frozenset of names (spec §2.1).
 
     Only objects on the floor within ``PERCEPTION_RADIUS`` of the robot count; a held
-    object gives only ``Holding-X``.
+    object gives only ``Holding-X``. Objects in ``exclude`` are not perceived (a domain
+    may describe them otherwise, as the wall domain does its wall's blocks).
     """
     me = world.robots[robot]
-    held: set[str] = set()
+    out: set[str] = set()
     if me.held >= 0:
-        held.add(f"Holding-{world.objects[me.held].colour.title}")
-    gx, gy = me.grasp_point
+        out.add(f"Holding-{world.objects[me.held].colour.title}")
     near: dict[Colour, list[int]] = {}
-    out = held
     for j in world.objects_in_room(me.room):
         o = world.objects[j]
-        if not o.active:
+        if not o.active or j in exclude:
             continue
-        d = math.hypot(o.x - me.x, o.y - me.y)
-        if d - o.radius > PERCEPTION_RADIUS:
+        if math.hypot(o.x - me.x, o.y - me.y) - o.radius > PERCEPTION_RADIUS:
             continue
         t = o.colour.title
-        if d - o.radius <= NEAR_RADIUS:
-            out.add(f"Near-{t}")
+        seen = object_conditions(world, robot, j, t)
+        out |= seen
+        if f"Near-{t}" in seen:
             near.setdefault(o.colour, []).append(j)
-        if math.hypot(o.x - gx, o.y - gy) <= NEXTTO_TOLERANCE:
-            out.add(f"Nextto-{t}")
-            out.add(f"Near-{t}")
-        bearing = math.atan2(o.y - me.y, o.x - me.x) - me.theta
-        bearing = (bearing + math.pi) % (2.0 * math.pi) - math.pi
-        if abs(bearing) <= FACING_HALF_ANGLE:
-            out.add(f"Facing-{t}")
         if f"Clear-{t}" not in out and is_clear(world, j, robot):
             out.add(f"Clear-{t}")
     for a, b in combinations(sorted(near), 2):

@@ -1,0 +1,70 @@
+"""One attempt at one operator (CH §3.5, §3.6): its module acts until success or timeout."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from vicarious.execution.events import EventLog
+from vicarious.execution.modules import ReactiveModule, execute_primitive
+from vicarious.execution.monitor import StepMonitor
+from vicarious.execution.observe import Perceive
+from vicarious.planning import Operator
+from vicarious.world import World
+
+__all__ = ["execute_step"]
+
+
+def execute_step(
+    op: Operator,
+    module: ReactiveModule,
+    world: World,
+    robot: int,
+    *,
+    t0: float,
+    rho: float,
+    perceive: Perceive,
+    log: EventLog,
+    deadline: float,
+    watch: Callable[[World], None] | None = None,
+    stop_early: bool = False,
+) -> StepMonitor:
+    """Run ``op``'s module until its effects hold, its timeout runs out, or ``deadline``.
+
+    The module learns from every primitive: reward +1 (terminal) when all of the
+    operator's effects hold, 0 otherwise (spec §6); a timeout abandons the attempt.
+
+    Args:
+        deadline: Simulated time at which the whole run gives up.
+        watch: Called after every motor primitive.
+        stop_early: Stop a drive primitive on the world step at which the effects come
+            true rather than at its end.
+    """
+    monitor = StepMonitor(op, world.time, t0, rho)
+    log.add(world.time, world.t, "step-started", operator=op.name)
+
+    def effects_hold(w: World) -> bool:
+        return op.add <= perceive(w, robot)
+
+    until = effects_hold if stop_early else None
+    primitive = module.begin(world, robot)
+    while True:
+        execute_primitive(world, robot, primitive, until)
+        if watch is not None:
+            watch(world)
+        status = monitor.update(perceive(world, robot), world.time)
+        done = status == "succeeded"
+        if status == "failed" or world.time >= deadline:
+            module.stop()
+            log.add(
+                world.time,
+                world.t,
+                "step-failed",
+                operator=op.name,
+                suspects=sorted(monitor.suspects),
+            )
+            return monitor
+        nxt = module.learn(world, robot, 1.0 if done else 0.0, done)
+        if done or nxt is None:
+            log.add(world.time, world.t, "step-succeeded", operator=op.name)
+            return monitor
+        primitive = nxt

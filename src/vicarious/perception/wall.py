@@ -1,0 +1,83 @@
+"""The wall domain's descriptives (CH §4.3): the wall's blocks, its end, a finished wall.
+
+CH §3.3: "the imitator must start with a reasonable set of logical descriptives for the
+domain". Figure 6 gives them for green-next-to-blue; for wall building the paper gives
+none, so these are ours [P]:
+
+- a white block standing in a wall slot is part of the wall, perceived as ``Wall``
+  (Near-Wall, Nextto-Wall, Facing-Wall) and no longer as building material (White);
+- ``At-Wall-End``: the robot's grasp point is at the wall's end, the first slot (from
+  the left marker) that holds no block — "the correct place at the end of the wall".
+"""
+
+from __future__ import annotations
+
+import math
+
+from vicarious.perception.conditions import condition_vocabulary, conditions, object_conditions
+from vicarious.world import Colour, World, wall_slots
+
+__all__ = [
+    "AT_WALL_END",
+    "SLOT_TOLERANCE",
+    "WALL",
+    "next_free_slot",
+    "wall_blocks",
+    "wall_complete",
+    "wall_condition_vocabulary",
+    "wall_conditions",
+]
+
+#: A wall block counts as placed within this distance of its slot (our choice: 1.5 cm,
+#: the Nextto-X tolerance).
+SLOT_TOLERANCE = 0.015
+#: How the wall's blocks are named in conditions.
+WALL = "Wall"
+#: The robot's grasp point is at the wall's next free slot.
+AT_WALL_END = "At-Wall-End"
+
+
+def _slot_holder(world: World, x: float, y: float) -> int | None:
+    for j, o in enumerate(world.objects):
+        if o.colour is Colour.WHITE and o.active and math.hypot(o.x - x, o.y - y) <= SLOT_TOLERANCE:
+            return j
+    return None
+
+
+def wall_blocks(world: World) -> frozenset[int]:
+    """Indices of the white blocks standing in a wall slot."""
+    held = (_slot_holder(world, x, y) for x, y in wall_slots(world.arena.rooms[0]))
+    return frozenset(j for j in held if j is not None)
+
+
+def next_free_slot(world: World) -> tuple[float, float] | None:
+    """The wall's end: the first slot from the left marker with no block; None when full."""
+    for x, y in wall_slots(world.arena.rooms[0]):
+        if _slot_holder(world, x, y) is None:
+            return (x, y)
+    return None
+
+
+def wall_complete(world: World) -> bool:
+    """Every wall slot holds a white block (CH §4.3, spec §3: a wall of 5)."""
+    return next_free_slot(world) is None
+
+
+def wall_conditions(world: World, robot: int) -> frozenset[str]:
+    """Robot ``robot``'s conditions in the wall domain: Figure 6's, the wall, its end."""
+    in_wall = wall_blocks(world)
+    out = set(conditions(world, robot, exclude=in_wall))
+    for j in in_wall:
+        out |= object_conditions(world, robot, j, WALL)
+    end = next_free_slot(world)
+    if end is not None:
+        gx, gy = world.robots[robot].grasp_point
+        if math.hypot(end[0] - gx, end[1] - gy) <= SLOT_TOLERANCE:
+            out.add(AT_WALL_END)
+    return frozenset(out)
+
+
+def wall_condition_vocabulary() -> tuple[str, ...]:
+    """Every name ``wall_conditions`` can return."""
+    wall = tuple(f"{kind}-{WALL}" for kind in ("Near", "Nextto", "Facing"))
+    return (*condition_vocabulary(), *wall, AT_WALL_END)
