@@ -70,6 +70,28 @@ def test_similarity_reward_adds_reward_at_primed_inputs() -> None:
     assert agents[1].weights_[0, 0] > agents[0].weights_[0, 0]
 
 
+def test_shaping_pays_steps_toward_the_primed_input_and_charges_steps_away() -> None:
+    x_m = np.array([0, 1, 0, 1, 0, 0.0])
+    far, near = np.zeros(6), np.array([0, 1, 0, 0, 0, 0.0])
+
+    def first_update(shaping: float, frm: np.ndarray, to: np.ndarray) -> float:
+        agent = WatkinsQLambda(6, 3, seed=0, shaping=shaping).prime(x_m, 1)
+        before = agent.weights_[0, 0]
+        agent.start(frm, action=0)
+        agent.step(0.0, to, next_action=0)
+        return float(agent.weights_[0, 0] - before)
+
+    off = first_update(0.0, far, near)
+    assert first_update(1.0, far, near) > off  # one feature closer to x_m
+    assert first_update(1.0, near, far) < first_update(0.0, near, far)  # one feature away
+    # without a positive priming there is no potential, so nothing changes
+    plain = [WatkinsQLambda(6, 3, seed=0, shaping=s) for s in (0.0, 1.0)]
+    for agent in plain:
+        agent.start(far, action=0)
+        agent.step(0.0, near, terminated=True)
+    np.testing.assert_array_equal(plain[0].weights_, plain[1].weights_)
+
+
 def test_quadratic_and_onehot_features() -> None:
     phi = FeatureMap("quadratic", 3)(np.array([1.0, 2.0, 3.0]))
     np.testing.assert_allclose(phi, [1, 1, 2, 3, 1, 2, 3, 4, 6, 9])
@@ -90,6 +112,8 @@ def test_quadratic_and_onehot_features() -> None:
         ({"epsilon": -0.1}, "epsilon"),
         ({"features": "cubic"}, "features"),
         ({"n_actions": 0}, "n_actions"),
+        ({"shaping": -1.0}, "shaping"),
+        ({"shaping": math.nan}, "shaping"),
     ],
 )
 def test_bad_settings(kwargs: dict[str, object], match: str) -> None:

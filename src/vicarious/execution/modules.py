@@ -84,12 +84,21 @@ class ReactiveModule:
 
     @classmethod
     def create(
-        cls, name: str, sensor: ModuleSensor | tuple[Colour, ...], seed: int
+        cls,
+        name: str,
+        sensor: ModuleSensor | tuple[Colour, ...],
+        seed: int,
+        *,
+        shaping: float = 0.0,
     ) -> ReactiveModule:
-        """A fresh module for operator ``name`` reading ``sensor`` (or those colours)."""
+        """A fresh module for operator ``name`` reading ``sensor`` (or those colours).
+
+        ``shaping`` is the learner's similarity shaping (``WatkinsQLambda``), off by default.
+        """
         if isinstance(sensor, tuple):
             sensor = ColourSensor(sensor)
-        return cls(name, sensor, WatkinsQLambda(sensor.n_inputs, len(PRIMITIVES), seed=seed))
+        learner = WatkinsQLambda(sensor.n_inputs, len(PRIMITIVES), shaping=shaping, seed=seed)
+        return cls(name, sensor, learner)
 
     def sense(self, world: World, robot: int) -> npt.NDArray[np.float64]:
         """The module's input for robot ``robot``."""

@@ -10,9 +10,10 @@ import numpy as np
 import numpy.typing as npt
 
 from vicarious.demonstration import Trace
-from vicarious.errors import DataError, check_seed
+from vicarious.errors import ConfigError, DataError, check_seed
 from vicarious.execution.inputs import ColourSensor, ModuleSensor
 from vicarious.execution.modules import ReactiveModule
+from vicarious.execution.replay import replay_segment
 from vicarious.planning import Operator, OperatorLearner
 from vicarious.world import Colour, World
 
@@ -63,6 +64,8 @@ def observe(
     boundaries: Sequence[npt.NDArray[np.int64] | None] | None = None,
     *,
     perceive: Perceive | None = None,
+    replay: int = 0,
+    shaping: float = 0.0,
 ) -> Observed:
     """Watch each demonstration; learn an operator and prime a module per segment.
 
@@ -76,7 +79,18 @@ def observe(
         colours: The colours the modules see, or the modules' sensor.
         perceive: The domain's conditions of a robot in a world (default: the
             conditions recorded in the trace, Figure 6's).
+        replay: Beyond the paper: after priming, feed each segment to its module this
+            many times with the demonstrator's primitives inferred from its motion
+            (``replay_segment``); 0, the default, is CH's priming alone.
+        shaping: Beyond the paper: the modules' similarity shaping toward the
+            demonstrator's input at its +1 signal (``WatkinsQLambda``); 0 is off.
+
+    Raises:
+        DataError: for a demonstration with no segments.
+        ConfigError: for a negative ``replay``.
     """
+    if replay < 0:
+        raise ConfigError(f"observe: replay must be ≥ 0 passes, got {replay}")
     sensor = ColourSensor(colours) if isinstance(colours, tuple) else colours
 
     def conditions_at(trace: Trace, t: int) -> frozenset[str]:
@@ -96,7 +110,7 @@ def observe(
     sources: dict[str, tuple[str, str]] = {}
     seeds = np.random.SeedSequence([check_seed(seed, "observe"), 11]).generate_state(len(operators))
     for op, (trace, span), s in zip(operators, spans, seeds, strict=True):
-        module = ReactiveModule.create(op.name, sensor, int(s))
+        module = ReactiveModule.create(op.name, sensor, int(s), shaping=shaping)
         world = trace.world_at(span[0])
         robot = trace.demonstrator_robot
         for t in span:
@@ -105,6 +119,8 @@ def observe(
                 module.prime(module.sense(world, robot), -1)
         trace.world_at(span[-1], world)
         module.prime(module.sense(world, robot), +1)
+        if replay:
+            replay_segment(module, trace, span, world, replay)
         modules[op.name] = module
         sources[op.name] = (trace.scenario, trace.label_at(span[-1]))
     return Observed(operators, modules, sources)

@@ -49,6 +49,7 @@ class SequenceImitator:
         t0, rho: Timeout and its shrink factor (spec §7).
         max_time: Give up after this many simulated seconds.
         stop_early: Stop a drive primitive as soon as the step's effects hold.
+        guard: End an attempt that loses a condition it must keep (``execute_step``).
         watch: Called after every motor primitive with the world and the imitator.
 
     Raises:
@@ -67,6 +68,7 @@ class SequenceImitator:
         rho: float = RHO,
         max_time: float = MAX_TIME,
         stop_early: bool = True,
+        guard: bool = False,
         watch: Callable[[World, SequenceImitator], None] | None = None,
     ) -> None:
         by_name = {op.name: op for op in observed.operators}
@@ -83,6 +85,7 @@ class SequenceImitator:
         self.perceive = perceive
         self.t0, self.rho, self.max_time = t0, rho, max_time
         self.stop_early = stop_early
+        self.guard = guard
         self.watch = watch
         self.log = EventLog()
         self.current = ""
@@ -115,6 +118,7 @@ class SequenceImitator:
                 deadline=deadline,
                 watch=None if watch is None else (lambda w: watch(w, self)),
                 stop_early=self.stop_early,
+                guard=self.guard,
             )
             state = self.perceive(world, self.robot)
             if op.add <= state:

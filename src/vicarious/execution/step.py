@@ -27,6 +27,7 @@ def execute_step(
     deadline: float,
     watch: Callable[[World], None] | None = None,
     stop_early: bool = False,
+    guard: bool = False,
 ) -> StepMonitor:
     """Run ``op``'s module until its effects hold, its timeout runs out, or ``deadline``.
 
@@ -38,6 +39,10 @@ def execute_step(
         watch: Called after every motor primitive.
         stop_early: Stop a drive primitive on the world step at which the effects come
             true rather than at its end.
+        guard: Beyond the paper: an effect that is also a precondition and held when
+            the attempt began (a condition the step must keep, such as holding the
+            block it carries) ends the attempt as a failure the moment it is lost,
+            with reward −1 to the module, instead of leaving the timeout to find out.
     """
     monitor = StepMonitor(op, world.time, t0, rho)
     log.add(world.time, world.t, "step-started", operator=op.name)
@@ -46,13 +51,19 @@ def execute_step(
         return op.add <= perceive(w, robot)
 
     until = effects_hold if stop_early else None
+    kept = op.pre & op.add & perceive(world, robot) if guard else frozenset()
     primitive = module.begin(world, robot)
     while True:
         execute_primitive(world, robot, primitive, until)
         if watch is not None:
             watch(world)
-        status = monitor.update(perceive(world, robot), world.time)
+        state = perceive(world, robot)
+        status = monitor.update(state, world.time)
         done = status == "succeeded"
+        if not done and not kept <= state:
+            module.learn(world, robot, -1.0, True)
+            log.add(world.time, world.t, "step-failed", operator=op.name, lost=sorted(kept - state))
+            return monitor
         if status == "failed" or world.time >= deadline:
             module.stop()
             log.add(

@@ -10,6 +10,7 @@ from vicarious.experiments import (
     planning_ch,
     segmentation_ch,
     vl_curves,
+    wall_building,
     world_crossing,
 )
 from vicarious.experiments.base import (
@@ -35,5 +36,6 @@ __all__ = [
     "run_experiment",
     "segmentation_ch",
     "vl_curves",
+    "wall_building",
     "world_crossing",
 ]

@@ -24,7 +24,10 @@ from vicarious.perception.foraging import (
 )
 from vicarious.perception.sectors import SECTOR_NAMES, SECTORS, sector_input
 from vicarious.perception.wall import (
+    AT_WALL,
+    AT_WALL_DISTANCE,
     AT_WALL_END,
+    HAND_EMPTY,
     SLOT_TOLERANCE,
     WALL,
     next_free_slot,
@@ -35,9 +38,12 @@ from vicarious.perception.wall import (
 )
 
 __all__ = [
+    "AT_WALL",
+    "AT_WALL_DISTANCE",
     "AT_WALL_END",
     "D_CLOSE",
     "D_NEXT",
+    "HAND_EMPTY",
     "NEAR_RADIUS",
     "PERCEPTION_RADIUS",
     "SECTORS",

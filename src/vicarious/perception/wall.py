@@ -6,8 +6,12 @@ none, so these are ours [P]:
 
 - a white block standing in a wall slot is part of the wall, perceived as ``Wall``
   (Near-Wall, Nextto-Wall, Facing-Wall) and no longer as building material (White);
+- ``At-Wall``: the robot is at the wall, its centre within ``AT_WALL_DISTANCE`` of the
+  line between the markers — "bring it to the wall";
 - ``At-Wall-End``: the robot's grasp point is at the wall's end, the first slot (from
-  the left marker) that holds no block — "the correct place at the end of the wall".
+  the left marker) that holds no block — "the correct place at the end of the wall";
+- ``Hand-Empty``: the robot holds nothing (blocks-world STRIPS's *handempty*), so that
+  putting a block down is an effect a step can be checked for.
 """
 
 from __future__ import annotations
@@ -15,10 +19,13 @@ from __future__ import annotations
 import math
 
 from vicarious.perception.conditions import condition_vocabulary, conditions, object_conditions
-from vicarious.world import Colour, World, wall_slots
+from vicarious.world import Colour, World, wall_markers, wall_slots
 
 __all__ = [
+    "AT_WALL",
+    "AT_WALL_DISTANCE",
     "AT_WALL_END",
+    "HAND_EMPTY",
     "SLOT_TOLERANCE",
     "WALL",
     "next_free_slot",
@@ -33,8 +40,15 @@ __all__ = [
 SLOT_TOLERANCE = 0.015
 #: How the wall's blocks are named in conditions.
 WALL = "Wall"
+#: The robot is at the wall.
+AT_WALL = "At-Wall"
+#: How close to the line between the markers counts as at the wall, metres (our choice:
+#: 25 cm, so that the builder's staging point 20 cm in front of the wall is in).
+AT_WALL_DISTANCE = 0.25
 #: The robot's grasp point is at the wall's next free slot.
 AT_WALL_END = "At-Wall-End"
+#: The robot holds nothing.
+HAND_EMPTY = "Hand-Empty"
 
 
 def _slot_holder(world: World, x: float, y: float) -> int | None:
@@ -69,6 +83,19 @@ def wall_conditions(world: World, robot: int) -> frozenset[str]:
     out = set(conditions(world, robot, exclude=in_wall))
     for j in in_wall:
         out |= object_conditions(world, robot, j, WALL)
+    me = world.robots[robot]
+    if me.held < 0:
+        out.add(HAND_EMPTY)
+    (ax, ay), (bx, by) = wall_markers(world.arena.rooms[0])
+    u = min(
+        1.0,
+        max(
+            0.0,
+            ((me.x - ax) * (bx - ax) + (me.y - ay) * (by - ay)) / ((bx - ax) ** 2 + (by - ay) ** 2),
+        ),
+    )
+    if math.hypot(me.x - ax - u * (bx - ax), me.y - ay - u * (by - ay)) <= AT_WALL_DISTANCE:
+        out.add(AT_WALL)
     end = next_free_slot(world)
     if end is not None:
         gx, gy = world.robots[robot].grasp_point
@@ -80,4 +107,4 @@ def wall_conditions(world: World, robot: int) -> frozenset[str]:
 def wall_condition_vocabulary() -> tuple[str, ...]:
     """Every name ``wall_conditions`` can return."""
     wall = tuple(f"{kind}-{WALL}" for kind in ("Near", "Nextto", "Facing"))
-    return (*condition_vocabulary(), *wall, AT_WALL_END)
+    return (*condition_vocabulary(), *wall, AT_WALL, AT_WALL_END, HAND_EMPTY)

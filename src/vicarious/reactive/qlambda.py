@@ -55,6 +55,13 @@ class WatkinsQLambda:
             ``similarity_reward * σ`` whenever the imitator's input matches a primed
             input (within ``similarity_tol``); 0 turns it off.
         similarity_tol: Largest per-feature difference that still counts as a match.
+        shaping: Beyond the paper (CH §3.5's "the similarity in states generates
+            another positive reinforcement", made graded): potential-based shaping
+            (Ng, Harada & Russell 1999), F = γΦ(x') − Φ(x), with the potential
+            Φ(x) = −``shaping`` · (the fraction of features by which φ(x) differs from
+            the nearest positively primed φ(x_m)) and Φ = 0 at a terminal state, so
+            steps toward the demonstrator's input at its +1 signal are rewarded
+            without changing which policy is optimal. 0 (the default) turns it off.
         seed: Seed of the exploration generator.
 
     Attributes:
@@ -79,6 +86,7 @@ class WatkinsQLambda:
         cut: bool = True,
         similarity_reward: float = 0.0,
         similarity_tol: float = 1e-9,
+        shaping: float = 0.0,
         seed: int | np.random.SeedSequence | None = None,
     ) -> None:
         self.n_inputs = n_inputs
@@ -91,6 +99,7 @@ class WatkinsQLambda:
         self.cut = cut
         self.similarity_reward = similarity_reward
         self.similarity_tol = similarity_tol
+        self.shaping = shaping
         self.seed = seed
 
     # -- set-up -------------------------------------------------------------
@@ -114,6 +123,8 @@ class WatkinsQLambda:
         number("similarity_reward")
         if not number("similarity_tol") >= 0.0:
             raise ReactiveError(f"similarity_tol must be ≥ 0, got {self.similarity_tol!r}")
+        if not number("shaping") >= 0.0:
+            raise ReactiveError(f"shaping must be ≥ 0, got {self.shaping!r}")
         n = self.n_actions
         if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 1:
             raise ReactiveError(f"n_actions must be an int ≥ 1, got {n!r}")
@@ -250,6 +261,9 @@ class WatkinsQLambda:
             self._check_action(next_action)  # before any change to the weights
         if self.similarity_reward and self.primed_:
             r += self._similarity(phi_next)
+        if self.shaping and self.primed_:
+            after = 0.0 if terminated else self._g * self._potential(phi_next)
+            r += after - self._potential(self._phi)
         w, z = self.weights_, self.trace_
         # Q(s, a) was computed when a was chosen, and w has not changed since.
         delta = r - self._q_sa
@@ -275,6 +289,14 @@ class WatkinsQLambda:
         self._ready()
         self.trace_.fill(0.0)
         self._phi, self._action = None, -1
+
+    def _potential(self, phi: FloatArray) -> float:
+        """Φ(φ) of ``shaping``: 0 at a positively primed input, −shaping at the farthest."""
+        goals = [phi_m for phi_m, sigma in self.primed_ if sigma > 0]
+        if not goals:
+            return 0.0
+        gap = min(float(np.abs(phi - phi_m).mean()) for phi_m in goals)
+        return -float(self.shaping) * gap
 
     def _similarity(self, phi: FloatArray) -> float:
         for phi_m, sigma in reversed(self.primed_):

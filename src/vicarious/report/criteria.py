@@ -366,6 +366,49 @@ def _full_verdict(doc: Doc) -> Verdict:
     )
 
 
+def _wall_rows(doc: Doc) -> list[Row]:
+    m = doc["metrics"]
+    rows = [
+        _stat("demonstrator: time to build the wall, s", 1015.2, m["demonstrator"]["time_s"]),
+        Row(
+            "demonstrator: walls completed",
+            "10/10",
+            f"{m['demonstrator']['succeeded']}/{m['demonstrator']['runs']}",
+        ),
+    ]
+    for name, label in (("faithful", "imitator (CH)"), ("improved", "imitator, improved")):
+        c = m[name]
+        paper: float | str | None = 1596.9 if name == "faithful" else None
+        rows += [
+            Row(f"{label}: walls completed", "10/10", f"{c['succeeded']}/{c['runs']}"),
+            _stat(f"{label}: time to build the wall, s (completed runs)", paper, c["time_s"]),
+            Row(
+                f"{label}: time / demonstrator's",
+                1.57 if name == "faithful" else "≤ 1.3 (goal)",
+                c["ratio_to_demonstrator"],
+            ),
+        ]
+    return rows
+
+
+def _wall_verdict(doc: Doc) -> Verdict:
+    m = doc["metrics"]
+    faithful, improved = m["faithful"], m["improved"]
+    ratio = faithful["ratio_to_demonstrator"]
+    ok = [
+        m["demonstrator"]["succeeded"] == m["demonstrator"]["runs"],
+        faithful["succeeded"] == faithful["runs"],
+        ratio is not None and ratio <= 1.3,
+    ]
+    best = improved["ratio_to_demonstrator"]
+    return Verdict(
+        _level(ok),
+        f"CH's imitator completed {faithful['succeeded']}/{faithful['runs']} walls within "
+        f"{m['max_time_s']:.0f} s; the improved one {improved['succeeded']}/{improved['runs']}"
+        + (f", at {best:.1f}× the demonstrator's time" if best is not None else ""),
+    )
+
+
 # -- registry and fallbacks --------------------------------------------------------------
 
 Rules = tuple[Callable[[Doc], list[Row]], Callable[[Doc], Verdict]]
@@ -378,6 +421,7 @@ COMPARE: dict[str, Rules] = {
     "negative-signal": (_neg_rows, _neg_verdict),
     "ch-planning-operators": (_ops_rows, _ops_verdict),
     "full-planning": (_full_rows, _full_verdict),
+    "wall-building": (_wall_rows, _wall_verdict),
     **{f"forage-series{k}": (_forage_rows, _forage_verdict) for k in range(1, 5)},
 }
 

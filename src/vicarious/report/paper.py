@@ -139,6 +139,12 @@ PAPER_SUMMARIES: dict[str, tuple[str, str]] = {
         "plan 2 starts Op4 and uses Op8, which fails again; plan 3 succeeds. Completed in "
         "3496.3 s on average.",
     ),
+    "wall-building": (
+        "CH §4.3 Fig. 5: the demonstrator builds a wall between two markers with its "
+        "hand-coded plan; the imitator follows it through one cycle, then learns the steps "
+        "by reinforcement and repeats them until its own wall stands; 10 runs each.",
+        "Demonstrator 1015.2 s, imitator 1596.9 s on average (1.57×); both walls complete.",
+    ),
     "world-crossing": (
         "Neither paper: a check of our simulated world, timing a hand-driven robot "
         "across each arena.",

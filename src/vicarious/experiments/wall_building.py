@@ -1,0 +1,308 @@
+"""``wall-building``: CH §4.3 — watch one cycle of the wall builder, then build the wall alone.
+
+CH §4.3: the demonstrator builds a wall of blocks between two markers with its hand-coded
+plan (go to a block, pick it up, bring it to the wall, move to the end of the wall,
+drop); the imitator observes one cycle, then learns each step by reinforcement and
+repeats the memorised sequence until the wall stands. Both are timed over 10 runs
+(paper: 1015.2 s and 1596.9 s).
+
+Each run k builds in one scene: the demonstrator builds the whole wall there, and each
+imitator condition builds it there from scratch after watching the same one-cycle
+demonstration (recorded in a scene of its own). Conditions:
+
+- ``faithful``: CH's imitator — priming at the demonstrator's signals only (spec §6);
+- ``improved``: beyond the paper, vicarious replay of the demonstrator's inferred
+  primitives, similarity shaping, and guarding the conditions a step must keep
+  (``IMPROVED``), compared beside it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from PIL import Image
+
+from vicarious.behaviours import wall_builder
+from vicarious.demonstration import Trace, record
+from vicarious.errors import ConfigError
+from vicarious.execution import (
+    MAX_TIME,
+    RHO,
+    T0,
+    ImitatorOutcome,
+    Observed,
+    SequenceImitator,
+    WallSensor,
+    observe,
+)
+from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
+from vicarious.experiments.demonstrators import run_demonstration
+from vicarious.experiments.stats import summarise
+from vicarious.perception import wall_complete, wall_conditions
+from vicarious.world import Colour, World, WorldConfig, ch_wall_scene, compose_panels
+
+__all__ = [
+    "CONDITIONS",
+    "IMPROVED",
+    "WallBuildingConfig",
+    "WallOptions",
+    "build_scene",
+    "collect",
+    "run",
+    "run_task",
+    "tasks",
+    "watch_one_cycle",
+]
+
+#: Step cap of the one-cycle demonstration and of the demonstrator's whole wall.
+DEMO_MAX_STEPS = 12_000
+#: CH §4.3's times, simulated seconds.
+PAPER_DEMONSTRATOR_S = 1015.2
+PAPER_IMITATOR_S = 1596.9
+
+
+@dataclass(frozen=True)
+class WallOptions:
+    """How the imitator learns its steps (all off: CH's imitator)."""
+
+    replay: int = 0
+    """Passes of vicarious replay of each demonstrated step (``observe``)."""
+    shaping: float = 0.0
+    """Similarity shaping toward the demonstrator's input at its +1 (``WatkinsQLambda``)."""
+    guard: bool = False
+    """End a step that loses a condition it must keep (``execute_step``)."""
+
+
+#: The improved imitator (our choice, measured beside the faithful one): 10 replay
+#: passes, shaping 1.0, guarded steps. Chosen on runs outside the experiment's seeds.
+IMPROVED = WallOptions(replay=10, shaping=1.0, guard=True)
+#: The conditions: who builds the wall, and how.
+CONDITIONS: dict[str, WallOptions | None] = {
+    "demonstrator": None,
+    "faithful": WallOptions(),
+    "improved": IMPROVED,
+}
+
+
+@dataclass(frozen=True)
+class WallBuildingConfig:
+    """Settings of ``wall-building``."""
+
+    seed: int = 0
+    """Root seed: scenes, demonstrations and the modules' exploration."""
+    quick: bool = False
+    """Shrink for tests: 1 run, a 1-hour cap."""
+    runs: int = 10
+    """Runs per condition (CH §4.3: 10)."""
+    t0: float = T0
+    """Initial step timeout, simulated seconds (spec §7)."""
+    rho: float = RHO
+    """Timeout factor per newly true effect (spec §7)."""
+    max_time: float = MAX_TIME
+    """An imitator gives up after this many simulated seconds."""
+
+    @property
+    def n_runs(self) -> int:
+        """Runs after the quick flag."""
+        return min(self.runs, 1) if self.quick else self.runs
+
+    @property
+    def cap(self) -> float:
+        """The imitator's time cap after the quick flag."""
+        return min(self.max_time, 3600.0) if self.quick else self.max_time
+
+
+def _check(config: WallBuildingConfig) -> None:
+    problems = {
+        "seed must be ≥ 0": config.seed < 0,
+        "runs must be ≥ 1": config.runs < 1,
+        "t0 must be > 0": not config.t0 > 0,
+        "rho must be in (0, 1]": not 0 < config.rho <= 1,
+        "max_time must be > 0": not config.max_time > 0,
+    }
+    for what, bad in problems.items():
+        if bad:
+            raise ConfigError(f"wall-building: {what} (config {config})")
+
+
+def _seeded(config: WallBuildingConfig, purpose: int, k: int) -> tuple[WorldConfig, int]:
+    rng = np.random.default_rng(np.random.SeedSequence([config.seed, purpose, k]))
+    scene = ch_wall_scene(rng)
+    return scene, int(rng.integers(2**63 - 1))
+
+
+def watch_one_cycle(config: WallBuildingConfig, k: int) -> Trace:
+    """Run k's demonstration: the builder places one block (CH §4.3: "through one cycle")."""
+    scene, world_seed = _seeded(config, 61, k)
+    return record(
+        scene, wall_builder(cycles=1), seed=world_seed, max_steps=DEMO_MAX_STEPS, scenario="ch-wall"
+    )
+
+
+def build_scene(config: WallBuildingConfig, k: int) -> tuple[WorldConfig, int]:
+    """Run k's building scene and world seed, the same for every condition."""
+    return _seeded(config, 62, k)
+
+
+def learn_from(trace: Trace, options: WallOptions, seed: int) -> Observed:
+    """The imitator's operators and modules from one watched cycle."""
+    return observe(
+        [trace],
+        WallSensor(),
+        seed,
+        perceive=wall_conditions,
+        replay=options.replay,
+        shaping=options.shaping,
+    )
+
+
+def imitator_for(
+    config: WallBuildingConfig,
+    k: int,
+    options: WallOptions,
+    watch: Callable[[World, SequenceImitator], None] | None = None,
+) -> SequenceImitator:
+    """Run k's imitator with ``options``, its modules primed by run k's watched cycle."""
+    seed = int(np.random.SeedSequence([config.seed, 63, k]).generate_state(1)[0])
+    observed = learn_from(watch_one_cycle(config, k), options, seed)
+    return SequenceImitator(
+        observed,
+        wall_complete,
+        perceive=wall_conditions,
+        t0=config.t0,
+        rho=config.rho,
+        max_time=config.cap,
+        guard=options.guard,
+        watch=watch,
+    )
+
+
+def _blocks(world: World) -> list[list[float]]:
+    return [[o.x, o.y] for o in world.objects if o.colour is Colour.WHITE and o.active]
+
+
+def _imitator_record(out: ImitatorOutcome, imitator: SequenceImitator) -> dict[str, Any]:
+    attempts = out.log.of("step-started")
+    return {
+        "success": out.success,
+        "time_s": out.time,
+        "cycles": imitator.cycles_completed,
+        "attempts": len(attempts),
+        "failures": len(out.log.of("step-failed")),
+        "operators": [
+            {"name": op.name, "pre": sorted(op.pre), "effects": sorted(op.add)}
+            for op in imitator.cycle
+        ],
+    }
+
+
+def tasks(config: WallBuildingConfig) -> list[TaskKey]:
+    """One task per (condition, run)."""
+    _check(config)
+    return [TaskKey(name, k) for name in CONDITIONS for k in range(config.n_runs)]
+
+
+def run_task(config: WallBuildingConfig, key: TaskKey) -> dict[str, Any]:
+    """Run ``key.seed`` of one condition; its randomness comes from (seed, run) alone."""
+    _check(config)
+    if key.condition not in CONDITIONS:
+        raise ConfigError(f"wall-building: unknown condition {key.condition!r}")
+    options = CONDITIONS[key.condition]
+    scene, world_seed = build_scene(config, key.seed)
+    if options is None:
+        world, steps = run_demonstration(scene, wall_builder(), world_seed, DEMO_MAX_STEPS)
+        rec: dict[str, Any] = {"success": wall_complete(world), "time_s": steps * 0.1}
+    else:
+        imitator = imitator_for(config, key.seed, options)
+        world = World(scene, seed=world_seed)
+        rec = _imitator_record(imitator.run(world), imitator)
+    return {"condition": key.condition, "seed": key.seed, **rec, "blocks": _blocks(world)}
+
+
+def _walls_figure(
+    config: WallBuildingConfig, records: dict[str, dict[str, Any]]
+) -> Callable[[str], None]:
+    """CH Figure 5: run 0's finished walls side by side (blocks where each builder left them)."""
+
+    def write(path: str) -> None:
+        scene, world_seed = build_scene(config, 0)
+        panels, captions = [], []
+        for name, rec in records.items():
+            world = World(scene, seed=world_seed)
+            whites = [o for o in world.objects if o.colour is Colour.WHITE]
+            for o in whites:
+                o.held_by = -1
+            for o, (x, y) in zip(whites, rec["blocks"], strict=False):
+                o.x, o.y = x, y
+            for o in whites[len(rec["blocks"]) :]:
+                o.collected = True  # held at the end: not on the floor
+            world.robots[0].x = -1.0  # the builder is not drawn over the wall
+            panels.append(world.render(scale=400.0))
+            status = "complete" if rec["success"] else "incomplete"
+            captions.append(f"{name}: {status}, {rec['time_s']:.0f} s")
+        Image.fromarray(compose_panels(panels, captions)).save(path, format="PNG")
+
+    return write
+
+
+def collect(config: WallBuildingConfig, task_records: list[dict[str, Any]]) -> ExperimentResult:
+    """Times, success and ratios per condition, the operators, and Figure 5's walls."""
+    keys = tasks(config)
+    if len(task_records) != len(keys):
+        raise ConfigError(f"wall-building: {len(task_records)} task records for {len(keys)} tasks")
+    stats_rng = np.random.default_rng(np.random.SeedSequence([config.seed, 64]))
+    by: dict[str, list[dict[str, Any]]] = {name: [] for name in CONDITIONS}
+    for rec in task_records:
+        by[rec["condition"]].append(rec)
+    metrics: dict[str, Any] = {}
+    for name, recs in by.items():
+        done = [r["time_s"] for r in recs if r["success"]]
+        metrics[name] = {
+            "succeeded": sum(bool(r["success"]) for r in recs),
+            "runs": len(recs),
+            "time_s": summarise(done, stats_rng),
+        }
+    demo_mean = metrics["demonstrator"]["time_s"]["mean"]
+    for name in ("faithful", "improved"):
+        mean = metrics[name]["time_s"]["mean"]
+        ok = metrics[name]["succeeded"] > 0 and demo_mean > 0
+        metrics[name]["ratio_to_demonstrator"] = mean / demo_mean if ok else None
+        metrics[name]["cycles_mean"] = float(np.mean([r["cycles"] for r in by[name]]))
+    metrics["operators"] = by["faithful"][0]["operators"] if by["faithful"] else []
+    metrics["max_time_s"] = config.cap
+    paper = {
+        "demonstrator": {"time_s_mean": PAPER_DEMONSTRATOR_S},
+        "imitator": {"time_s_mean": PAPER_IMITATOR_S},
+        "ratio": PAPER_IMITATOR_S / PAPER_DEMONSTRATOR_S,
+        "runs": 10,
+    }
+    first = {name: recs[0] for name, recs in by.items() if recs}
+    records = [{k: v for k, v in r.items() if k != "operators"} for r in task_records]
+    return ExperimentResult(
+        metrics=metrics,
+        paper_values=paper,
+        records=records,
+        figures={"walls.png": _walls_figure(config, first)},
+    )
+
+
+def run(config: WallBuildingConfig) -> ExperimentResult:
+    """Every condition's runs, then ``collect``."""
+    return collect(config, [run_task(config, key) for key in tasks(config)])
+
+
+EXPERIMENT = register(
+    Experiment(
+        name="wall-building",
+        paper="CH §4.3, Figure 5 (demonstrator 1015.2 s, imitator 1596.9 s)",
+        summary="Watch one cycle of the wall builder, then learn the steps and build the wall.",
+        config_type=WallBuildingConfig,
+        run=run,
+        tasks=tasks,
+        run_task=run_task,
+        collect=collect,
+    )
+)

@@ -1,0 +1,114 @@
+"""The CH §4.3 imitator: a memorised sequence, where it resumes, vicarious replay, guards."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from vicarious.demonstration import Trace
+from vicarious.errors import ConfigError
+from vicarious.execution import (
+    PRIMITIVES,
+    SequenceImitator,
+    WallSensor,
+    observe,
+    resume_step,
+    segments_of,
+)
+from vicarious.execution.replay import infer_primitives, replay_segment
+from vicarious.experiments.wall_building import (
+    IMPROVED,
+    WallBuildingConfig,
+    WallOptions,
+    build_scene,
+    imitator_for,
+    learn_from,
+    watch_one_cycle,
+)
+from vicarious.perception import wall_complete, wall_conditions
+from vicarious.planning import Operator
+from vicarious.world import World
+
+CONFIG = WallBuildingConfig(max_time=1500.0)
+
+
+@pytest.fixture(scope="module")
+def cycle() -> Trace:
+    return watch_one_cycle(CONFIG, 0)
+
+
+def test_one_cycle_gives_the_five_steps_of_section_4_3(cycle: Trace) -> None:
+    observed = learn_from(cycle, WallOptions(), seed=0)
+    labels = [observed.sources[op.name][1] for op in observed.operators]
+    assert labels == ["Go-Block", "Pickup-Block", "Go-Wall", "Go-Wall-End", "Drop-Block"]
+    ops = {observed.sources[op.name][1]: op for op in observed.operators}
+    assert "At-Wall" in ops["Go-Wall"].add
+    assert "At-Wall-End" in ops["Go-Wall-End"].add
+    assert {"Hand-Empty", "Nextto-Wall"} <= ops["Drop-Block"].add
+
+
+def test_the_demonstrators_primitives_are_read_off_its_motion(cycle: Trace) -> None:
+    spans = segments_of(cycle)
+    go, pickup, *_, drop = (infer_primitives(cycle, s) for s in spans)
+    names = [PRIMITIVES[p] for _, p in go]
+    assert "forward" in names and "grasp" not in names
+    assert [PRIMITIVES[p] for _, p in pickup] == ["grasp"]
+    assert [PRIMITIVES[p] for _, p in drop] == ["release"]
+    frames = [f for f, _ in go]
+    assert frames == sorted(frames) and spans[0][0] <= frames[0]
+
+
+def test_replay_learns_from_the_demonstrators_steps_and_none_is_a_no_op(cycle: Trace) -> None:
+    span = segments_of(cycle)[0]
+    observed = learn_from(cycle, WallOptions(), seed=0)
+    module = observed.modules["Op0"]
+    before = module.learner.weights_.copy()
+    world = cycle.world_at(span[0])
+    assert replay_segment(module, cycle, span, world, passes=0) == 0
+    assert np.array_equal(module.learner.weights_, before)
+    n = replay_segment(module, cycle, span, world, passes=3)
+    assert n > 0 and module.learner.n_updates_ == 3 * n
+    assert not np.array_equal(module.learner.weights_, before)
+
+
+def test_a_negative_replay_is_refused(cycle: Trace) -> None:
+    with pytest.raises(ConfigError, match="replay"):
+        observe([cycle], WallSensor(), 0, perceive=wall_conditions, replay=-1)
+
+
+def test_resume_picks_the_latest_step_whose_preconditions_hold() -> None:
+    ops = [
+        Operator("Op0", frozenset({"A"}), frozenset({"B"})),
+        Operator("Op1", frozenset({"B"}), frozenset({"C"})),
+        Operator("Op2", frozenset({"C", "H"}), frozenset({"D", "H"})),
+    ]
+    assert resume_step(ops, 2, frozenset({"C", "H"})) == 2  # ran out of time: again
+    assert resume_step(ops, 2, frozenset({"B"})) == 1  # lost H: one step back
+    assert resume_step(ops, 2, frozenset()) == 0
+
+
+def test_bad_sequences_are_clear_errors(cycle: Trace) -> None:
+    observed = learn_from(cycle, WallOptions(), seed=0)
+    with pytest.raises(ConfigError, match="empty"):
+        SequenceImitator(observed, wall_complete, cycle=[], perceive=wall_conditions)
+    with pytest.raises(ConfigError, match="Op9"):
+        SequenceImitator(observed, wall_complete, cycle=["Op0", "Op9"], perceive=wall_conditions)
+
+
+def test_the_imitator_repeats_its_steps_and_is_deterministic() -> None:
+    outcomes = []
+    for _ in range(2):
+        imitator = imitator_for(CONFIG, 0, IMPROVED)
+        scene, world_seed = build_scene(CONFIG, 0)
+        outcomes.append((imitator.run(World(scene, seed=world_seed)), imitator))
+    (a, imitator), (b, _) = outcomes
+    assert a.time == b.time and a.success == b.success
+    assert [e.kind for e in a.log.events] == [e.kind for e in b.log.events]
+    assert a.plans == (("Op0", "Op1", "Op2", "Op3", "Op4"),)
+    assert a.log.events[0].kind == "plan"
+    assert a.log.events[-1].kind in ("goal-reached", "gave-up")
+    assert a.time <= CONFIG.max_time + 60.0
+    assert imitator.cycles_completed >= 1
+    # guarded steps: an attempt that dropped its block says so
+    lost = [e for e in a.log.of("step-failed") if "lost" in e.detail]
+    assert all(e.detail["lost"] for e in lost)

@@ -1,0 +1,64 @@
+"""wall-building (CH §4.3): the demonstrator's wall, the imitators' walls, Figure 5."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from vicarious.behaviours import wall_builder
+from vicarious.errors import ConfigError
+from vicarious.experiments import EXPERIMENTS, run_experiment
+from vicarious.experiments.base import TaskKey
+from vicarious.experiments.wall_building import (
+    CONDITIONS,
+    WallBuildingConfig,
+    run_task,
+    tasks,
+)
+from vicarious.report.criteria import COMPARE
+
+
+@pytest.fixture(scope="module")
+def doc(tmp_path_factory: pytest.TempPathFactory) -> tuple[dict[str, object], Path]:
+    out = tmp_path_factory.mktemp("wall")
+    config = WallBuildingConfig(quick=True, max_time=900.0)
+    return run_experiment(EXPERIMENTS["wall-building"], config, out), out
+
+
+def test_quick_run_times_every_builder_and_draws_figure_5(
+    doc: tuple[dict[str, object], Path],
+) -> None:
+    result, out = doc
+    metrics = result["metrics"]
+    assert isinstance(metrics, dict)
+    assert set(CONDITIONS) <= set(metrics)
+    demo = metrics["demonstrator"]
+    assert demo["succeeded"] == demo["runs"] == 1
+    assert 100.0 < demo["time_s"]["mean"] < 1200.0
+    for name in ("faithful", "improved"):
+        assert metrics[name]["runs"] == 1
+    assert [op["name"] for op in metrics["operators"]] == [f"Op{k}" for k in range(5)]
+    assert result["paper_values"]["imitator"]["time_s_mean"] == 1596.9  # type: ignore[index]
+    png = out / "wall-building" / "walls.png"
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    rows = COMPARE["wall-building"][0](result)
+    assert any("1015" in str(r.paper) or r.paper == 1015.2 for r in rows)
+
+
+def test_a_task_is_the_same_each_time() -> None:
+    config = WallBuildingConfig(quick=True, max_time=300.0)
+    key = TaskKey("improved", 0)
+    assert run_task(config, key) == run_task(config, key)
+    assert tasks(config) == [TaskKey(name, 0) for name in CONDITIONS]
+
+
+def test_bad_settings_are_clear_errors() -> None:
+    with pytest.raises(ConfigError, match="runs"):
+        tasks(WallBuildingConfig(runs=0))
+    with pytest.raises(ConfigError, match="rho"):
+        tasks(WallBuildingConfig(rho=0.0))
+    with pytest.raises(ConfigError, match="condition"):
+        run_task(WallBuildingConfig(quick=True), TaskKey("teleport", 0))
+    with pytest.raises(ConfigError, match="cycles"):
+        wall_builder(cycles=0)
