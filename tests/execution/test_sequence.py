@@ -14,6 +14,7 @@ from vicarious.execution import (
     observe,
     resume_step,
     segments_of,
+    success_test,
 )
 from vicarious.execution.replay import infer_primitives, replay_segment
 from vicarious.experiments.wall_building import (
@@ -25,7 +26,7 @@ from vicarious.experiments.wall_building import (
     learn_from,
     watch_one_cycle,
 )
-from vicarious.perception import wall_complete, wall_conditions
+from vicarious.perception import is_gripper_condition, wall_complete, wall_conditions
 from vicarious.planning import Operator
 from vicarious.world import World
 
@@ -101,14 +102,34 @@ def test_the_imitator_repeats_its_steps_and_is_deterministic() -> None:
         imitator = imitator_for(CONFIG, 0, IMPROVED)
         scene, world_seed = build_scene(CONFIG, 0)
         outcomes.append((imitator.run(World(scene, seed=world_seed)), imitator))
-    (a, imitator), (b, _) = outcomes
+    (a, _), (b, _) = outcomes
     assert a.time == b.time and a.success == b.success
     assert [e.kind for e in a.log.events] == [e.kind for e in b.log.events]
     assert a.plans == (("Op0", "Op1", "Op2", "Op3", "Op4"),)
     assert a.log.events[0].kind == "plan"
     assert a.log.events[-1].kind in ("goal-reached", "gave-up")
     assert a.time <= CONFIG.max_time + 60.0
-    assert imitator.cycles_completed >= 1
+    assert a.log.of("step-succeeded")
+    assert [e.detail["operator"] for e in a.log.of("step-started")][:1] == ["Op0"]
     # guarded steps: an attempt that dropped its block says so
     lost = [e for e in a.log.of("step-failed") if "lost" in e.detail]
     assert all(e.detail["lost"] for e in lost)
+
+
+def test_the_changes_test_waits_for_what_the_step_brought_about() -> None:
+    pickup = Operator(
+        "Op1", frozenset({"Near-White", "Hand-Empty"}), frozenset({"Near-White", "Holding-White"})
+    )
+    carry = Operator(
+        "Op3", frozenset({"Holding-White"}), frozenset({"Holding-White", "At-Wall-End"})
+    )
+    still = Operator("Op2", frozenset({"Holding-White"}), frozenset({"Holding-White"}))
+    assert success_test(pickup, "effects") == pickup
+    assert success_test(pickup, "changes").add == {"Holding-White"}
+    assert success_test(carry, "changes").add == {"At-Wall-End"}
+    assert success_test(carry, "changes", is_gripper_condition).add == carry.add
+    assert success_test(still, "changes") == still
+    with pytest.raises(ConfigError, match="success test"):
+        success_test(pickup, "vibes")
+    with pytest.raises(ConfigError, match="guard"):
+        WallOptions(guard="sometimes")

@@ -1,4 +1,4 @@
-"""Command ``imitate``: one CH imitator run (CH §4.4), kept frame by frame with its event log."""
+"""Command ``imitate``: one CH imitator run (§4.4 or §4.3), kept frame by frame with its events."""
 
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ from vicarious.demonstration import animate, annotation
 from vicarious.errors import ConfigError
 from vicarious.execution import MAX_TIME, event_panel, save_run
 from vicarious.experiments.full_planning import FullPlanningConfig, record_imitator_run
+from vicarious.experiments.wall_building import WallBuildingConfig, record_wall_run
 
 __all__ = ["add_commands"]
 
@@ -20,10 +21,22 @@ def add_commands(sub: Any) -> None:
     """Add ``imitate`` to the subparsers ``sub``."""
     cmd = sub.add_parser(
         "imitate",
-        help="run the full-planning imitator once and keep the run (draw it with `show`)",
+        help="run a CH imitator once and keep the run (draw it with `show`)",
+    )
+    cmd.add_argument(
+        "--task",
+        choices=("full-planning", "wall-building"),
+        default="full-planning",
+        help="which experiment's imitator (default full-planning, CH §4.4)",
+    )
+    cmd.add_argument(
+        "--imitator",
+        choices=("faithful", "improved"),
+        default="faithful",
+        help="wall-building: CH's imitator or the improved one (default faithful)",
     )
     cmd.add_argument("--out", type=Path, required=True, help="run directory to write")
-    cmd.add_argument("--seed", type=seed, default=0, help="root seed of full-planning (default 0)")
+    cmd.add_argument("--seed", type=seed, default=0, help="the experiment's root seed (default 0)")
     cmd.add_argument(
         "--run", type=int, default=0, help="which of the experiment's runs (default 0)"
     )
@@ -41,13 +54,21 @@ def add_commands(sub: Any) -> None:
 def _imitate(args: argparse.Namespace) -> None:
     if args.every < 1:
         raise ConfigError(f"imitate: --every must be ≥ 1, got {args.every}")
-    config = FullPlanningConfig(seed=args.seed, max_time=args.max_time)
-    outcome, trace = record_imitator_run(config, args.run)
+    if args.task == "wall-building":
+        wall = WallBuildingConfig(seed=args.seed, max_time=args.max_time)
+        outcome, trace = record_wall_run(wall, args.run, args.imitator)
+        what = f"{args.imitator} imitator"
+        done = "built the wall"
+    else:
+        config = FullPlanningConfig(seed=args.seed, max_time=args.max_time)
+        outcome, trace = record_imitator_run(config, args.run)
+        what = f"{len(outcome.plans)} plans"
+        done = "reached the goal"
     path = save_run(trace, outcome.log, args.out)
-    status = "reached the goal" if outcome.success else "gave up"
+    status = done if outcome.success else "gave up"
     print(
-        f"full-planning run {args.run} (seed {args.seed}): {status} after {outcome.time:.0f} s "
-        f"simulated, {len(outcome.plans)} plans, {len(outcome.log.of('step-failed'))} failed steps"
+        f"{args.task} run {args.run} (seed {args.seed}): {status} after {outcome.time:.0f} s "
+        f"simulated, {what}, {len(outcome.log.of('step-failed'))} failed steps"
     )
     print(f"wrote {path.parent.parent} ({len(trace)} frames)")
     if args.gif is not None:

@@ -23,7 +23,12 @@ from vicarious.execution.recording import (
     record_run,
     save_run,
 )
-from vicarious.execution.sequence import SequenceImitator, resume_step
+from vicarious.execution.sequence import (
+    SUCCESS_TESTS,
+    SequenceImitator,
+    resume_step,
+    success_test,
+)
 from vicarious.execution.step import execute_step
 
 __all__ = [
@@ -33,6 +38,7 @@ __all__ = [
     "MAX_TIME",
     "PRIMITIVES",
     "RHO",
+    "SUCCESS_TESTS",
     "T0",
     "ColourSensor",
     "Event",
@@ -57,4 +63,5 @@ __all__ = [
     "resume_step",
     "save_run",
     "segments_of",
+    "success_test",
 ]

@@ -11,17 +11,19 @@ from __future__ import annotations
 import json
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 from vicarious.demonstration import RecordingWorld, Trace, save_trace
 from vicarious.errors import DataError
 from vicarious.execution.events import Event, EventLog
-from vicarious.execution.imitator import Imitator, ImitatorOutcome
+from vicarious.execution.imitator import ImitatorOutcome
 from vicarious.fileio import atomic_write_text
+from vicarious.world import World
 
 __all__ = [
     "EVENTS_PATH",
     "IDLE_LABEL",
+    "RunsInWorld",
     "event_panel",
     "frame_labels",
     "load_events",
@@ -61,8 +63,16 @@ def frame_labels(log: EventLog, n_frames: int) -> tuple[list[str], list[int], tu
     return labels, signals, tuple(vocabulary)
 
 
+class RunsInWorld(Protocol):
+    """An imitator: ``Imitator`` or ``SequenceImitator``."""
+
+    def run(self, world: World) -> ImitatorOutcome:
+        """Act in ``world`` until done or out of time."""
+        ...
+
+
 def record_run(
-    imitator: Imitator, world: RecordingWorld, scenario: str
+    imitator: RunsInWorld, world: RecordingWorld, scenario: str
 ) -> tuple[ImitatorOutcome, Trace]:
     """Run ``imitator`` in ``world`` and return its outcome and every frame as a Trace."""
     outcome = imitator.run(world)

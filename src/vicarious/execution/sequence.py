@@ -9,6 +9,7 @@ by its operator's module until the operator's effects hold or its timeout runs o
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Sequence
 
 from vicarious.errors import ConfigError
@@ -20,7 +21,31 @@ from vicarious.execution.step import execute_step
 from vicarious.planning import Operator
 from vicarious.world import World
 
-__all__ = ["SequenceImitator", "resume_step"]
+__all__ = ["SUCCESS_TESTS", "SequenceImitator", "resume_step", "success_test"]
+
+#: When a step has succeeded: all its effects hold (CH §3.6), or the ones it changes.
+SUCCESS_TESTS = ("effects", "changes")
+
+
+def success_test(op: Operator, test: str, keep: Callable[[str], bool] | None = None) -> Operator:
+    """``op`` with the effects its monitor waits for under ``test`` [B].
+
+    ``effects`` (CH): every effect. ``changes``: the effects that were not already
+    preconditions — the conditions the step brought about — and those that were but
+    ``keep`` says the step must keep (holding the block it carries); what merely
+    stayed true at the demonstrator's step (another block still near after a pick-up)
+    is not waited for. A step that changed nothing keeps all its effects.
+
+    Raises:
+        ConfigError: for an unknown test.
+    """
+    if test not in SUCCESS_TESTS:
+        raise ConfigError(f"sequence imitator: success test must be one of {SUCCESS_TESTS}")
+    changed = op.add - op.pre
+    if test == "effects" or not changed:
+        return op
+    kept = frozenset(c for c in op.add & op.pre if keep is not None and keep(c))
+    return dataclasses.replace(op, add=changed | kept)
 
 
 def resume_step(cycle: Sequence[Operator], failed: int, state: frozenset[str]) -> int:
@@ -49,7 +74,8 @@ class SequenceImitator:
         t0, rho: Timeout and its shrink factor (spec §7).
         max_time: Give up after this many simulated seconds.
         stop_early: Stop a drive primitive as soon as the step's effects hold.
-        guard: End an attempt that loses a condition it must keep (``execute_step``).
+        success: Which effects a step waits for (``success_test``; CH: ``effects``).
+        guard: Which kept conditions end an attempt when lost (``execute_step``).
         watch: Called after every motor primitive with the world and the imitator.
 
     Raises:
@@ -68,7 +94,8 @@ class SequenceImitator:
         rho: float = RHO,
         max_time: float = MAX_TIME,
         stop_early: bool = True,
-        guard: bool = False,
+        success: str = "effects",
+        guard: Callable[[str], bool] | None = None,
         watch: Callable[[World, SequenceImitator], None] | None = None,
     ) -> None:
         by_name = {op.name: op for op in observed.operators}
@@ -79,6 +106,7 @@ class SequenceImitator:
         if unknown:
             raise ConfigError(f"sequence imitator: steps {unknown} were not observed")
         self.cycle = tuple(by_name[n] for n in names)
+        self.targets = tuple(success_test(op, success, guard) for op in self.cycle)
         self.modules = observed.modules
         self.done = done
         self.robot = robot
@@ -104,7 +132,7 @@ class SequenceImitator:
         watch = self.watch
         step = 0
         while not self.done(world) and world.time < deadline:
-            op = self.cycle[step]
+            op = self.targets[step]
             self.current = op.name
             execute_step(
                 op,

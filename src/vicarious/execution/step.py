@@ -27,7 +27,7 @@ def execute_step(
     deadline: float,
     watch: Callable[[World], None] | None = None,
     stop_early: bool = False,
-    guard: bool = False,
+    guard: Callable[[str], bool] | None = None,
 ) -> StepMonitor:
     """Run ``op``'s module until its effects hold, its timeout runs out, or ``deadline``.
 
@@ -39,10 +39,11 @@ def execute_step(
         watch: Called after every motor primitive.
         stop_early: Stop a drive primitive on the world step at which the effects come
             true rather than at its end.
-        guard: Beyond the paper: an effect that is also a precondition and held when
-            the attempt began (a condition the step must keep, such as holding the
-            block it carries) ends the attempt as a failure the moment it is lost,
-            with reward −1 to the module, instead of leaving the timeout to find out.
+        guard: Beyond the paper: which conditions to guard. An effect that is also a
+            precondition, held when the attempt began and is guarded (a condition the
+            step must keep, such as holding the block it carries) ends the attempt as a
+            failure the moment it is lost, with reward −1 to the module, instead of
+            leaving the timeout to find out. None guards nothing (CH).
     """
     monitor = StepMonitor(op, world.time, t0, rho)
     log.add(world.time, world.t, "step-started", operator=op.name)
@@ -51,7 +52,9 @@ def execute_step(
         return op.add <= perceive(w, robot)
 
     until = effects_hold if stop_early else None
-    kept = op.pre & op.add & perceive(world, robot) if guard else frozenset()
+    kept = frozenset(
+        c for c in op.pre & op.add & perceive(world, robot) if guard is not None and guard(c)
+    )
     primitive = module.begin(world, robot)
     while True:
         execute_primitive(world, robot, primitive, until)

@@ -26,22 +26,24 @@ import numpy as np
 from PIL import Image
 
 from vicarious.behaviours import wall_builder
-from vicarious.demonstration import Trace, record
+from vicarious.demonstration import RecordingWorld, Trace, record
 from vicarious.errors import ConfigError
 from vicarious.execution import (
     MAX_TIME,
     RHO,
+    SUCCESS_TESTS,
     T0,
     ImitatorOutcome,
     Observed,
     SequenceImitator,
     WallSensor,
     observe,
+    record_run,
 )
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.experiments.demonstrators import run_demonstration
 from vicarious.experiments.stats import summarise
-from vicarious.perception import wall_complete, wall_conditions
+from vicarious.perception import is_gripper_condition, wall_complete, wall_conditions
 from vicarious.world import Colour, World, WorldConfig, ch_wall_scene, compose_panels
 
 __all__ = [
@@ -51,6 +53,9 @@ __all__ = [
     "WallOptions",
     "build_scene",
     "collect",
+    "imitator_for",
+    "learn_from",
+    "record_wall_run",
     "run",
     "run_task",
     "tasks",
@@ -72,13 +77,32 @@ class WallOptions:
     """Passes of vicarious replay of each demonstrated step (``observe``)."""
     shaping: float = 0.0
     """Similarity shaping toward the demonstrator's input at its +1 (``WatkinsQLambda``)."""
-    guard: bool = False
-    """End a step that loses a condition it must keep (``execute_step``)."""
+    success: str = "effects"
+    """What a step waits for (``success_test``): all its ``effects`` or its ``changes``."""
+    guard: str = "off"
+    """Guarded conditions (``execute_step``): ``off``, ``gripper`` (what it holds) or ``all``."""
+
+    def __post_init__(self) -> None:
+        if self.guard not in ("off", "gripper", "all"):
+            raise ConfigError(
+                f"wall-building: guard must be off, gripper or all, got {self.guard!r}"
+            )
+        if self.success not in SUCCESS_TESTS:
+            raise ConfigError(f"wall-building: success must be one of {SUCCESS_TESTS}")
+        if self.replay < 0 or not self.shaping >= 0:
+            raise ConfigError(f"wall-building: replay and shaping must be ≥ 0, got {self}")
 
 
+#: What each ``WallOptions.guard`` guards.
+GUARDS: dict[str, Callable[[str], bool] | None] = {
+    "off": None,
+    "gripper": is_gripper_condition,
+    "all": lambda name: True,
+}
 #: The improved imitator (our choice, measured beside the faithful one): 10 replay
-#: passes, shaping 1.0, guarded steps. Chosen on runs outside the experiment's seeds.
-IMPROVED = WallOptions(replay=10, shaping=1.0, guard=True)
+#: passes, shaping 1.0, steps waiting for the effects they change, the gripper's load
+#: guarded. Chosen on runs of other root seeds.
+IMPROVED = WallOptions(replay=10, shaping=1.0, success="changes", guard="gripper")
 #: The conditions: who builds the wall, and how.
 CONDITIONS: dict[str, WallOptions | None] = {
     "demonstrator": None,
@@ -175,9 +199,34 @@ def imitator_for(
         t0=config.t0,
         rho=config.rho,
         max_time=config.cap,
-        guard=options.guard,
+        success=options.success,
+        guard=GUARDS[options.guard],
         watch=watch,
     )
+
+
+def record_wall_run(
+    config: WallBuildingConfig, k: int = 0, condition: str = "faithful"
+) -> tuple[ImitatorOutcome, Trace]:
+    """Run k of an imitator condition with every frame kept: its outcome and its Trace.
+
+    It is the experiment's own run (same demonstration, scene and seeds), so
+    ``save_run`` on the result lets ``vicarious show`` draw it with its event log.
+
+    Raises:
+        ConfigError: for a bad config, a negative run or a condition that is not an imitator.
+    """
+    _check(config)
+    options = CONDITIONS.get(condition)
+    if options is None:
+        imitators = [name for name, o in CONDITIONS.items() if o is not None]
+        raise ConfigError(f"wall-building: condition must be one of {imitators}, got {condition!r}")
+    if k < 0:
+        raise ConfigError(f"wall-building: run index must be ≥ 0, got {k}")
+    imitator = imitator_for(config, k, options)
+    scene, world_seed = build_scene(config, k)
+    world = RecordingWorld(scene, world_seed, robot=imitator.robot)
+    return record_run(imitator, world, f"wall-building {condition} run {k}")
 
 
 def _blocks(world: World) -> list[list[float]]:

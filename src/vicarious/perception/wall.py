@@ -28,6 +28,7 @@ __all__ = [
     "HAND_EMPTY",
     "SLOT_TOLERANCE",
     "WALL",
+    "is_gripper_condition",
     "next_free_slot",
     "wall_blocks",
     "wall_complete",
@@ -102,6 +103,11 @@ def wall_conditions(world: World, robot: int) -> frozenset[str]:
         if math.hypot(end[0] - gx, end[1] - gy) <= SLOT_TOLERANCE:
             out.add(AT_WALL_END)
     return frozenset(out)
+
+
+def is_gripper_condition(name: str) -> bool:
+    """Whether ``name`` says what the gripper holds (Holding-X, Hand-Empty)."""
+    return name == HAND_EMPTY or name.startswith("Holding-")
 
 
 def wall_condition_vocabulary() -> tuple[str, ...]:
