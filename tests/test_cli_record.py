@@ -10,6 +10,7 @@ import pytest
 from vicarious.cli import main
 from vicarious.cli.demonstrations import default_stride
 from vicarious.demonstration import load_trace
+from vicarious.execution import load_events
 
 
 def _files(directory: Path) -> dict[str, bytes]:
@@ -85,3 +86,15 @@ def test_imitate_writes_a_run_that_show_draws_with_its_events(
 
 def test_show_draws_at_most_about_a_thousand_frames_by_default() -> None:
     assert [default_stride(n) for n in (10, 2000, 2001, 149_902)] == [2, 2, 3, 150]
+
+
+def test_imitate_a_wall_builder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    run = tmp_path / "wall"
+    args = ["imitate", "--task", "wall-building", "--imitator", "improved", "--out", str(run)]
+    assert main([*args, "--max-time", "200"]) == 0
+    assert "wall-building run 0 (seed 0)" in capsys.readouterr().out
+    log = load_events(run)
+    assert log is not None and log.plans() == [("Op0", "Op1", "Op2", "Op3", "Op4")]
+    bad = ["imitate", "--task", "wall-building", "--run", "-1", "--out", str(tmp_path / "bad")]
+    assert main(bad) == 2 and not (tmp_path / "bad").exists()
+    assert "run index" in capsys.readouterr().err

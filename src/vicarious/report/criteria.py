@@ -380,7 +380,11 @@ def _wall_rows(doc: Doc) -> list[Row]:
         c = m[name]
         paper: float | str | None = 1596.9 if name == "faithful" else None
         rows += [
-            Row(f"{label}: walls completed", "10/10", f"{c['succeeded']}/{c['runs']}"),
+            Row(
+                f"{label}: walls completed",
+                "10/10" if name == "faithful" else None,
+                f"{c['succeeded']}/{c['runs']}",
+            ),
             _stat(f"{label}: time to build the wall, s (completed runs)", paper, c["time_s"]),
             Row(
                 f"{label}: time / demonstrator's",

@@ -116,6 +116,25 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "shallow angle, as CH's imitator reaches them.",
     ),
     (
+        "Wall building: our descriptives, sensor and stopping rule (CH §4.3)",
+        "CH gives neither the conditions nor the modules' input for the wall. Ours: blocks "
+        "standing in a wall slot are perceived as Wall, not White; At-Wall (within 25 cm of "
+        "the line between the markers), At-Wall-End (the grasp point within 1.5 cm of the "
+        "first free slot) and Hand-Empty. The modules see loose blocks, markers, the wall and "
+        "its end; a drive primitive stops on the world step at which the step's effects come "
+        "true. The imitator watches a recording of the builder's first cycle rather than "
+        "following it in the same arena, and builds from scratch in a fresh scene, capped at "
+        "8 simulated hours.",
+    ),
+    (
+        "Beyond the paper: an improved wall builder, beside CH's",
+        "CH's imitator (priming only) completes no wall in 8 hours in our world. The improved "
+        "one adds vicarious replay of the demonstrator's primitives read off its motion, "
+        "similarity shaping toward the primed input, steps that wait only for the effects "
+        "they change, and a guard that ends a step the moment it drops its block. Each is "
+        "an option, off in the faithful condition.",
+    ),
+    (
         "More repetitions than the papers",
         "CH had one stream of each kind; we run 5 streams per data set and pool the counts. "
         "The demonstrators are run 20 times each.",
