@@ -92,6 +92,14 @@ def test_shaping_pays_steps_toward_the_primed_input_and_charges_steps_away() -> 
     np.testing.assert_array_equal(plain[0].weights_, plain[1].weights_)
 
 
+def test_exploration_can_be_kept_to_some_actions() -> None:
+    agent = WatkinsQLambda(6, 5, epsilon=1.0, seed=0)
+    x = np.zeros(6)
+    assert {agent.start(x) for _ in range(200)} == {0, 1, 2, 3, 4}
+    agent.exploring = (0, 1, 2)
+    assert {agent.start(x) for _ in range(200)} == {0, 1, 2}
+
+
 def test_quadratic_and_onehot_features() -> None:
     phi = FeatureMap("quadratic", 3)(np.array([1.0, 2.0, 3.0]))
     np.testing.assert_allclose(phi, [1, 1, 2, 3, 1, 2, 3, 4, 6, 9])

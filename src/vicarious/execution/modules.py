@@ -13,7 +13,13 @@ from vicarious.reactive import WatkinsQLambda
 from vicarious.world import Action, Colour, World
 from vicarious.world import constants as WC
 
-__all__ = ["DECISION_STEPS", "PRIMITIVES", "ReactiveModule", "execute_primitive"]
+__all__ = [
+    "DECISION_STEPS",
+    "DRIVE_PRIMITIVES",
+    "PRIMITIVES",
+    "ReactiveModule",
+    "execute_primitive",
+]
 
 #: A chosen forward primitive is held for this many 0.1 s world steps (our choice: 1 s,
 #: as in ``vl-curves``: with γ = 0.8 per decision the reward must be few decisions away),
@@ -24,6 +30,8 @@ _TURN = WC.MAX_TURN_RATE * WC.AXLE_LENGTH / 2.0
 #: Motor primitives of the operator modules (spec §6 [P]: the VL actions plus grasp and
 #: release).
 PRIMITIVES = ("forward", "turn-left", "turn-right", "grasp", "release")
+#: The primitives that drive rather than work the gripper.
+DRIVE_PRIMITIVES = (0, 1, 2)
 _DRIVE = {
     0: Action(WC.FAST_SPEED, WC.FAST_SPEED),
     1: Action(-_TURN, _TURN),

@@ -76,6 +76,7 @@ class SequenceImitator:
         stop_early: Stop a drive primitive as soon as the step's effects hold.
         success: Which effects a step waits for (``success_test``; CH: ``effects``).
         guard: Which kept conditions end an attempt when lost (``execute_step``).
+        safe_exploration: No random grasp or release while a guarded condition is kept.
         watch: Called after every motor primitive with the world and the imitator.
 
     Raises:
@@ -95,6 +96,7 @@ class SequenceImitator:
         max_time: float = MAX_TIME,
         stop_early: bool = True,
         success: str = "effects",
+        safe_exploration: bool = False,
         guard: Callable[[str], bool] | None = None,
         watch: Callable[[World, SequenceImitator], None] | None = None,
     ) -> None:
@@ -114,6 +116,7 @@ class SequenceImitator:
         self.t0, self.rho, self.max_time = t0, rho, max_time
         self.stop_early = stop_early
         self.guard = guard
+        self.safe_exploration = safe_exploration
         self.watch = watch
         self.log = EventLog()
         self.current = ""
@@ -147,6 +150,7 @@ class SequenceImitator:
                 watch=None if watch is None else (lambda w: watch(w, self)),
                 stop_early=self.stop_early,
                 guard=self.guard,
+                safe_exploration=self.safe_exploration,
             )
             state = self.perceive(world, self.robot)
             if op.add <= state:

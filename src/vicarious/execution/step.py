@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from vicarious.execution.events import EventLog
-from vicarious.execution.modules import ReactiveModule, execute_primitive
+from vicarious.execution.modules import DRIVE_PRIMITIVES, ReactiveModule, execute_primitive
 from vicarious.execution.monitor import StepMonitor
 from vicarious.execution.observe import Perceive
 from vicarious.planning import Operator
@@ -28,6 +28,7 @@ def execute_step(
     watch: Callable[[World], None] | None = None,
     stop_early: bool = False,
     guard: Callable[[str], bool] | None = None,
+    safe_exploration: bool = False,
 ) -> StepMonitor:
     """Run ``op``'s module until its effects hold, its timeout runs out, or ``deadline``.
 
@@ -44,6 +45,9 @@ def execute_step(
             step must keep, such as holding the block it carries) ends the attempt as a
             failure the moment it is lost, with reward −1 to the module, instead of
             leaving the timeout to find out. None guards nothing (CH).
+        safe_exploration: Beyond the paper: while a guarded condition is kept, the
+            module's random exploration draws only drive primitives (no grasp or
+            release that would lose it); its greedy choices still range over all.
     """
     monitor = StepMonitor(op, world.time, t0, rho)
     log.add(world.time, world.t, "step-started", operator=op.name)
@@ -55,30 +59,37 @@ def execute_step(
     kept = frozenset(
         c for c in op.pre & op.add & perceive(world, robot) if guard is not None and guard(c)
     )
-    primitive = module.begin(world, robot)
-    while True:
-        execute_primitive(world, robot, primitive, until)
-        if watch is not None:
-            watch(world)
-        state = perceive(world, robot)
-        status = monitor.update(state, world.time)
-        done = status == "succeeded"
-        if not done and not kept <= state:
-            module.learn(world, robot, -1.0, True)
-            log.add(world.time, world.t, "step-failed", operator=op.name, lost=sorted(kept - state))
-            return monitor
-        if status == "failed" or world.time >= deadline:
-            module.stop()
-            log.add(
-                world.time,
-                world.t,
-                "step-failed",
-                operator=op.name,
-                suspects=sorted(monitor.suspects),
-            )
-            return monitor
-        nxt = module.learn(world, robot, 1.0 if done else 0.0, done)
-        if done or nxt is None:
-            log.add(world.time, world.t, "step-succeeded", operator=op.name)
-            return monitor
-        primitive = nxt
+    if kept and safe_exploration:
+        module.learner.exploring = DRIVE_PRIMITIVES
+    try:
+        primitive = module.begin(world, robot)
+        while True:
+            execute_primitive(world, robot, primitive, until)
+            if watch is not None:
+                watch(world)
+            state = perceive(world, robot)
+            status = monitor.update(state, world.time)
+            done = status == "succeeded"
+            if not done and not kept <= state:
+                module.learn(world, robot, -1.0, True)
+                log.add(
+                    world.time, world.t, "step-failed", operator=op.name, lost=sorted(kept - state)
+                )
+                return monitor
+            if status == "failed" or world.time >= deadline:
+                module.stop()
+                log.add(
+                    world.time,
+                    world.t,
+                    "step-failed",
+                    operator=op.name,
+                    suspects=sorted(monitor.suspects),
+                )
+                return monitor
+            nxt = module.learn(world, robot, 1.0 if done else 0.0, done)
+            if done or nxt is None:
+                log.add(world.time, world.t, "step-succeeded", operator=op.name)
+                return monitor
+            primitive = nxt
+    finally:
+        module.learner.exploring = None

@@ -79,6 +79,8 @@ class WallOptions:
     """Similarity shaping toward the demonstrator's input at its +1 (``WatkinsQLambda``)."""
     success: str = "effects"
     """What a step waits for (``success_test``): all its ``effects`` or its ``changes``."""
+    safe_exploration: bool = False
+    """No random grasp or release while carrying (``execute_step``)."""
     guard: str = "off"
     """Guarded conditions (``execute_step``): ``off``, ``gripper`` (what it holds) or ``all``."""
 
@@ -101,8 +103,10 @@ GUARDS: dict[str, Callable[[str], bool] | None] = {
 }
 #: The improved imitator (our choice, measured beside the faithful one): 10 replay
 #: passes, shaping 1.0, steps waiting for the effects they change, the gripper's load
-#: guarded. Chosen on runs of other root seeds.
-IMPROVED = WallOptions(replay=10, shaping=1.0, success="changes", guard="gripper")
+#: guarded and no random grasp or release while carrying. Chosen on runs of root seed 100.
+IMPROVED = WallOptions(
+    replay=10, shaping=1.0, success="changes", guard="gripper", safe_exploration=True
+)
 #: The conditions: who builds the wall, and how.
 CONDITIONS: dict[str, WallOptions | None] = {
     "demonstrator": None,
@@ -201,6 +205,7 @@ def imitator_for(
         max_time=config.cap,
         success=options.success,
         guard=GUARDS[options.guard],
+        safe_exploration=options.safe_exploration,
         watch=watch,
     )
 

@@ -100,6 +100,10 @@ class WatkinsQLambda:
         self.similarity_reward = similarity_reward
         self.similarity_tol = similarity_tol
         self.shaping = shaping
+        #: Beyond the paper: the actions ε-exploration draws from (None: all). A caller
+        #: sets it for a while, e.g. to keep random grasps and releases out of a step
+        #: that must keep holding what it carries; greedy choices still range over all.
+        self.exploring: tuple[int, ...] | None = None
         self.seed = seed
 
     # -- set-up -------------------------------------------------------------
@@ -183,7 +187,8 @@ class WatkinsQLambda:
         if forced is not None:
             a = self._check_action(forced)
         elif u1 < self._eps:
-            a = int(u2 * len(q))
+            pool = self.exploring
+            a = int(u2 * len(q)) if pool is None else pool[int(u2 * len(pool))]
         else:
             ties = [i for i, v in enumerate(q) if v == best]
             a = ties[int(u2 * len(ties))] if len(ties) > 1 else ties[0]

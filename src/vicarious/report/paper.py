@@ -131,8 +131,8 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "CH's imitator (priming only) completes no wall in 8 hours in our world. The improved "
         "one adds vicarious replay of the demonstrator's primitives read off its motion, "
         "similarity shaping toward the primed input, steps that wait only for the effects "
-        "they change, and a guard that ends a step the moment it drops its block. Each is "
-        "an option, off in the faithful condition.",
+        "they change, a guard that ends a step the moment it drops its block, and no random "
+        "grasp or release while carrying. Each is an option, off in the faithful condition.",
     ),
     (
         "More repetitions than the papers",
