@@ -181,3 +181,24 @@ def test_a_recording_world_keeps_nothing_of_a_bad_step_and_forgets_on_reset() ->
     assert world.n_frames == 1 and world.t == 0
     with pytest.raises(ConfigError, match="robot 3"):
         RecordingWorld(sc.scene(rng), seed, robot=3)
+
+
+def test_a_recording_world_keeps_a_domains_own_conditions() -> None:
+    sc = scenario("ch-demo1")
+    rng, seed = scenario_seeds(3)
+    config = sc.scene(rng)
+
+    def perceive(world: World, robot: int) -> frozenset[str]:
+        return conditions(world, robot) | {"Busy"}
+
+    names = (*condition_vocabulary(), "Busy")
+    world = RecordingWorld(config, seed, perceive=perceive, vocabulary=names)
+    world.step([Action(0.01, 0.01)])
+    trace = world.trace(["a"] * 2, [0, 0], vocabulary=("a",), scenario="x", completed=False)
+    assert trace.condition_names == names and "Busy" in trace.conditions_at(0)
+    with pytest.raises(ConfigError, match="vocabulary"):
+        RecordingWorld(config, seed, perceive=perceive)
+    short = RecordingWorld(config, seed, perceive=perceive, vocabulary=condition_vocabulary())
+    with pytest.raises(DataError, match="'Busy'"):
+        short.step([Action(0.01, 0.01)])
+    assert short.n_frames == 1  # nothing kept of the step that failed

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -224,9 +224,26 @@ class RecordingWorld(World):
         config: The scene.
         seed: Seed of the world.
         robot: The robot whose conditions are kept (the "demonstrator" of the trace).
+        perceive: The conditions to keep (default: Figure 6's, ``perception.conditions``),
+            e.g. a domain's own (``perception.wall_conditions``).
+        vocabulary: Every name ``perceive`` can return (required with ``perceive``).
+
+    Raises:
+        ConfigError: for a robot that is not in the scene, or ``perceive`` without
+            ``vocabulary``.
     """
 
-    def __init__(self, config: WorldConfig, seed: int, *, robot: int = 0) -> None:
+    def __init__(
+        self,
+        config: WorldConfig,
+        seed: int,
+        *,
+        robot: int = 0,
+        perceive: Callable[[World, int], frozenset[str]] | None = None,
+        vocabulary: tuple[str, ...] | None = None,
+    ) -> None:
+        if perceive is not None and vocabulary is None:
+            raise ConfigError("RecordingWorld: give the vocabulary of the perceive function")
         super().__init__(config, seed=seed)
         if not 0 <= robot < len(self.robots):
             raise ConfigError(
@@ -234,7 +251,8 @@ class RecordingWorld(World):
             )
         self.recorded_robot = robot
         self.seed = seed
-        self._names = condition_vocabulary()
+        self._perceive = conditions if perceive is None else perceive
+        self._names = condition_vocabulary() if vocabulary is None else vocabulary
         self._cond_index = {name: k for k, name in enumerate(self._names)}
         self._robots: list[npt.NDArray[np.float64]] = []
         self._objects: list[npt.NDArray[np.float64]] = []
@@ -253,13 +271,16 @@ class RecordingWorld(World):
         return (self._robots, self._objects, self._actions, self._conditions)
 
     def _keep(self, actions: npt.NDArray[np.float64]) -> None:
+        row = np.zeros(len(self._names), dtype=bool)
+        for name in self._perceive(self, self.recorded_robot):
+            k = self._cond_index.get(name)
+            if k is None:
+                raise DataError(f"RecordingWorld: condition {name!r} is not in the vocabulary")
+            row[k] = True
         state = self.get_state()
         self._robots.append(state["robots"])
         self._objects.append(state["objects"])
         self._actions.append(actions)
-        row = np.zeros(len(self._names), dtype=bool)
-        for name in conditions(self, self.recorded_robot):
-            row[self._cond_index[name]] = True
         self._conditions.append(row)
 
     def step(

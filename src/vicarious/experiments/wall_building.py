@@ -43,7 +43,12 @@ from vicarious.execution import (
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.experiments.demonstrators import run_demonstration
 from vicarious.experiments.stats import summarise
-from vicarious.perception import is_gripper_condition, wall_complete, wall_conditions
+from vicarious.perception import (
+    is_gripper_condition,
+    wall_complete,
+    wall_condition_vocabulary,
+    wall_conditions,
+)
 from vicarious.world import Colour, World, WorldConfig, ch_wall_scene, compose_panels
 
 __all__ = [
@@ -230,7 +235,13 @@ def record_wall_run(
         raise ConfigError(f"wall-building: run index must be ≥ 0, got {k}")
     imitator = imitator_for(config, k, options)
     scene, world_seed = build_scene(config, k)
-    world = RecordingWorld(scene, world_seed, robot=imitator.robot)
+    world = RecordingWorld(
+        scene,
+        world_seed,
+        robot=imitator.robot,
+        perceive=wall_conditions,
+        vocabulary=wall_condition_vocabulary(),
+    )
     return record_run(imitator, world, f"wall-building {condition} run {k}")
 
 
