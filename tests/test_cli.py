@@ -24,6 +24,25 @@ def test_run_quick_writes_results(tmp_path: Path, capsys: pytest.CaptureFixture[
     assert "wrote" in capsys.readouterr().out
 
 
+def test_run_sets_config_fields(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    args = ["run", "world-crossing", "--quick", "--out", str(tmp_path)]
+    assert main([*args, "--set", "runs=2", "--set", "speed=0.03", "--set", "motor_noise=0"]) == 0
+    config = json.loads((tmp_path / "world-crossing" / "results.json").read_text())["config"]
+    assert (config["runs"], config["speed"], config["motor_noise"]) == (2, 0.03, 0.0)
+    assert isinstance(config["motor_noise"], float)
+    capsys.readouterr()
+    for bad, says in (
+        ("runs=two", "an integer"),
+        ("runs=1.5", "an integer"),
+        ("quick=1", "true or false"),
+        ("bogus=1", "unknown config field 'bogus'"),
+        ("runs", "NAME=VALUE"),
+    ):
+        assert main([*args, "--set", bad]) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and says in err
+
+
 def test_unknown_experiment_is_one_line_and_status_2(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["run", "no-such-thing"]) == 2
     err = capsys.readouterr().err

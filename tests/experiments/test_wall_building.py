@@ -11,8 +11,11 @@ from vicarious.errors import ConfigError
 from vicarious.experiments import EXPERIMENTS, run_experiment
 from vicarious.experiments.base import TaskKey
 from vicarious.experiments.wall_building import (
+    ABLATIONS,
     CONDITIONS,
+    IMPROVED,
     WallBuildingConfig,
+    collect,
     run_task,
     tasks,
 )
@@ -62,3 +65,21 @@ def test_bad_settings_are_clear_errors() -> None:
         run_task(WallBuildingConfig(quick=True), TaskKey("teleport", 0))
     with pytest.raises(ConfigError, match="cycles"):
         wall_builder(cycles=0)
+
+
+def test_the_ablation_takes_out_one_part_at_a_time() -> None:
+    config = WallBuildingConfig(quick=True, max_time=200.0, ablation=True)
+    names = [key.condition for key in tasks(config)]
+    assert names == [*CONDITIONS, *ABLATIONS]
+    for name, options in ABLATIONS.items():
+        changed = {
+            f
+            for f in ("replay", "shaping", "success", "guard", "safe_exploration")
+            if getattr(options, f) != getattr(IMPROVED, f)
+        }
+        assert changed and (len(changed) == 1 or changed == {"guard", "safe_exploration"}), name
+    records = [run_task(config, key) for key in tasks(config)]
+    result = collect(config, records)
+    assert set(ABLATIONS) <= set(result.metrics)
+    rows = COMPARE["wall-building"][0]({"metrics": result.metrics})
+    assert sum(r.label.startswith("ablation") for r in rows) == len(ABLATIONS)

@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from vicarious.cli._args import seed
-from vicarious.errors import VicariousError
+from vicarious.errors import ConfigError, VicariousError
 from vicarious.experiments import EXPERIMENTS, make_config, run_experiment
 from vicarious.experiments.demo import run_demo
 
@@ -26,6 +26,13 @@ def add_commands(sub: Any) -> None:
     run.add_argument("--quick", action="store_true", help="a small version, for a quick look")
     run.add_argument("--seed", type=seed, default=None, help="root seed (default: the config's)")
     run.add_argument("--out", type=Path, default=Path("runs"), help="output folder (default: runs)")
+    run.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="set a config field, e.g. --set runs=3 (repeatable; see the config in results.json)",
+    )
     run.set_defaults(handler=_run)
 
     demo = sub.add_parser("demo", help="robots in each arena, every demonstrator recorded")
@@ -41,6 +48,42 @@ def _list(args: argparse.Namespace) -> None:
         print(f"{'':<{width}}  {exp.summary}")
 
 
+_KINDS = {"bool": "true or false", "int": "an integer", "float": "a number", "tuple": "a JSON list"}
+
+
+def _setting(exp_name: str, config_type: type, item: str) -> tuple[str, object]:
+    """``NAME=VALUE`` as a config field and a value of the field's default's type."""
+    name, sep, text = item.partition("=")
+    if not sep or not name:
+        raise ConfigError(f"run {exp_name}: --set takes NAME=VALUE, got {item!r}")
+    fields = {f.name: f for f in dataclasses.fields(config_type)}
+    if name not in fields:
+        raise ConfigError(f"run {exp_name}: unknown config field {name!r}; known: {sorted(fields)}")
+    default = fields[name].default
+    try:
+        value: object = json.loads(text)
+    except json.JSONDecodeError:
+        value = text
+    if isinstance(default, bool):
+        ok = isinstance(value, bool)
+    elif isinstance(default, int):
+        ok = isinstance(value, int) and not isinstance(value, bool)
+    elif isinstance(default, float):
+        ok = isinstance(value, int | float) and not isinstance(value, bool)
+        value = float(value) if ok else value  # type: ignore[arg-type]
+    elif isinstance(default, str):
+        ok, value = True, text
+    elif isinstance(default, tuple):
+        ok = isinstance(value, list)
+        value = tuple(value) if ok else value  # type: ignore[arg-type]
+    else:
+        ok = False
+    if not ok:
+        kind = _KINDS.get(type(default).__name__, type(default).__name__)
+        raise ConfigError(f"run {exp_name}: --set {name} needs {kind}, got {text!r}")
+    return name, value
+
+
 def _run(args: argparse.Namespace) -> None:
     if args.experiment not in EXPERIMENTS:
         known = ", ".join(EXPERIMENTS)
@@ -49,6 +92,9 @@ def _run(args: argparse.Namespace) -> None:
     overrides: dict[str, object] = {"quick": args.quick}
     if args.seed is not None:
         overrides["seed"] = args.seed
+    for item in args.set:
+        name, value = _setting(exp.name, exp.config_type, item)
+        overrides[name] = value
     config = make_config(exp, **overrides)
     doc = run_experiment(exp, config, args.out)
     print(f"{exp.name}: {exp.paper}")

@@ -18,6 +18,7 @@ demonstration (recorded in a scene of its own). Conditions:
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -52,6 +53,7 @@ from vicarious.perception import (
 from vicarious.world import Colour, World, WorldConfig, ch_wall_scene, compose_panels
 
 __all__ = [
+    "ABLATIONS",
     "CONDITIONS",
     "IMPROVED",
     "WallBuildingConfig",
@@ -118,6 +120,15 @@ CONDITIONS: dict[str, WallOptions | None] = {
     "faithful": WallOptions(),
     "improved": IMPROVED,
 }
+#: With ``ablation``: the improved imitator with one part taken out at a time (the
+#: guard goes with safe exploration, which works through it).
+ABLATIONS: dict[str, WallOptions] = {
+    "improved-no-replay": dataclasses.replace(IMPROVED, replay=0),
+    "improved-no-shaping": dataclasses.replace(IMPROVED, shaping=0.0),
+    "improved-all-effects": dataclasses.replace(IMPROVED, success="effects"),
+    "improved-no-safe-exploration": dataclasses.replace(IMPROVED, safe_exploration=False),
+    "improved-no-guard": dataclasses.replace(IMPROVED, guard="off", safe_exploration=False),
+}
 
 
 @dataclass(frozen=True)
@@ -136,6 +147,13 @@ class WallBuildingConfig:
     """Timeout factor per newly true effect (spec §7)."""
     max_time: float = MAX_TIME
     """An imitator gives up after this many simulated seconds."""
+    ablation: bool = False
+    """Also run the improved imitator with each of its parts taken out (``ABLATIONS``)."""
+
+    @property
+    def conditions(self) -> dict[str, WallOptions | None]:
+        """The conditions this config runs, in order."""
+        return {**CONDITIONS, **ABLATIONS} if self.ablation else dict(CONDITIONS)
 
     @property
     def n_runs(self) -> int:
@@ -227,9 +245,9 @@ def record_wall_run(
         ConfigError: for a bad config, a negative run or a condition that is not an imitator.
     """
     _check(config)
-    options = CONDITIONS.get(condition)
+    options = config.conditions.get(condition)
     if options is None:
-        imitators = [name for name, o in CONDITIONS.items() if o is not None]
+        imitators = [name for name, o in config.conditions.items() if o is not None]
         raise ConfigError(f"wall-building: condition must be one of {imitators}, got {condition!r}")
     if k < 0:
         raise ConfigError(f"wall-building: run index must be ≥ 0, got {k}")
@@ -267,15 +285,15 @@ def _imitator_record(out: ImitatorOutcome, imitator: SequenceImitator) -> dict[s
 def tasks(config: WallBuildingConfig) -> list[TaskKey]:
     """One task per (condition, run)."""
     _check(config)
-    return [TaskKey(name, k) for name in CONDITIONS for k in range(config.n_runs)]
+    return [TaskKey(name, k) for name in config.conditions for k in range(config.n_runs)]
 
 
 def run_task(config: WallBuildingConfig, key: TaskKey) -> dict[str, Any]:
     """Run ``key.seed`` of one condition; its randomness comes from (seed, run) alone."""
     _check(config)
-    if key.condition not in CONDITIONS:
+    if key.condition not in config.conditions:
         raise ConfigError(f"wall-building: unknown condition {key.condition!r}")
-    options = CONDITIONS[key.condition]
+    options = config.conditions[key.condition]
     scene, world_seed = build_scene(config, key.seed)
     if options is None:
         world, steps = run_demonstration(scene, wall_builder(), world_seed, DEMO_MAX_STEPS)
@@ -319,7 +337,7 @@ def collect(config: WallBuildingConfig, task_records: list[dict[str, Any]]) -> E
     if len(task_records) != len(keys):
         raise ConfigError(f"wall-building: {len(task_records)} task records for {len(keys)} tasks")
     stats_rng = np.random.default_rng(np.random.SeedSequence([config.seed, 64]))
-    by: dict[str, list[dict[str, Any]]] = {name: [] for name in CONDITIONS}
+    by: dict[str, list[dict[str, Any]]] = {name: [] for name in config.conditions}
     for rec in task_records:
         by[rec["condition"]].append(rec)
     metrics: dict[str, Any] = {}
@@ -329,9 +347,14 @@ def collect(config: WallBuildingConfig, task_records: list[dict[str, Any]]) -> E
             "succeeded": sum(bool(r["success"]) for r in recs),
             "runs": len(recs),
             "time_s": summarise(done, stats_rng),
+            # every run, a wall not finished counted at the cap: comparable across
+            # conditions that fail in different numbers of runs
+            "median_s_failures_at_cap": float(np.median([r["time_s"] for r in recs]))
+            if recs
+            else None,
         }
     demo_mean = metrics["demonstrator"]["time_s"]["mean"]
-    for name in ("faithful", "improved"):
+    for name in (n for n in config.conditions if n != "demonstrator"):
         mean = metrics[name]["time_s"]["mean"]
         ok = metrics[name]["succeeded"] > 0 and demo_mean > 0
         metrics[name]["ratio_to_demonstrator"] = mean / demo_mean if ok else None
@@ -344,7 +367,7 @@ def collect(config: WallBuildingConfig, task_records: list[dict[str, Any]]) -> E
         "ratio": PAPER_IMITATOR_S / PAPER_DEMONSTRATOR_S,
         "runs": 10,
     }
-    first = {name: recs[0] for name, recs in by.items() if recs}
+    first = {name: by[name][0] for name in CONDITIONS if by[name]}
     records = [{k: v for k, v in r.items() if k != "operators"} for r in task_records]
     return ExperimentResult(
         metrics=metrics,

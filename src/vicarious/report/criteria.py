@@ -392,6 +392,15 @@ def _wall_rows(doc: Doc) -> list[Row]:
                 c["ratio_to_demonstrator"],
             ),
         ]
+    for name, c in m.items():
+        if name.startswith("improved-"):
+            rows.append(
+                Row(
+                    f"ablation {name}: walls completed; median s (unfinished at the cap)",
+                    None,
+                    f"{c['succeeded']}/{c['runs']}; {c['median_s_failures_at_cap']:.0f}",
+                )
+            )
     return rows
 
 
