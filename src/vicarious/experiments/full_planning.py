@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -26,6 +26,8 @@ from vicarious.world import Colour, World, WorldConfig, ch_demo2_scene
 __all__ = [
     "FIGURE7",
     "FullPlanningConfig",
+    "ImitatorSettings",
+    "check_imitator_settings",
     "distinct_plans",
     "figure7_rows",
     "plan_targets",
@@ -112,8 +114,23 @@ def plan_targets(
     }
 
 
-def _check(config: FullPlanningConfig) -> None:
-    """ConfigError naming the first setting that cannot be run."""
+class ImitatorSettings(Protocol):
+    """The settings every CH imitator experiment shares (read-only, as in a frozen config)."""
+
+    @property
+    def seed(self) -> int: ...
+    @property
+    def runs(self) -> int: ...
+    @property
+    def t0(self) -> float: ...
+    @property
+    def rho(self) -> float: ...
+    @property
+    def max_time(self) -> float: ...
+
+
+def check_imitator_settings(experiment: str, config: ImitatorSettings) -> None:
+    """ConfigError naming the first setting of ``experiment`` that cannot be run."""
     problems = {
         "seed must be ≥ 0": config.seed < 0,
         "runs must be ≥ 1": config.runs < 1,
@@ -123,7 +140,11 @@ def _check(config: FullPlanningConfig) -> None:
     }
     for what, bad in problems.items():
         if bad:
-            raise ConfigError(f"full-planning: {what} (config {config})")
+            raise ConfigError(f"{experiment}: {what} (config {config})")
+
+
+def _check(config: FullPlanningConfig) -> None:
+    check_imitator_settings("full-planning", config)
 
 
 def _demonstrations(seed: int) -> list[Trace]:

@@ -43,6 +43,7 @@ from vicarious.execution import (
 )
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.experiments.demonstrators import run_demonstration
+from vicarious.experiments.full_planning import check_imitator_settings
 from vicarious.experiments.stats import summarise
 from vicarious.perception import (
     is_gripper_condition,
@@ -167,16 +168,7 @@ class WallBuildingConfig:
 
 
 def _check(config: WallBuildingConfig) -> None:
-    problems = {
-        "seed must be ≥ 0": config.seed < 0,
-        "runs must be ≥ 1": config.runs < 1,
-        "t0 must be > 0": not config.t0 > 0,
-        "rho must be in (0, 1]": not 0 < config.rho <= 1,
-        "max_time must be > 0": not config.max_time > 0,
-    }
-    for what, bad in problems.items():
-        if bad:
-            raise ConfigError(f"wall-building: {what} (config {config})")
+    check_imitator_settings("wall-building", config)
 
 
 def _seeded(config: WallBuildingConfig, purpose: int, k: int) -> tuple[WorldConfig, int]:
