@@ -21,10 +21,10 @@ from typing import Any
 from tqdm import tqdm
 
 from vicarious import __version__
-from vicarious.errors import ConfigError, DataError, VicariousError
+from vicarious.errors import ConfigError, DataError
 from vicarious.experiments.backends import check_backend, run_jobs
 from vicarious.experiments.base import EXPERIMENTS, make_config
-from vicarious.experiments.results import RESULTS_SCHEMA_VERSION, to_json
+from vicarious.experiments.results import RESULTS_SCHEMA_VERSION, to_json, write_results
 from vicarious.experiments.store import STORE_NAME, STORE_VERSION, TaskStore
 from vicarious.experiments.tasks import (
     Job,
@@ -254,15 +254,7 @@ def reproduce(options: ReproduceOptions) -> tuple[list[Finalized], list[str]]:
 
 def _write(out: Path, entry: Finalized, document: dict[str, Any], result: Any) -> Path:
     target = out / "results" / entry.experiment / f"seed-{entry.root_seed}"
-    try:
-        atomic_write_text(target / "results.json", json.dumps(document, indent=2) + "\n")
-        lines = "".join(json.dumps(to_json(r), sort_keys=True) + "\n" for r in result.records)
-        atomic_write_text(target / "records.jsonl", lines)
-        for name, write in result.figures.items():
-            write(str(target / name))
-    except OSError as exc:
-        raise VicariousError(f"cannot write results to {target}: {exc.strerror}") from exc
-    return target / "results.json"
+    return write_results(target, document, result)
 
 
 def finalize(out: Path) -> list[Finalized]:

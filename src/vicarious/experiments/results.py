@@ -12,9 +12,9 @@ from typing import Any
 from vicarious import __version__
 from vicarious.errors import VicariousError
 from vicarious.experiments.base import Experiment, ExperimentResult
-from vicarious.fileio import atomic_write_text
+from vicarious.fileio import atomic_path, atomic_write_text
 
-__all__ = ["RESULTS_SCHEMA_VERSION", "run_experiment", "to_json"]
+__all__ = ["RESULTS_SCHEMA_VERSION", "run_experiment", "to_json", "write_results"]
 
 #: Version of the results.json layout.
 RESULTS_SCHEMA_VERSION = 1
@@ -55,13 +55,24 @@ def run_experiment(experiment: Experiment, config: Any, out: Path | None) -> dic
         }
     )
     if out is not None:
-        target = out / experiment.name
-        try:
-            atomic_write_text(target / "results.json", json.dumps(document, indent=2) + "\n")
-            lines = "".join(json.dumps(to_json(r), sort_keys=True) + "\n" for r in result.records)
-            atomic_write_text(target / "records.jsonl", lines)
-            for name, write in result.figures.items():
-                write(str(target / name))
-        except OSError as exc:
-            raise VicariousError(f"cannot write results to {target}: {exc.strerror}") from exc
+        write_results(out / experiment.name, document, result)
     return document
+
+
+def write_results(target: Path, document: dict[str, Any], result: ExperimentResult) -> Path:
+    """Write ``results.json``, ``records.jsonl`` and the figures into ``target``; each file
+    replaces its old version in one rename, so a failed write leaves the old one whole.
+
+    Raises:
+        VicariousError: naming ``target`` when it cannot be written.
+    """
+    try:
+        atomic_write_text(target / "results.json", json.dumps(document, indent=2) + "\n")
+        lines = "".join(json.dumps(to_json(r), sort_keys=True) + "\n" for r in result.records)
+        atomic_write_text(target / "records.jsonl", lines)
+        for name, write in result.figures.items():
+            with atomic_path(target / name) as tmp:
+                write(str(tmp))
+    except OSError as exc:
+        raise VicariousError(f"cannot write results to {target}: {exc.strerror}") from exc
+    return target / "results.json"
