@@ -10,7 +10,7 @@ import numpy as np
 import numpy.typing as npt
 
 from vicarious.perception import NEAR_RADIUS, SECTORS
-from vicarious.perception.wall import next_free_slot, wall_blocks
+from vicarious.perception.wall import wall_state
 from vicarious.world import Arm, Colour, Robot, World
 from vicarious.world.physics import wrap_angle
 
@@ -136,7 +136,7 @@ class WallSensor:
 
     def __call__(self, world: World, robot: int) -> npt.NDArray[np.float64]:
         """The input of robot ``robot``."""
-        in_wall = wall_blocks(world)
+        in_wall, end = wall_state(world)
         out = np.zeros(self.n_inputs)
         out[: 2 * INPUTS_PER_COLOUR] = module_input(
             world, robot, (Colour.WHITE, Colour.YELLOW), exclude=in_wall
@@ -145,7 +145,6 @@ class WallSensor:
         for j in in_wall:
             o = world.objects[j]
             _point(out, 2 * INPUTS_PER_COLOUR, me, o.x, o.y, o.radius)
-        end = next_free_slot(world)
         if end is not None:
             _point(out, 3 * INPUTS_PER_COLOUR, me, end[0], end[1], 0.0)
         _gripper(out, me)

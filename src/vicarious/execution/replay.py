@@ -28,7 +28,7 @@ __all__ = ["FORWARD_DISTANCE", "TURN_ANGLE", "infer_primitives", "replay_segment
 FORWARD_DISTANCE = WC.FAST_SPEED * DECISION_STEPS * WC.DT
 #: How far one turn primitive turns, radians.
 TURN_ANGLE = WC.MAX_TURN_RATE * TURN_STEPS * WC.DT
-_FORWARD, _LEFT, _RIGHT = PRIMITIVES.index("forward"), PRIMITIVES.index("turn-left"), 2
+_FORWARD, _LEFT, _RIGHT = (PRIMITIVES.index(p) for p in ("forward", "turn-left", "turn-right"))
 _GRASP, _RELEASE = PRIMITIVES.index("grasp"), PRIMITIVES.index("release")
 
 

@@ -52,6 +52,7 @@ from vicarious.perception import (
     wall_conditions,
 )
 from vicarious.world import Colour, World, WorldConfig, ch_wall_scene, compose_panels
+from vicarious.world import constants as WC
 
 __all__ = [
     "ABLATIONS",
@@ -289,7 +290,7 @@ def run_task(config: WallBuildingConfig, key: TaskKey) -> dict[str, Any]:
     scene, world_seed = build_scene(config, key.seed)
     if options is None:
         world, steps = run_demonstration(scene, wall_builder(), world_seed, DEMO_MAX_STEPS)
-        rec: dict[str, Any] = {"success": wall_complete(world), "time_s": steps * 0.1}
+        rec: dict[str, Any] = {"success": wall_complete(world), "time_s": steps * WC.DT}
     else:
         imitator = imitator_for(config, key.seed, options)
         world = World(scene, seed=world_seed)

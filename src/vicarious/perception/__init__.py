@@ -36,6 +36,7 @@ from vicarious.perception.wall import (
     wall_complete,
     wall_condition_vocabulary,
     wall_conditions,
+    wall_state,
 )
 
 __all__ = [
@@ -70,4 +71,5 @@ __all__ = [
     "wall_complete",
     "wall_condition_vocabulary",
     "wall_conditions",
+    "wall_state",
 ]

@@ -34,6 +34,7 @@ __all__ = [
     "wall_complete",
     "wall_condition_vocabulary",
     "wall_conditions",
+    "wall_state",
 ]
 
 #: A wall block counts as placed within this distance of its slot (our choice: 1.5 cm,
@@ -59,18 +60,32 @@ def _slot_holder(world: World, x: float, y: float) -> int | None:
     return None
 
 
+def wall_state(world: World) -> tuple[frozenset[int], tuple[float, float] | None]:
+    """The wall's blocks and its end, from one look at the slots.
+
+    Returns:
+        The indices of the white blocks standing in a wall slot, and the first slot
+        from the left marker with no block (None when the wall is complete).
+    """
+    blocks: set[int] = set()
+    end: tuple[float, float] | None = None
+    for x, y in wall_slots(world.arena.rooms[0]):
+        j = _slot_holder(world, x, y)
+        if j is not None:
+            blocks.add(j)
+        elif end is None:
+            end = (x, y)
+    return frozenset(blocks), end
+
+
 def wall_blocks(world: World) -> frozenset[int]:
     """Indices of the white blocks standing in a wall slot."""
-    held = (_slot_holder(world, x, y) for x, y in wall_slots(world.arena.rooms[0]))
-    return frozenset(j for j in held if j is not None)
+    return wall_state(world)[0]
 
 
 def next_free_slot(world: World) -> tuple[float, float] | None:
     """The wall's end: the first slot from the left marker with no block; None when full."""
-    for x, y in wall_slots(world.arena.rooms[0]):
-        if _slot_holder(world, x, y) is None:
-            return (x, y)
-    return None
+    return wall_state(world)[1]
 
 
 def wall_complete(world: World) -> bool:
@@ -80,7 +95,7 @@ def wall_complete(world: World) -> bool:
 
 def wall_conditions(world: World, robot: int) -> frozenset[str]:
     """Robot ``robot``'s conditions in the wall domain: Figure 6's, the wall, its end."""
-    in_wall = wall_blocks(world)
+    in_wall, end = wall_state(world)
     out = set(conditions(world, robot, exclude=in_wall))
     for j in in_wall:
         out |= object_conditions(world, robot, j, WALL)
@@ -97,7 +112,6 @@ def wall_conditions(world: World, robot: int) -> frozenset[str]:
     )
     if math.hypot(me.x - ax - u * (bx - ax), me.y - ay - u * (by - ay)) <= AT_WALL_DISTANCE:
         out.add(AT_WALL)
-    end = next_free_slot(world)
     if end is not None:
         gx, gy = world.robots[robot].grasp_point
         if math.hypot(end[0] - gx, end[1] - gy) <= SLOT_TOLERANCE:
