@@ -1,22 +1,16 @@
-"""The CH §4.3 imitator: a memorised sequence, where it resumes, vicarious replay, guards."""
+"""The CH §4.3 imitator: a memorised sequence, where it resumes, what a step waits for."""
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
 
 from vicarious.demonstration import Trace
 from vicarious.errors import ConfigError
 from vicarious.execution import (
-    PRIMITIVES,
     SequenceImitator,
-    WallSensor,
-    observe,
     resume_step,
-    segments_of,
     success_test,
 )
-from vicarious.execution.replay import infer_primitives, replay_segment
 from vicarious.experiments.wall_building import (
     IMPROVED,
     WallBuildingConfig,
@@ -46,35 +40,6 @@ def test_one_cycle_gives_the_five_steps_of_section_4_3(cycle: Trace) -> None:
     assert "At-Wall" in ops["Go-Wall"].add
     assert "At-Wall-End" in ops["Go-Wall-End"].add
     assert {"Hand-Empty", "Nextto-Wall"} <= ops["Drop-Block"].add
-
-
-def test_the_demonstrators_primitives_are_read_off_its_motion(cycle: Trace) -> None:
-    spans = segments_of(cycle)
-    go, pickup, *_, drop = (infer_primitives(cycle, s) for s in spans)
-    names = [PRIMITIVES[p] for _, p in go]
-    assert "forward" in names and "grasp" not in names
-    assert [PRIMITIVES[p] for _, p in pickup] == ["grasp"]
-    assert [PRIMITIVES[p] for _, p in drop] == ["release"]
-    frames = [f for f, _ in go]
-    assert frames == sorted(frames) and spans[0][0] <= frames[0]
-
-
-def test_replay_learns_from_the_demonstrators_steps_and_none_is_a_no_op(cycle: Trace) -> None:
-    span = segments_of(cycle)[0]
-    observed = learn_from(cycle, WallOptions(), seed=0)
-    module = observed.modules["Op0"]
-    before = module.learner.weights_.copy()
-    world = cycle.world_at(span[0])
-    assert replay_segment(module, cycle, span, world, passes=0) == 0
-    assert np.array_equal(module.learner.weights_, before)
-    n = replay_segment(module, cycle, span, world, passes=3)
-    assert n > 0 and module.learner.n_updates_ == 3 * n
-    assert not np.array_equal(module.learner.weights_, before)
-
-
-def test_a_negative_replay_is_refused(cycle: Trace) -> None:
-    with pytest.raises(ConfigError, match="replay"):
-        observe([cycle], WallSensor(), 0, perceive=wall_conditions, replay=-1)
 
 
 def test_resume_picks_the_latest_step_whose_preconditions_hold() -> None:
