@@ -58,9 +58,9 @@ def run(quick: bool) -> dict[str, Any]:
     timings = {
         "tango": best_time(lambda: TangoSegmenter().fit(x).predict(), repeats),
         "rest_change": best_time(lambda: RestChangeSegmenter().fit(x).predict(), repeats),
-        # The change-point path is the costly one; time it on its own as well.
-        "rest_change_change_mode": best_time(
-            lambda: RestChangeSegmenter(min_rests=SAMPLES).fit(x).predict(), repeats
+        # The cheap path, cutting at rests, timed on its own as well.
+        "rest_change_rest_mode": best_time(
+            lambda: RestChangeSegmenter(mode="rest").fit(x).predict(), repeats
         ),
         "normal_change": best_time(lambda: NormalChangeSegmenter().fit(x).predict(), repeats),
         "kernelcpd_linear": best_time(
@@ -71,12 +71,13 @@ def run(quick: bool) -> dict[str, Any]:
     out: dict[str, Any] = {"samples": SAMPLES, "dims": DIMS, "repeats": repeats}
     for name, (best, median) in timings.items():
         out[name] = {"best_s": round(best, 5), "median_s": round(median, 5)}
-    for name in ("tango", "rest_change", "rest_change_change_mode", "normal_change"):
+    for name in ("tango", "rest_change", "rest_change_rest_mode", "normal_change"):
         best = timings[name][0]
         out[name]["ratio_vs_kernelcpd_linear"] = round(best / ref, 3)
         out[name]["meets_goal"] = best < GOAL_SECONDS and best <= GOAL_RATIO * ref
     out["goal_seconds"], out["goal_ratio"] = GOAL_SECONDS, GOAL_RATIO
-    # This stream's zero is not "still": a few steps near 0 read as rests (see docs).
+    # A few of this stream's steps lie near 0 and read as rests, but they are not set
+    # apart from the moving steps, so rest-change cuts it by its changes (see docs).
     fitted = RestChangeSegmenter().fit(x)
     out["rest_change_mode"] = fitted.mode_
     out["rest_change_boundaries"] = int(fitted.boundaries_.size)

@@ -152,8 +152,8 @@ def test_the_normal_cost_finds_a_change_of_agitation_the_mean_cost_shatters() ->
     rng = np.random.default_rng(4)
     # Same mean, ten times the spread from sample 300: walking, then running.
     x = np.vstack([rng.normal(0, 1, (300, 3)), rng.normal(0, 10, (300, 3))])
-    mean_cuts = RestChangeSegmenter(mode="change").fit(x).predict()
-    normal_cuts = RestChangeSegmenter(mode="change", cost="normal").fit(x).predict()
+    mean_cuts = RestChangeSegmenter(mode="change", cost="mean").fit(x).predict()
+    normal_cuts = RestChangeSegmenter(mode="change").fit(x).predict()
     # In noise units the agitated half looks like a string of level changes to the
     # squared-error cost, cut over and over; the Gaussian cost sees one change.
     assert mean_cuts.size > 10
@@ -161,7 +161,7 @@ def test_the_normal_cost_finds_a_change_of_agitation_the_mean_cost_shatters() ->
     assert np.array_equal(NormalChangeSegmenter().fit(x).predict(), normal_cuts)
     # A plain change of level is still found by both.
     y = np.vstack([rng.normal(0, 1, (200, 2)), rng.normal(8, 1, (200, 2))])
-    for seg in (RestChangeSegmenter(mode="change"), NormalChangeSegmenter()):
+    for seg in (RestChangeSegmenter(mode="change", cost="mean"), NormalChangeSegmenter()):
         assert [abs(int(c) - 200) <= 1 for c in seg.fit(y).predict()] == [True]
 
 
@@ -176,3 +176,27 @@ def test_rest_change_modes_can_be_forced() -> None:
         RestChangeSegmenter(mode="sometimes").fit(x)
     with pytest.raises(SegmentationError, match="cost"):
         RestChangeSegmenter(cost="l1").fit(x)
+
+
+def test_auto_mode_cuts_at_rests_only_when_stillness_stands_apart() -> None:
+    rng = np.random.default_rng(7)
+    # A robot that stops: commands far above the noise, then exactly still.
+    stops = np.zeros((400, 2))
+    for start in (0, 100, 200, 300):
+        stops[start + 5 : start + 95] = rng.uniform(0.5, 1.0, 2) * rng.choice([-1, 1], 2)
+    stops += rng.normal(0.0, 0.001, stops.shape)
+    seg = RestChangeSegmenter().fit(stops)
+    assert seg.mode_ == "rest" and seg.margin_share_ < 0.1
+    assert seg.predict().tolist() == [5, 105, 205, 305]
+    # A swinging wrist passes through the still band twice a period: many "rests",
+    # but as many samples just outside the band as in it, so they are not steps.
+    t = np.arange(600)
+    swing = np.column_stack([np.sin(t / 2.0), 0.5 * np.sin(t / 2.0 + 0.3)])
+    swing[300:] *= 4.0  # then it swings harder: the one true change
+    swing += rng.normal(0.0, 0.05, swing.shape)
+    seg = RestChangeSegmenter().fit(swing)
+    assert seg.n_rests_ >= 3 and seg.margin_share_ > 0.1
+    assert seg.mode_ == "change" and seg.predict().tolist() == [300]
+    assert RestChangeSegmenter(max_margin_share=1e9).fit(swing).mode_ == "rest"
+    with pytest.raises(SegmentationError, match="max_margin_share"):
+        RestChangeSegmenter(max_margin_share=-1.0).fit(swing)

@@ -32,7 +32,7 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "On the frame it sees a plan step complete it stands still and signals +1; the next "
         "step starts on the next frame. This makes the true boundaries crisp in the action "
         "stream, which the CH demonstrator may not have done. Our rest-change segmenter "
-        "relies on these rests (without them its Khepera F1 at ±2 falls to 0.19); tango's exact "
+        "relies on these rests (without them its Khepera F1 at ±2 falls to 0.38); tango's exact "
         "recall does not gain from removing them (its misses come from the 2-frame pick-up "
         "and drop steps, shorter than its window of 4).",
     ),
@@ -40,8 +40,9 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "Beyond the paper: real smart-watch recordings (segmentation)",
         "A fourth data set, motion, is REAL: BasicMotions (UEA archive), bouts of standing, "
         "walking, running and badminton joined end to end. It has no paper value; it shows "
-        "which segmenters hold up on sensor data nobody here generated (normal-change does, "
-        "rest-change's rest mode does not).",
+        "which segmenters hold up on sensor data nobody here generated. rest-change, in its "
+        "one default configuration, does: its still-band margin test sends these recordings "
+        "to its change mode. tango and the ruptures baselines do not.",
     ),
     (
         "Vicarious learning decides once a second (CH Figs. 3-4)",

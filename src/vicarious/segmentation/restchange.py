@@ -13,7 +13,8 @@ from vicarious.segmentation._checks import SegmentationError, check_stream
 
 __all__ = ["COSTS", "MODES", "NormalChangeSegmenter", "RestChangeSegmenter", "noise_scale"]
 
-#: How a stream is cut: by its rests when it rests often enough ("auto"), or always one way.
+#: How a stream is cut: by its rests when it rests often enough and stillness stands apart
+#: from movement ("auto"), or always one way.
 MODES = ("auto", "rest", "change")
 #: Segment costs of the change mode: squared error about the mean (a change of level), or
 #: the Gaussian cost of mean and variance (a change of level or of agitation).
@@ -46,17 +47,23 @@ class RestChangeSegmenter:
 
     1. Each dimension is divided by its noise σ (``noise_scale``), so that "still" and
        "a jump" mean the same in every unit.
-    2. A sample is *at rest* when every standardised |x| ≤ ``rest_level``. If the
-       stream rests at least ``min_rests`` times between movements, the rests
-       delimit the steps: a new segment starts where movement resumes after a rest.
-       Changes of regime inside a movement (turning, slowing down) are not cut: they
-       are how a step is carried out, not where it ends.
-    3. A stream that does not rest so often is cut where its mean changes: binary
-       segmentation of the squared-error cost with a BIC penalty, (d + 1) log n_samples in
-       noise units per boundary (d the dimensions that vary), ``penalty_factor`` × that.
-       With ``cost="normal"`` the cost is Gaussian in mean *and* variance (each
-       dimension's variance floored at its noise variance), penalised (2d + 1) log
-       n_samples: changes of agitation (walking to running) are found as well.
+    2. A sample is *at rest* when every standardised |x| ≤ ``rest_level``. The rests
+       delimit the steps when the stream rests at least ``min_rests`` times between
+       movements *and* stillness is a state of its own: a robot or a crew that stops
+       leaves a gap between still and moving, while a body-worn sensor only passes
+       through the still band on its way between swings. So at most
+       ``max_margin_share`` times as many samples may lie in the margin just above
+       the band, rest_level < max |x| ≤ 2 rest_level, as inside it. Then a new
+       segment starts where movement resumes after a rest. Changes of regime inside
+       a movement (turning, slowing down) are not cut: they are how a step is
+       carried out, not where it ends.
+    3. Any other stream is cut where its statistics change: binary segmentation with
+       a BIC penalty, ``penalty_factor`` × the parameters per boundary × log
+       n_samples, in noise units (d the dimensions that vary). The default cost,
+       ``"normal"``, is Gaussian in mean *and* variance (each dimension's variance
+       floored at its noise variance; 2d + 1 parameters): a change of agitation
+       (walking to running) counts as well as a change of level. ``"mean"`` is the
+       squared error about the mean (d + 1 parameters).
 
     Segments shorter than ``min_size`` are merged into the one before. The number of
     boundaries is never given. Expects speeds or commands (0 = still), as in CH §4.1.
@@ -67,14 +74,17 @@ class RestChangeSegmenter:
         penalty_factor: Multiplier of the BIC penalty of the change-point mode.
         min_size: Shortest segment, samples.
         scale_floor: Floor of a dimension's noise σ as a share of its largest deviation.
-        mode: ``"auto"`` (rests if there are ``min_rests``, else changes), ``"rest"``
-            or ``"change"``.
-        cost: Change-mode cost, ``"mean"`` or ``"normal"`` (see 3).
+        mode: ``"auto"`` (rests if there are ``min_rests`` and stillness stands apart,
+            else changes), ``"rest"`` or ``"change"``.
+        cost: Change-mode cost, ``"normal"`` or ``"mean"`` (see 3).
+        max_margin_share: Most samples in the margin above the still band, as a share
+            of those inside it, for the rests to delimit steps (see 2).
 
     Attributes:
         scale_: Noise σ per dimension.
         mode_: ``"rest"`` or ``"change"``, how the stream was cut.
         n_rests_: Interior rests found.
+        margin_share_: Samples in the margin above the still band per sample inside it.
         boundaries_: Starts of new segments, int64.
     """
 
@@ -87,7 +97,8 @@ class RestChangeSegmenter:
         min_size: int = 2,
         scale_floor: float = 0.01,
         mode: str = "auto",
-        cost: str = "mean",
+        cost: str = "normal",
+        max_margin_share: float = 0.1,
     ) -> None:
         self.rest_level = rest_level
         self.min_rests = min_rests
@@ -96,6 +107,7 @@ class RestChangeSegmenter:
         self.scale_floor = scale_floor
         self.mode = mode
         self.cost = cost
+        self.max_margin_share = max_margin_share
 
     def _check(self) -> None:
         if self.mode not in MODES:
@@ -106,7 +118,7 @@ class RestChangeSegmenter:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
                 raise SegmentationError(f"rest-change: {name} must be a whole number ≥ 1")
-        for name in ("rest_level", "penalty_factor", "scale_floor"):
+        for name in ("rest_level", "penalty_factor", "scale_floor", "max_margin_share"):
             value = float(getattr(self, name))
             if not math.isfinite(value) or value < 0:
                 raise SegmentationError(f"rest-change: {name} must be finite and ≥ 0")
@@ -124,14 +136,21 @@ class RestChangeSegmenter:
         active = scale > 0
         z = np.zeros_like(data)
         z[:, active] = data[:, active] / scale[active]
-        rest = np.all(np.abs(z) <= self.rest_level, axis=1)
+        level = float(self.rest_level)
+        magnitude = np.abs(z).max(axis=1)
+        rest = magnitude <= level
+        margin = int(np.count_nonzero((magnitude > level) & (magnitude <= 2.0 * level)))
+        self.margin_share_ = margin / max(int(rest.sum()), 1)
         # A movement resumes at t when t moves and t - 1 rests.
         onsets = np.flatnonzero(~rest[1:] & rest[:-1]) + 1
         first_move = np.flatnonzero(~rest)
         interior = int(np.sum(onsets > first_move[0])) if first_move.size else 0
         self.scale_ = scale
         self.n_rests_ = interior
-        by_rests = interior >= self.min_rests if self.mode == "auto" else self.mode == "rest"
+        if self.mode == "auto":
+            by_rests = interior >= self.min_rests and self.margin_share_ <= self.max_margin_share
+        else:
+            by_rests = self.mode == "rest"
         if by_rests:
             self.mode_ = "rest"
             cuts = onsets
@@ -255,12 +274,11 @@ def _enforce_min_size(
 
 
 class NormalChangeSegmenter(RestChangeSegmenter):
-    """``rest-change`` set for sensor streams that never truly rest (accelerometers, IMUs).
+    """``rest-change`` held in the change mode, for streams known never to rest (IMUs).
 
-    Always the change mode, with the Gaussian mean-and-variance cost: a person walking,
-    then running, changes how much the signal moves more than its mean. The same
-    noise standardisation and BIC penalty as ``rest-change``; segments of at least
-    5 samples (half a second at 10 Hz).
+    ``rest-change``'s margin test already sends such streams to the change mode; this
+    setting skips the test and keeps segments to at least 5 samples (half a second at
+    10 Hz). The same noise standardisation, Gaussian cost and BIC penalty.
     """
 
     # Explicit keyword settings with their defaults, as every learner here has
@@ -275,6 +293,7 @@ class NormalChangeSegmenter(RestChangeSegmenter):
         scale_floor: float = 0.01,
         mode: str = "change",
         cost: str = "normal",
+        max_margin_share: float = 0.1,
     ) -> None:
         super().__init__(
             rest_level=rest_level,
@@ -284,4 +303,5 @@ class NormalChangeSegmenter(RestChangeSegmenter):
             scale_floor=scale_floor,
             mode=mode,
             cost=cost,
+            max_margin_share=max_margin_share,
         )
