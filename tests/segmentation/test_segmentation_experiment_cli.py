@@ -41,6 +41,11 @@ def test_paper_scale_goals() -> None:
         assert ours >= 0.95
         wins += all(ours > m[name][b]["f1_pm2"] for b in BASELINES)
     assert wins >= 2
+    # The same default holds up on the real smart-watch recordings.
+    real = m["motion"]
+    assert real["rest-change"]["f1_1pct"] >= 0.75
+    for key in ("f1_pm2", "f1_1pct"):
+        assert all(real["rest-change"][key] > real[b][key] for b in (*BASELINES, "tango"))
 
 
 def test_cli_csv_with_boundaries(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -55,6 +60,7 @@ def test_cli_csv_with_boundaries(tmp_path: Path, capsys: pytest.CaptureFixture[s
     assert main(["segment", str(path), "--plot", str(png)]) == 0
     out = capsys.readouterr().out
     assert "exact: precision 100.0 %, recall 100.0 %" in out
+    assert "cut by its changes: 0 interior rests" in out
     assert png.read_bytes()[:4] == b"\x89PNG"
 
 

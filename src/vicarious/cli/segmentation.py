@@ -129,13 +129,20 @@ def _plot(
 def _segment(args: argparse.Namespace) -> None:
     x, truth, names = _load(args.source)
     try:
-        pred = SEGMENTERS[args.method]().fit(x).predict()
+        fitted = SEGMENTERS[args.method]().fit(x)
+        pred = fitted.predict()
         scores = {
             tau: precision_recall(truth, pred, tau, len(x)) for tau in (0, 2) if truth is not None
         }
     except SegmentationError as exc:
         raise VicariousError(f"segment {args.source}: {exc}") from None
     print(f"{args.source}: {len(x)} samples x {x.shape[1]}, method {args.method}")
+    if hasattr(fitted, "mode_"):  # rest-change tells how it read the stream
+        how = "its rests" if fitted.mode_ == "rest" else "its changes"
+        print(
+            f"cut by {how}: {fitted.n_rests_} interior rests, "
+            f"margin share {fitted.margin_share_:.3f} (rests count at ≤ {fitted.max_margin_share})"
+        )
     print(f"boundaries ({pred.size}): {' '.join(str(int(b)) for b in pred)}")
     if truth is not None:
         print(f"true boundaries ({truth.size}): {' '.join(str(int(b)) for b in truth)}")
