@@ -10,6 +10,7 @@ import pytest
 from vicarious.behaviours import scenario, scenario_seeds
 from vicarious.cli import main
 from vicarious.demonstration import record, save_trace
+from vicarious.errors import ConfigError
 from vicarious.experiments import EXPERIMENTS, segmentation_ch
 from vicarious.segmentation import BASELINES, datasets
 
@@ -35,6 +36,9 @@ def test_paper_scale_goals() -> None:
     assert m["arm"]["tango"]["exact"]["recall"] >= 80
     assert m["khepera"]["tango"]["pm2"]["precision"] < 10
     assert m["khepera"]["tango"]["pm2"]["recall"] >= 90
+    # With gripper moves that take time and no pauses, the exact pattern is the paper's.
+    slow = m["khepera-slow-gripper"]["tango"]["exact"]
+    assert slow["precision"] < 10 and slow["recall"] >= 90
     wins = 0
     for name in ("khepera", "arm", "sailboat"):
         ours = m[name]["rest-change"]["f1_pm2"]
@@ -91,3 +95,14 @@ def test_cli_bad_csv(
     assert main(["segment", str(path)]) == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1
+
+
+def test_slow_gripper_holds_gripper_commands_and_drops_pauses() -> None:
+    w, stop, grip = [0.02, 0.02, 0.0, 0.0], [0.0] * 4, [0.0, 0.0, 0.0, 1.0]
+    # drive | pause, new step: grip | pause, new step: drive
+    x = np.array([w, w, stop, grip, stop, w, w])
+    slow, truth = segmentation_ch.slow_gripper(x, np.array([3, 5]), 3)
+    assert slow.tolist() == [w, w, grip, grip, grip, w, w]
+    assert truth.tolist() == [2, 5]
+    with pytest.raises(ConfigError, match="frames"):
+        segmentation_ch.slow_gripper(x, np.array([3]), 0)

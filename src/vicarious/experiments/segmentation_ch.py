@@ -6,7 +6,10 @@ never published: ``vicarious.segmentation.datasets`` generates PROXIES for them,
 every result on them is marked as such. One more data set goes beyond the paper:
 ``motion``, REAL smart-watch recordings made by others (BasicMotions, UEA archive; see
 ``vicarious.segmentation.realdata``), to show how each segmenter holds up on sensor
-data nobody here generated.
+data nobody here generated. And one is a COUNTERFACTUAL, ``khepera-slow-gripper``:
+the same Khepera streams as a robot whose gripper moves take time and which does not
+pause at its signals would have made them (``slow_gripper``), to measure why the
+faithful segmenter's exact recall on Khepera falls short of the paper's.
 """
 
 from __future__ import annotations
@@ -24,11 +27,28 @@ from vicarious.errors import ConfigError
 from vicarious.experiments.base import Experiment, ExperimentResult, register
 from vicarious.segmentation import INDUCED, SEGMENTERS, datasets, matched_pairs, realdata
 
-__all__ = ["DATASETS", "PAPER_FIGURE_2", "SegmentationConfig", "khepera_stream", "run"]
+__all__ = [
+    "DATASETS",
+    "GRIPPER_FRAMES",
+    "PAPER_FIGURE_2",
+    "SegmentationConfig",
+    "khepera_stream",
+    "run",
+    "slow_gripper",
+]
 
 #: The data sets of CH §4.1 in Figure 2's order, and whether ours is a proxy; then the
 #: real sensor recordings of BasicMotions (beyond the paper).
-DATASETS = {"arm": True, "khepera": False, "sailboat": True, "motion": False}
+DATASETS = {
+    "arm": True,
+    "khepera": False,
+    "sailboat": True,
+    "motion": False,
+    "khepera-slow-gripper": False,
+}
+#: Frames each arm or finger command lasts in ``khepera-slow-gripper`` (half a second; in
+#: our world a gripper move takes one frame).
+GRIPPER_FRAMES = 5
 #: CH Figure 2 (spec §9): the faithful segmenter's precision and recall in %.
 PAPER_FIGURE_2 = {
     "arm": {
@@ -82,9 +102,30 @@ def khepera_stream(seed: int, max_steps: int | None = None) -> Stream:
     return trace.khepera_stream(), trace.boundaries()
 
 
+def slow_gripper(x: npt.NDArray[np.float64], truth: npt.NDArray[np.int64], frames: int) -> Stream:
+    """A COUNTERFACTUAL Khepera stream: gripper moves last ``frames`` frames, no pauses.
+
+    Two things set our demonstrator's stream apart from what CH's simulator recorded:
+    a gripper move takes one frame here (an arm or finger command is a one-frame
+    impulse), and the demonstrator stands still for one frame at each +1 signal. This
+    holds every frame with an arm or finger command ``frames`` times and drops the
+    still frames (every speed exactly 0); each true boundary moves with its sample.
+    """
+    if frames < 1:
+        raise ConfigError(f"slow_gripper: frames must be ≥ 1, got {frames}")
+    gripping = np.abs(x[:, 2:]).sum(axis=1) > 0
+    still = np.all(x == 0.0, axis=1)
+    repeats = np.where(gripping, frames, 1) * ~still
+    starts = np.concatenate([[0], np.cumsum(repeats)[:-1]])
+    return np.repeat(x, repeats, axis=0), np.unique(starts[truth]).astype(np.int64)
+
+
 def _stream(name: str, seed: int, quick: bool) -> Stream:
     if name == "khepera":
         return khepera_stream(seed, _QUICK_SAMPLES if quick else None)
+    if name == "khepera-slow-gripper":
+        x, truth = khepera_stream(seed, _QUICK_SAMPLES if quick else None)
+        return slow_gripper(x, truth, GRIPPER_FRAMES)
     if name == "arm":
         return datasets.robix_arm(seed)
     if name == "motion":
@@ -164,6 +205,8 @@ def run(config: SegmentationConfig) -> ExperimentResult:
         "khepera": "recorded from our ch-wall demonstrator, labelled by its step signals",
         "motion": "REAL: BasicMotions smart-watch recordings (UEA archive), bouts of "
         "different activities joined end to end; the joins are the true boundaries",
+        "khepera-slow-gripper": "COUNTERFACTUAL: the khepera streams with every gripper "
+        f"command held {GRIPPER_FRAMES} frames and the still frame at each signal dropped",
     }
     paper = {
         "tango": PAPER_FIGURE_2,

@@ -153,6 +153,18 @@ def _seg_rows(doc: Doc) -> list[Row]:
                         None if ours is None else ours[match][what],
                     )
                 )
+    # Why Khepera's exact recall falls short: the same streams with slow gripper moves
+    # and no pauses, beside the paper's Khepera values.
+    slow = doc["metrics"].get("khepera-slow-gripper", {}).get("tango")
+    if slow is not None:
+        for what in ("precision", "recall"):
+            rows.append(
+                Row(
+                    f"counterfactual: khepera, slow gripper and no pauses, exact: {what} %",
+                    paper.get("khepera", {}).get("exact", {}).get(what),
+                    slow["exact"][what],
+                )
+            )
     for name in ("arm", "khepera", "sailboat"):
         best = doc["metrics"].get(name, {}).get("rest-change")
         if best is not None:
@@ -174,12 +186,19 @@ def _seg_verdict(doc: Doc) -> Verdict:
     arm, khep = m["arm"]["tango"]["exact"], m["khepera"]["tango"]["exact"]
     arm_ok = arm["precision"] >= 90 and arm["recall"] >= 80
     khep_ok = khep["precision"] < 10 and khep["recall"] >= 90
+    why = ""
+    slow = m.get("khepera-slow-gripper", {}).get("tango")
+    if slow is not None and not khep_ok:
+        why = (
+            f"; on the same streams with gripper moves that take time and no pause at the "
+            f"signals, exact P {slow['exact']['precision']:.1f} / R {slow['exact']['recall']:.1f}"
+        )
     return Verdict(
         _level([arm_ok, khep_ok]),
         f"arm (proxy) exact P {arm['precision']:.1f} / R {arm['recall']:.1f} "
         f"({'meets' if arm_ok else 'misses'} P ≥ 90, R ≥ 80); Khepera exact P "
         f"{khep['precision']:.1f} / R {khep['recall']:.1f} "
-        f"({'meets' if khep_ok else 'misses'} P < 10, R ≥ 90: the paper's over-segmentation)",
+        f"({'meets' if khep_ok else 'misses'} P < 10, R ≥ 90: the paper's over-segmentation)" + why,
     )
 
 

@@ -32,9 +32,13 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "On the frame it sees a plan step complete it stands still and signals +1; the next "
         "step starts on the next frame. This makes the true boundaries crisp in the action "
         "stream, which the CH demonstrator may not have done. Our rest-change segmenter "
-        "relies on these rests (without them its Khepera F1 at ±2 falls to 0.38); tango's exact "
-        "recall does not gain from removing them (its misses come from the 2-frame pick-up "
-        "and drop steps, shorter than its window of 4).",
+        "relies on these rests (without them its Khepera F1 at ±2 falls to 0.38). Tango's "
+        "exact recall on Khepera falls short of the paper's for two reasons together: these "
+        "pauses, and gripper moves that take one frame (the pick-up and drop steps are then "
+        "shorter than its window of 4). The experiment's khepera-slow-gripper streams (a "
+        "counterfactual: each gripper command held 5 frames, the still frames dropped) "
+        "measure it: there tango's exact precision and recall follow the paper's pattern "
+        "(see the report's counterfactual rows).",
     ),
     (
         "Beyond the paper: real smart-watch recordings (segmentation)",
