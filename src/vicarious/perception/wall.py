@@ -45,8 +45,10 @@ WALL = "Wall"
 #: The robot is at the wall.
 AT_WALL = "At-Wall"
 #: How close to the line between the markers counts as at the wall, metres (our choice:
-#: 25 cm, so that the builder's staging point 20 cm in front of the wall is in).
-AT_WALL_DISTANCE = 0.25
+#: 30 cm, so that the builder's staging point 20 cm in front of the wall is in with room
+#: to spare: the robot's centre stops 23.7-25.5 cm from the line there, and at 25 cm one
+#: watched cycle in five ended "bring it to the wall" without being at it).
+AT_WALL_DISTANCE = 0.30
 #: The robot's grasp point is at the wall's next free slot.
 AT_WALL_END = "At-Wall-End"
 #: The robot holds nothing.

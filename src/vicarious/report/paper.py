@@ -123,7 +123,7 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
     (
         "Wall building: our descriptives, sensor and stopping rule (CH §4.3)",
         "CH gives neither the conditions nor the modules' input for the wall. Ours: blocks "
-        "standing in a wall slot are perceived as Wall, not White; At-Wall (within 25 cm of "
+        "standing in a wall slot are perceived as Wall, not White; At-Wall (within 30 cm of "
         "the line between the markers), At-Wall-End (the grasp point within 1.5 cm of the "
         "first free slot) and Hand-Empty. The modules see loose blocks, markers, the wall and "
         "its end; a drive primitive stops on the world step at which the step's effects come "
