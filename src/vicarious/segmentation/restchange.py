@@ -66,7 +66,8 @@ class RestChangeSegmenter:
        squared error about the mean (d + 1 parameters).
 
     Segments shorter than ``min_size`` are merged into the one before. The number of
-    boundaries is never given. Expects speeds or commands (0 = still), as in CH §4.1.
+    boundaries is never given. Expects speeds, commands or sensor readings whose 0 means
+    still, as in CH §4.1.
 
     Args:
         rest_level: Still-band half-width in noise σ.
