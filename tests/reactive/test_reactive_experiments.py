@@ -7,7 +7,9 @@ from pathlib import Path
 import numpy as np
 
 from vicarious.experiments import EXPERIMENTS, make_config
-from vicarious.experiments.vl_curves import demonstrate
+from vicarious.experiments.vl_curves import demonstrate, random_point_distance_cm
+from vicarious.world import Colour, World, ch_vl_scene
+from vicarious.world import constants as WC
 
 
 def test_demonstration_signals_red_then_green() -> None:
@@ -35,3 +37,19 @@ def test_negative_signal_quick() -> None:
     assert set(res.metrics["avg_distance_cm"]) == {"without", "with"}
     assert res.paper_values["avg_distance_cm"] == {"without": 33.83, "with": 84.30}
     assert res.paper_values["touches"] == {"without": 3.2, "with": 1.6}
+    ref = res.metrics["random_point_distance_cm"]
+    # Scenes in the 4 ft arena: a random point lies some 40-80 cm from red.
+    assert ref["n"] == 2 and 40.0 < ref["mean"] < 80.0
+
+
+def test_random_point_distance_reads_the_scene() -> None:
+    world = World(ch_vl_scene(np.random.default_rng(0)), seed=0)
+    red = next(o for o in world.objects if o.colour is Colour.RED)
+    room = world.arena.rooms[0]
+    red.x, red.y = room.x0 + room.width / 2, room.y0 + room.height / 2
+    centred = random_point_distance_cm(world, np.random.default_rng(1))
+    # Points of a square of side s lie 0.3826 s from its centre on average; the points
+    # keep a robot's radius from the walls.
+    side = room.width - 2 * WC.ROBOT_RADIUS
+    assert abs(centred - 100 * (0.3826 * side - red.radius)) < 1.0
+    assert random_point_distance_cm(world, np.random.default_rng(1)) == centred

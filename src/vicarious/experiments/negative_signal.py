@@ -108,6 +108,7 @@ def run_task(config: NegativeSignalConfig, key: TaskKey) -> dict[str, Any]:
         "condition": key.condition,
         "seed": k,
         "avg_distance_cm": d,
+        "random_distance_cm": float(np.mean([e["random_distance_to_red_cm"] for e in eps])),
         "touches": sum(e["red_touches"] for e in eps),
         "steps": steps,
         "reached": sum(e["reached"] for e in eps),
@@ -124,9 +125,13 @@ def collect(config: NegativeSignalConfig, records: list[dict[str, Any]]) -> Expe
         n: [float(r["avg_distance_cm"]) for r in records if r["condition"] == n] for n in CONDITIONS
     }
     touches = {n: [float(r["touches"]) for r in records if r["condition"] == n] for n in CONDITIONS}
+    # The scenes are the same in both conditions (run k's episodes draw the same seeds),
+    # so one reference serves both: where a robot that ignored red would keep from it.
+    reference = [float(r["random_distance_cm"]) for r in records if r["condition"] == "without"]
     metrics: dict[str, Any] = {
         "avg_distance_cm": {n: summarise(v, stats_rng) for n, v in distance.items()},
         "touches": {n: summarise(v, stats_rng) for n, v in touches.items()},
+        "random_point_distance_cm": summarise(reference, stats_rng),
     }
     metrics["goals"] = {
         "farther_with": bool(

@@ -144,11 +144,37 @@ def make_imitator(
     return agent
 
 
+#: Random points drawn per scene for the reference distance from red.
+_REFERENCE_POINTS = 2000
+
+
+def random_point_distance_cm(world: World, rng: np.random.Generator) -> float:
+    """Mean distance from red (cm, to its edge) of robot-sized points drawn uniformly in the room.
+
+    The distance a robot would keep from red if where it went had nothing to do with
+    red: the reference against which CH Figure 4's distances read.
+    """
+    room = world.arena.rooms[world.robots[0].room]
+    margin = WC.ROBOT_RADIUS
+    x = rng.uniform(room.x0 + margin, room.x0 + room.width - margin, _REFERENCE_POINTS)
+    y = rng.uniform(room.y0 + margin, room.y0 + room.height - margin, _REFERENCE_POINTS)
+    reds = [o for o in world.objects if o.colour is Colour.RED]
+    if not reds:
+        raise ConfigError("vl-curves: the scene has no red object")
+    d = np.min([np.hypot(x - o.x, y - o.y) - o.radius for o in reds], axis=0)
+    return float(100.0 * d.mean())
+
+
 def imitator_episode(
     agent: WatkinsQLambda, env: GoToGreenEnv, config: VLCurvesConfig, seed: int
 ) -> dict[str, Any]:
-    """One learning episode; steps, whether green was reached, red touches, mean distance."""
+    """One learning episode; steps, whether green was reached, red touches, mean distance.
+
+    Also the scene's ``random_distance_to_red_cm`` (``random_point_distance_cm``).
+    """
     obs, info = env.reset(seed=seed)
+    assert env.world is not None  # reset made it
+    reference = random_point_distance_cm(env.world, np.random.default_rng([seed, 7]))
     action: int | None = agent.start(obs)
     steps = touches = 0
     terminated = False
@@ -173,6 +199,7 @@ def imitator_episode(
         "reached": bool(terminated),
         "red_touches": int(touches),
         "mean_distance_to_red_cm": 100.0 * distance / steps,
+        "random_distance_to_red_cm": reference,
     }
 
 

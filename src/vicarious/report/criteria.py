@@ -242,7 +242,7 @@ def _vl_verdict(doc: Doc) -> Verdict:
 
 def _neg_rows(doc: Doc) -> list[Row]:
     m, p = doc["metrics"], doc["paper_values"]
-    return [
+    rows = [
         _stat(f"{what} ({c} −1 signal)", p[key][c], m[key][c])
         for key, what in (
             ("avg_distance_cm", "average distance from red, cm"),
@@ -250,15 +250,31 @@ def _neg_rows(doc: Doc) -> list[Row]:
         )
         for c in ("without", "with")
     ]
+    if "random_point_distance_cm" in m:
+        rows.append(
+            _stat(
+                "reference: random points of the same scenes, distance from red, cm",
+                None,
+                m["random_point_distance_cm"],
+            )
+        )
+    return rows
 
 
 def _neg_verdict(doc: Doc) -> Verdict:
-    g = doc["metrics"]["goals"]
+    m = doc["metrics"]
+    g = m["goals"]
+    d = m["avg_distance_cm"]
+    ref = m.get("random_point_distance_cm", {}).get("mean")
+    where = f" ({d['with']['mean']:.1f} cm against {d['without']['mean']:.1f}"
+    where += ")" if ref is None else f"; a random point of the same scenes: {ref:.1f} cm)"
     return Verdict(
         _level([g["farther_with"], g["fewer_touches_with"]]),
         "with the −1 signal the imitator keeps "
         + ("farther from" if g["farther_with"] else "no farther from")
-        + " red and touches it "
+        + " red"
+        + where
+        + " and touches it "
         + ("less" if g["fewer_touches_with"] else "no less")
         + " often",
     )
