@@ -14,8 +14,9 @@ from vicarious.world import constants as WC
 
 def test_demonstration_signals_red_then_green() -> None:
     events = demonstrate(np.random.default_rng(3))
-    assert [s for _, s in events][-1] == 1.0 and -1.0 in [s for _, s in events]
-    x_green = events[-1][0]
+    assert [e.sigma for e in events][-1] == 1.0 and -1.0 in [e.sigma for e in events]
+    assert all(e.path and all(x.shape == (6,) for x in e.path) for e in events)
+    x_green = events[-1].x
     assert x_green.shape == (6,) and x_green[:3].any()  # green seen when touching it
 
 

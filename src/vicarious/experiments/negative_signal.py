@@ -57,6 +57,8 @@ class NegativeSignalConfig:
     """Demonstrations watched before the first episode (each bumps red, then reaches green)."""
     epsilon: float = 0.1
     """ε of the imitator's ε-greedy exploration (spec §6)."""
+    priming: str = "point"
+    """How a signal primes (``vl_curves.PRIMING``): ``point`` is CH's; the others go beyond."""
 
     def as_vl(self) -> VLCurvesConfig:
         """The same settings in ``vl-curves`` form."""
@@ -70,6 +72,7 @@ class NegativeSignalConfig:
             demonstrations=self.demonstrations,
             bump_red=True,
             epsilon=self.epsilon,
+            priming=self.priming,
         )
 
 

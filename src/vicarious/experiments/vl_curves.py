@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
+import numpy.typing as npt
 from matplotlib.figure import Figure
 
 from vicarious.behaviours import Approach
@@ -23,6 +24,10 @@ from vicarious.world import constants as WC
 
 __all__ = [
     "CONDITIONS",
+    "PATH_INPUTS",
+    "PRIMING",
+    "SIMILARITY",
+    "Signal",
     "VLCurvesConfig",
     "collect",
     "demonstrate",
@@ -42,6 +47,23 @@ CONDITIONS: dict[str, tuple[float, ...]] = {
 }
 #: Steps the demonstrator backs away after bumping red (our choice: 12 cm).
 _BACK_OFF = 30
+#: How a vicarious signal primes the module (``VLCurvesConfig.priming``).
+PRIMING = ("point", "path", "similarity")
+#: ``path`` priming: the demonstrator's inputs, one per decision, before its signal.
+PATH_INPUTS = 8
+#: ``similarity`` priming: the reward per matching input, times σ.
+SIMILARITY = 0.5
+
+
+class Signal(NamedTuple):
+    """A demonstrator's signal as the imitator sees it."""
+
+    x: npt.NDArray[np.float64]
+    """The imitator's input at the demonstrator's pose when it signalled."""
+    sigma: float
+    """+1 or −1."""
+    path: list[npt.NDArray[np.float64]]
+    """The inputs before it, one per decision of ``decision_steps`` world steps, oldest first."""
 
 
 @dataclass(frozen=True)
@@ -69,6 +91,11 @@ class VLCurvesConfig:
     same demonstration is shown in every primed condition, only the signals used differ."""
     epsilon: float = 0.1
     """ε of the imitator's ε-greedy exploration (spec §6), constant."""
+    priming: str = "point"
+    """How a signal primes (``PRIMING``): ``point``, spec §6's trace at the input alone
+    (CH); beyond the paper, ``path``, a trajectory trace along the demonstrator's last
+    ``PATH_INPUTS`` observed inputs, or ``similarity``, a reward of ``SIMILARITY`` × σ
+    whenever the imitator's input matches a primed one."""
 
     @property
     def n_runs(self) -> int:
@@ -86,35 +113,42 @@ def _touching(world: World, colour: Colour) -> bool:
 
 
 def demonstrate(
-    rng: np.random.Generator, bump_red: bool = True, max_steps: int = 4000
-) -> list[tuple[np.ndarray[Any, np.dtype[np.float64]], float]]:
-    """One demonstration in a scene of its own; the (input, signal) pairs the imitator sees.
+    rng: np.random.Generator,
+    bump_red: bool = True,
+    max_steps: int = 4000,
+    decision_steps: int = 10,
+) -> list[Signal]:
+    """One demonstration in a scene of its own; the signals the imitator sees.
 
     The hand-coded demonstrator (``Approach``, then creeping on until contact) goes to
     red first when ``bump_red``, backs off, then goes to green. At the onset of touching
     red it signals −1, on touching green +1 (spec §3). The input paired with a signal is
-    the imitator's own sensor model placed at the demonstrator's pose (CH §3.2).
+    the imitator's own sensor model placed at the demonstrator's pose (CH §3.2); so are
+    the inputs of its path, read every ``decision_steps`` world steps of each approach.
     """
     world = World(ch_vl_scene(rng), seed=int(rng.integers(2**63 - 1)))
-    events: list[tuple[np.ndarray[Any, np.dtype[np.float64]], float]] = []
+    events: list[Signal] = []
     was_red = _touching(world, Colour.RED)
     for colour in (Colour.RED, Colour.GREEN) if bump_red else (Colour.GREEN,):
         target = nearest_of_colour(world, 0, colour)
         if target is None:
             raise ConfigError(f"vl-curves: the scene has no {colour.name.lower()} object")
         behaviour = Approach(0, target)
-        for _ in range(max_steps):
+        path: list[npt.NDArray[np.float64]] = []
+        for step in range(max_steps):
+            if step % decision_steps == 0:
+                path.append(sector_input(world, 0))
             creep = Action(WC.SLOW_SPEED, WC.SLOW_SPEED)
             world.step([creep if behaviour.finished(world) else behaviour.act(world)])
             red = _touching(world, Colour.RED)
             pose = world.robots[0].pose
             if red and not was_red:
-                events.append((sector_input(world, 0, pose=pose), -1.0))
+                events.append(Signal(sector_input(world, 0, pose=pose), -1.0, list(path)))
             was_red = red
             if colour is Colour.RED and red:
                 break
             if _touching(world, Colour.GREEN):
-                events.append((sector_input(world, 0, pose=pose), 1.0))
+                events.append(Signal(sector_input(world, 0, pose=pose), 1.0, list(path)))
                 break
         if colour is Colour.RED:
             for _ in range(_BACK_OFF):
@@ -134,13 +168,15 @@ def make_imitator(
         seed: The learner's exploration seed.
         rng: The demonstrations' generator.
     """
-    agent = WatkinsQLambda(6, 3, epsilon=config.epsilon, seed=seed)
+    reward = SIMILARITY if config.priming == "similarity" else 0.0
+    agent = WatkinsQLambda(6, 3, epsilon=config.epsilon, seed=seed, similarity_reward=reward)
     agent.initialize()
     if signals:
         for _ in range(config.demonstrations):
-            for x_m, sigma in demonstrate(rng, config.bump_red):
-                if sigma in signals:
-                    agent.prime(x_m, sigma)
+            for event in demonstrate(rng, config.bump_red, decision_steps=config.decision_steps):
+                if event.sigma in signals:
+                    path = event.path[-PATH_INPUTS:] if config.priming == "path" else None
+                    agent.prime(event.x, event.sigma, path=path)
     return agent
 
 
@@ -270,6 +306,8 @@ def check_config(config: VLCurvesConfig, name: str = "vl-curves") -> None:
         or not 0.0 <= config.epsilon <= 1.0
     ):
         raise ConfigError(f"{name}: invalid config {asdict(config)}")
+    if config.priming not in PRIMING:
+        raise ConfigError(f"{name}: priming must be one of {PRIMING}, got {config.priming!r}")
 
 
 def collect(config: VLCurvesConfig, task_records: list[dict[str, Any]]) -> ExperimentResult:
