@@ -5,7 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pytest
 
+from vicarious.errors import ConfigError
 from vicarious.experiments import EXPERIMENTS, make_config
 from vicarious.experiments.vl_curves import demonstrate, random_point_distance_cm
 from vicarious.world import Colour, World, ch_vl_scene
@@ -54,3 +56,12 @@ def test_random_point_distance_reads_the_scene() -> None:
     side = room.width - 2 * WC.ROBOT_RADIUS
     assert abs(centred - 100 * (0.3826 * side - red.radius)) < 1.0
     assert random_point_distance_cm(world, np.random.default_rng(1)) == centred
+
+
+def test_priming_variants_are_options_and_bad_ones_are_refused() -> None:
+    exp = EXPERIMENTS["negative-signal"]
+    point = exp.run(make_config(exp, quick=True))
+    similar = exp.run(make_config(exp, quick=True, priming="similarity"))
+    assert point.records != similar.records  # the option changes what is learned
+    with pytest.raises(ConfigError, match="priming"):
+        exp.run(make_config(exp, quick=True, priming="telepathy"))
