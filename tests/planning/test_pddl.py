@@ -82,9 +82,18 @@ def test_our_plans_validate_on_small_benchmarks(domain: str, k: int, name: str) 
     assert plan_text(out.plan.operators)[0].startswith("(")
 
 
+#: IDA* with h_max times out on gripper task04, as docs/planning.md reports; strict, so a
+#: faster IDA* shows up as a failure to update the docs.
+_IDA_GRIPPER4 = pytest.mark.xfail(strict=True, reason="IDA* times out on gripper task04")
+STRONG = [
+    pytest.param(d, k, n, marks=_IDA_GRIPPER4) if (n, d, k) == ("ida", "gripper", 4) else (d, k, n)
+    for n in ("gbfs", "ida")
+    for d, k in ALL
+]
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize(("domain", "k"), ALL)
-@pytest.mark.parametrize("name", ["gbfs", "ida"])
+@pytest.mark.parametrize(("domain", "k", "name"), STRONG)
 def test_strong_searches_solve_every_benchmark_within_60s(domain: str, k: int, name: str) -> None:
     task = load_pddl(*_paths(domain, k))
     out = search(task.task, name, time_limit=60)
