@@ -224,3 +224,41 @@ def test_a_block_released_in_the_home_is_not_collected():
     world.step([OPEN])
     assert world.objects[0].held_by == -1
     assert not world.objects[0].collected
+
+
+def _pinned_block_world(along_wall: bool, *, gap: float) -> World:
+    """A block ``gap`` from the left wall and a robot with its claw over it.
+
+    Along the wall the robot faces up, its body against the wall and the block to the
+    left of its claw's axis; otherwise it faces the wall from the open side.
+    """
+    bx, by = constants.OBJECT_RADIUS + gap, 0.25
+    if along_wall:
+        pose = (constants.ROBOT_RADIUS + 0.001, by - G, math.pi / 2)
+    else:
+        pose = (bx + G, by, math.pi)
+    arena = Arena("test", (Room(0.0, 0.0, 0.5, 0.5),))
+    config = WorldConfig(
+        arena,
+        (RobotSpec(*pose),),
+        (ObjectSpec(Colour.GREEN, bx, by),),
+        motor_noise=0.0,
+        ir=False,
+    )
+    return World(config, seed=0)
+
+
+@pytest.mark.parametrize(
+    ("along_wall", "gap", "held"),
+    [
+        (True, 0.003, False),  # a finger would go into the wall
+        (True, 0.010, True),  # room for the finger between block and wall
+        (False, 0.003, True),  # from the open side both fingers close beside the wall
+    ],
+)
+def test_the_fingers_need_room_on_both_sides_of_a_block(along_wall, gap, held):
+    world = _pinned_block_world(along_wall, gap=gap)
+    assert world.robots[0].barrier == 0  # the claw is over the block either way
+    world.step([CLOSE])
+    assert (world.robots[0].held == 0) is held
+    assert world.robots[0].fingers is (Fingers.HOLDING if held else Fingers.CLOSED)

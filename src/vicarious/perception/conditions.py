@@ -8,12 +8,14 @@ from itertools import combinations
 
 from vicarious.world import World
 from vicarious.world import constants as WC
+from vicarious.world.physics import fingers_fit
 from vicarious.world.types import Colour
 
 __all__ = [
     "CLEAR_APPROACHES",
     "COLLECTION_GAP",
     "FACING_HALF_ANGLE",
+    "HAND_EMPTY",
     "NEAR_RADIUS",
     "NEXTTO_TOLERANCE",
     "PERCEPTION_RADIUS",
@@ -21,6 +23,7 @@ __all__ = [
     "collection_name",
     "condition_vocabulary",
     "conditions",
+    "conditions_with_hand",
     "is_clear",
     "object_conditions",
 ]
@@ -90,7 +93,9 @@ def is_clear(world: World, obj: int, observer: int) -> bool:
 
     A grasp pose puts a robot's centre ``GRASP_DISTANCE`` from the object, facing it;
     it is free when that body stays inside the walls and off every other object on
-    the floor. The observing robot itself does not count as an obstacle.
+    the floor, and the fingers find room on both sides of the object (the world's
+    grasp rule, ``physics.fingers_fit``). The observing robot itself does not count
+    as an obstacle.
     """
     o = world.objects[obj]
     if not o.can_lift or not o.active:
@@ -99,7 +104,9 @@ def is_clear(world: World, obj: int, observer: int) -> bool:
         a = 2.0 * math.pi * k / CLEAR_APPROACHES
         x = o.x + WC.GRASP_DISTANCE * math.cos(a)
         y = o.y + WC.GRASP_DISTANCE * math.sin(a)
-        if body_fits(world, o.room, x, y, skip_objects=(obj,), skip_robot=observer):
+        if body_fits(world, o.room, x, y, skip_objects=(obj,), skip_robot=observer) and fingers_fit(
+            o, a + math.pi, world.objects, world.objects_in_room(o.room), world.arena.rooms[o.room]
+        ):
             return True
     return False
 
@@ -166,3 +173,18 @@ def conditions(world: World, robot: int, *, exclude: Collection[int] = ()) -> fr
         ):
             out.add(collection_name(a, b))
     return frozenset(out)
+
+
+#: The robot holds nothing (blocks-world STRIPS's *handempty*; not one of Figure 6's).
+HAND_EMPTY = "Hand-Empty"
+
+
+def conditions_with_hand(world: World, robot: int) -> frozenset[str]:
+    """Figure 6's conditions plus ``Hand-Empty`` when robot ``robot`` holds nothing.
+
+    Beyond the paper: with Figure 6's descriptives alone a plan may ask a robot that
+    holds one object to pick up another, or to go to the object it holds; an operator
+    learned with ``Hand-Empty`` among its preconditions cannot be planned so.
+    """
+    out = conditions(world, robot)
+    return out | {HAND_EMPTY} if world.robots[robot].held < 0 else out

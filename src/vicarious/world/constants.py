@@ -31,6 +31,10 @@ GRASP_DISTANCE = 0.045
 CLAW_BOX_NEAR = 0.030
 CLAW_BOX_FAR = 0.060
 CLAW_BOX_HALF_WIDTH = 0.015
+#: The two fingers as discs of this radius that close on an object from its sides
+#: (our choice: 2 mm). They need room there: a block pressed against a wall or another
+#: block on the side it is gripped from cannot be picked up from that side.
+FINGER_RADIUS = 0.002
 
 # --- objects --------------------------------------------------------------
 #: Object radius in metres: cylinders Ø 25 mm (our choice).

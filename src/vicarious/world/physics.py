@@ -18,6 +18,7 @@ __all__ = [
     "apply_gripper",
     "claw_object",
     "drive",
+    "fingers_fit",
     "resolve_contacts",
     "separate_robots",
 ]
@@ -72,6 +73,32 @@ def claw_object(robot: Robot, objects: Sequence[WorldObject], candidates: Sequen
     return best
 
 
+def fingers_fit(
+    o: WorldObject,
+    heading: float,
+    objects: Sequence[WorldObject],
+    candidates: Sequence[int],
+    room: Room,
+) -> bool:
+    """Whether the fingers of a claw facing ``heading`` find room on both sides of ``o``.
+
+    Each finger (a disc of ``FINGER_RADIUS``) closes on ``o`` from one side, across the
+    heading; it must stay inside the walls and off every other object on the floor.
+    """
+    reach = o.radius + C.FINGER_RADIUS
+    lx, ly = -math.sin(heading) * reach, math.cos(heading) * reach
+    for fx, fy in ((o.x + lx, o.y + ly), (o.x - lx, o.y - ly)):
+        if not room.contains_disc(fx, fy, C.FINGER_RADIUS):
+            return False
+        for j in candidates:
+            other = objects[j]
+            if other is o or not other.active:
+                continue
+            if math.hypot(other.x - fx, other.y - fy) < other.radius + C.FINGER_RADIUS:
+                return False
+    return True
+
+
 def apply_gripper(
     index: int,
     robot: Robot,
@@ -88,7 +115,11 @@ def apply_gripper(
         robot.arm = Arm.UP
     if fingers > 0.0 and robot.fingers is Fingers.OPEN:
         target = claw_object(robot, objects, candidates)
-        if target >= 0 and objects[target].can_lift:
+        if (
+            target >= 0
+            and objects[target].can_lift
+            and fingers_fit(objects[target], robot.theta, objects, candidates, room)
+        ):
             robot.fingers = Fingers.HOLDING
             robot.held = target
             objects[target].held_by = index
