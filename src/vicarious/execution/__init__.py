@@ -13,7 +13,14 @@ from vicarious.execution.inputs import (
 )
 from vicarious.execution.modules import DECISION_STEPS, PRIMITIVES, ReactiveModule
 from vicarious.execution.monitor import RHO, T0, StepMonitor
-from vicarious.execution.observe import Observed, Perceive, observe, segments_of
+from vicarious.execution.observe import (
+    EFFECTORS,
+    Observed,
+    Perceive,
+    observe,
+    observed_primitives,
+    segments_of,
+)
 from vicarious.execution.recording import (
     EVENTS_PATH,
     IDLE_LABEL,
@@ -33,6 +40,7 @@ from vicarious.execution.step import execute_step
 
 __all__ = [
     "DECISION_STEPS",
+    "EFFECTORS",
     "EVENTS_PATH",
     "IDLE_LABEL",
     "MAX_TIME",
@@ -59,6 +67,7 @@ __all__ = [
     "load_events",
     "module_input",
     "observe",
+    "observed_primitives",
     "record_run",
     "resume_step",
     "save_run",

@@ -8,12 +8,14 @@ from dataclasses import dataclass, field
 import numpy as np
 import numpy.typing as npt
 
+from vicarious.errors import ConfigError
 from vicarious.execution.inputs import ColourSensor, ModuleSensor
 from vicarious.reactive import WatkinsQLambda
 from vicarious.world import Action, Colour, World
 from vicarious.world import constants as WC
 
 __all__ = [
+    "ALL_PRIMITIVES",
     "DECISION_STEPS",
     "DRIVE_PRIMITIVES",
     "PRIMITIVES",
@@ -32,6 +34,8 @@ _TURN = WC.MAX_TURN_RATE * WC.AXLE_LENGTH / 2.0
 PRIMITIVES = ("forward", "turn-left", "turn-right", "grasp", "release")
 #: The primitives that drive rather than work the gripper.
 DRIVE_PRIMITIVES = (0, 1, 2)
+#: Every primitive, the action set of a module by default.
+ALL_PRIMITIVES = tuple(range(len(PRIMITIVES)))
 _DRIVE = {
     0: Action(WC.FAST_SPEED, WC.FAST_SPEED),
     1: Action(-_TURN, _TURN),
@@ -80,14 +84,18 @@ class ReactiveModule:
     Attributes:
         name: The operator it belongs to.
         sensor: What its input reads (``ColourSensor`` for the full-planning modules).
-        learner: The Q(λ) learner (CH §4.2's constants).
+        learner: The Q(λ) learner (CH §4.2's constants); its action k is
+            ``primitives[k]``.
         primed: How many vicarious signals primed it, by sign.
+        primitives: The motor primitives it drives, as indices into ``PRIMITIVES``
+            (default: all five).
     """
 
     name: str
     sensor: ModuleSensor
     learner: WatkinsQLambda
     primed: dict[int, int] = field(default_factory=lambda: {1: 0, -1: 0})
+    primitives: tuple[int, ...] = ALL_PRIMITIVES
     _action: int | None = None
 
     @classmethod
@@ -98,15 +106,33 @@ class ReactiveModule:
         seed: int,
         *,
         shaping: float = 0.0,
+        primitives: tuple[int, ...] = ALL_PRIMITIVES,
     ) -> ReactiveModule:
         """A fresh module for operator ``name`` reading ``sensor`` (or those colours).
 
-        ``shaping`` is the learner's similarity shaping (``WatkinsQLambda``), off by default.
+        ``shaping`` is the learner's similarity shaping (``WatkinsQLambda``), off by default;
+        ``primitives`` the motor primitives it may choose among (indices into ``PRIMITIVES``).
+
+        Raises:
+            ConfigError: for an empty, repeated or unknown primitive.
         """
+        if (
+            not primitives
+            or len(set(primitives)) != len(primitives)
+            or not set(primitives) <= set(ALL_PRIMITIVES)
+        ):
+            raise ConfigError(
+                f"module {name!r}: primitives must be distinct indices into {PRIMITIVES}, "
+                f"got {primitives!r}"
+            )
         if isinstance(sensor, tuple):
             sensor = ColourSensor(sensor)
-        learner = WatkinsQLambda(sensor.n_inputs, len(PRIMITIVES), shaping=shaping, seed=seed)
-        return cls(name, sensor, learner)
+        learner = WatkinsQLambda(sensor.n_inputs, len(primitives), shaping=shaping, seed=seed)
+        return cls(name, sensor, learner, primitives=tuple(primitives))
+
+    def action_of(self, primitive: int) -> int | None:
+        """The learner's action for ``primitive``, or None if the module does not drive it."""
+        return self.primitives.index(primitive) if primitive in self.primitives else None
 
     def sense(self, world: World, robot: int) -> npt.NDArray[np.float64]:
         """The module's input for robot ``robot``."""
@@ -120,12 +146,12 @@ class ReactiveModule:
     def begin(self, world: World, robot: int) -> int:
         """Start an attempt: the first primitive to execute."""
         self._action = self.learner.start(self.sense(world, robot))
-        return self._action
+        return self.primitives[self._action]
 
     def learn(self, world: World, robot: int, reward: float, done: bool) -> int | None:
         """Learn from the last primitive's outcome; the next primitive, or None when done."""
         self._action = self.learner.step(reward, self.sense(world, robot), terminated=done)
-        return self._action
+        return None if self._action is None else self.primitives[self._action]
 
     def stop(self) -> None:
         """Abandon the attempt (a timeout): the trace is cleared."""

@@ -12,15 +12,39 @@ import numpy.typing as npt
 from vicarious.demonstration import Trace
 from vicarious.errors import ConfigError, DataError, check_seed
 from vicarious.execution.inputs import ColourSensor, ModuleSensor
-from vicarious.execution.modules import ReactiveModule
+from vicarious.execution.modules import (
+    ALL_PRIMITIVES,
+    DRIVE_PRIMITIVES,
+    PRIMITIVES,
+    ReactiveModule,
+)
 from vicarious.execution.replay import replay_segment
 from vicarious.planning import Operator, OperatorLearner
 from vicarious.world import Colour, World
 
-__all__ = ["Observed", "Perceive", "observe", "segments_of"]
+__all__ = ["EFFECTORS", "Observed", "Perceive", "observe", "observed_primitives", "segments_of"]
 
 #: A domain's conditions: the names that hold for a robot of a world.
 Perceive = Callable[[World, int], frozenset[str]]
+#: ``observe(effectors=…)``: every module drives all primitives (CH), or only those
+#: whose motors the demonstrator used in the module's segment (beyond CH).
+EFFECTORS = ("all", "observed")
+_GRASP, _RELEASE = PRIMITIVES.index("grasp"), PRIMITIVES.index("release")
+
+
+def observed_primitives(trace: Trace, span: range) -> tuple[int, ...]:
+    """The primitives a segment shows: driving always, grasp and release if it used them.
+
+    A grasp (close, raise) is shown by a closing or raising gripper command, a release
+    (lower, open) by a lowering or opening one, as ``replay.infer_primitives`` reads them.
+    """
+    command = trace.action[span.start : span.stop, trace.demonstrator_robot, 2:4]
+    shown = list(DRIVE_PRIMITIVES)
+    if bool((command > 0.0).any()):
+        shown.append(_GRASP)
+    if bool((command < 0.0).any()):
+        shown.append(_RELEASE)
+    return tuple(shown)
 
 
 @dataclass(frozen=True)
@@ -66,6 +90,7 @@ def observe(
     perceive: Perceive | None = None,
     replay: int = 0,
     shaping: float = 0.0,
+    effectors: str = "all",
 ) -> Observed:
     """Watch each demonstration; learn an operator and prime a module per segment.
 
@@ -84,13 +109,19 @@ def observe(
             (``replay_segment``); 0, the default, is CH's priming alone.
         shaping: Beyond the paper: the modules' similarity shaping toward the
             demonstrator's input at its +1 signal (``WatkinsQLambda``); 0 is off.
+        effectors: ``"all"`` (CH): every module chooses among all five primitives;
+            ``"observed"``, beyond the paper: a module drives the gripper only as its
+            segment's demonstrator did (``observed_primitives``), so that a step shown
+            with the wheels alone cannot pick up or drop what it meets.
 
     Raises:
         DataError: for a demonstration with no segments.
-        ConfigError: for a negative ``replay``.
+        ConfigError: for a negative ``replay`` or an unknown ``effectors``.
     """
     if replay < 0:
         raise ConfigError(f"observe: replay must be ≥ 0 passes, got {replay}")
+    if effectors not in EFFECTORS:
+        raise ConfigError(f"observe: effectors must be one of {EFFECTORS}, got {effectors!r}")
     sensor = ColourSensor(colours) if isinstance(colours, tuple) else colours
 
     def conditions_at(trace: Trace, t: int) -> frozenset[str]:
@@ -110,7 +141,10 @@ def observe(
     sources: dict[str, tuple[str, str]] = {}
     seeds = np.random.SeedSequence([check_seed(seed, "observe"), 11]).generate_state(len(operators))
     for op, (trace, span), s in zip(operators, spans, seeds, strict=True):
-        module = ReactiveModule.create(op.name, sensor, int(s), shaping=shaping)
+        primitives = ALL_PRIMITIVES if effectors == "all" else observed_primitives(trace, span)
+        module = ReactiveModule.create(
+            op.name, sensor, int(s), shaping=shaping, primitives=primitives
+        )
         world = trace.world_at(span[0])
         robot = trace.demonstrator_robot
         for t in span:

@@ -74,7 +74,10 @@ def replay_segment(
     Returns:
         The number of decisions replayed per pass (0: nothing to replay).
     """
-    decisions = infer_primitives(trace, span)
+    # A module that does not drive a primitive cannot be shown it: such decisions drop out.
+    decisions = [
+        (f, a) for f, p in infer_primitives(trace, span) if (a := module.action_of(p)) is not None
+    ]
     if not decisions or passes <= 0:
         return 0
     robot = trace.demonstrator_robot

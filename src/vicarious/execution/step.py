@@ -60,7 +60,8 @@ def execute_step(
         c for c in op.pre & op.add & perceive(world, robot) if guard is not None and guard(c)
     )
     if kept and safe_exploration:
-        module.learner.exploring = DRIVE_PRIMITIVES
+        drive = tuple(a for p in DRIVE_PRIMITIVES if (a := module.action_of(p)) is not None)
+        module.learner.exploring = drive or None
     try:
         primitive = module.begin(world, robot)
         while True:
