@@ -11,12 +11,18 @@ from vicarious.behaviours import scenario, scenario_seeds
 from vicarious.demonstration import Trace, record
 from vicarious.errors import ConfigError, DataError
 from vicarious.execution import Imitator, Observed, StepMonitor, observe
-from vicarious.execution.modules import ReactiveModule
+from vicarious.execution.modules import (
+    ALL_PRIMITIVES,
+    DRIVE_PRIMITIVES,
+    PRIMITIVES,
+    ReactiveModule,
+)
 from vicarious.experiments.full_planning import (
     COLOURS,
     FullPlanningConfig,
     distinct_plans,
     plan_targets,
+    route,
     run,
 )
 from vicarious.planning import Operator
@@ -99,7 +105,10 @@ def test_plan_targets_and_distinct_plans() -> None:
     met = plan_targets(plans, ("Op0", ("Clear-Green",)))
     assert met["plan1_is_op0_op1_op2_op3"] and met["plan2_begins_op4_uses_op8"]
     assert met["first_repair_deletes_clear_green_from_op0"]
-    assert not met["final_has_op5_op7_before_op8"]
+    assert not met["final_has_op5_op7_before_op8"] and not met["plan3_has_op5_op7_before_op8"]
+    third = (*plans, ("Op4", "Op5", "Op7", "Op8", "Op1"), ("Op2", "Op3"))
+    met = plan_targets(third, None)
+    assert met["plan3_has_op5_op7_before_op8"] and not met["final_has_op5_op7_before_op8"]
 
 
 def test_full_planning_quick_is_deterministic_and_repairs_op0() -> None:
@@ -109,4 +118,44 @@ def test_full_planning_quick_is_deterministic_and_repairs_op0() -> None:
     assert a.metrics["figure7_rows_matching"] >= 6
     first = a.records[0]
     assert first["plans"][0] == ["Op0", "Op1", "Op2", "Op3"]
+    assert sum(a.metrics["routes"].values()) == len(a.records)
     assert any(r["kind"] == "step-failed" and r["operator"] == "Op0" for r in first["repairs"])
+
+
+def test_observed_effectors_keep_the_gripper_out_of_steps_shown_without_it(
+    traces: list[Trace],
+) -> None:
+    every = observe(traces, COLOURS, seed=0)
+    shown = observe(traces, COLOURS, seed=0, effectors="observed")
+    assert all(m.primitives == ALL_PRIMITIVES for m in every.modules.values())
+    by_step = {every.sources[name][1]: m.primitives for name, m in shown.modules.items()}
+    grasp, release = PRIMITIVES.index("grasp"), PRIMITIVES.index("release")
+    assert by_step["Go-Red"] == DRIVE_PRIMITIVES
+    assert grasp in by_step["Pickup-Green"] and release in by_step["Drop-Green"]
+    module = shown.modules["Op0"]
+    assert module.learner.n_actions == 3
+    world = World(ch_demo2_scene(np.random.default_rng(0)), seed=0)
+    chosen = [module.begin(world, 0)]
+    for _ in range(200):
+        nxt = module.learn(world, 0, 0.0, False)
+        assert nxt is not None
+        chosen.append(nxt)
+    assert set(chosen) <= set(DRIVE_PRIMITIVES)
+    with pytest.raises(ConfigError, match="effectors"):
+        observe(traces, COLOURS, seed=0, effectors="some")
+
+
+def test_a_module_refuses_primitives_it_cannot_drive() -> None:
+    for bad in ((), (0, 0), (0, 9)):
+        with pytest.raises(ConfigError, match="primitives"):
+            ReactiveModule.create("Op0", COLOURS, 0, primitives=bad)
+    module = ReactiveModule.create("Op0", COLOURS, 0, primitives=(0, 4))
+    assert module.action_of(4) == 1 and module.action_of(3) is None
+
+
+def test_route_tells_green_carried_from_blue_brought() -> None:
+    assert route(True, held_green=True) == "green carried"
+    assert route(True, held_green=False) == "blue brought to green"
+    assert route(False, held_green=True) == "not reached"
+    with pytest.raises(ConfigError, match="effectors"):
+        run(FullPlanningConfig(quick=True, effectors="wheels"))

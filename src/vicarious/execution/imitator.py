@@ -10,7 +10,7 @@ from vicarious.errors import ConfigError
 from vicarious.execution.events import EventLog
 from vicarious.execution.modules import ReactiveModule
 from vicarious.execution.monitor import RHO, T0, StepMonitor
-from vicarious.execution.observe import Observed
+from vicarious.execution.observe import Observed, Perceive
 from vicarious.execution.step import execute_step
 from vicarious.perception import conditions
 from vicarious.planning import D_MAX, Operator, Plan, Task, backtrack, dfid
@@ -64,6 +64,8 @@ class Imitator:
         max_time: Give up after this many simulated seconds.
         watch: Called after every motor primitive with the world and the imitator
             (to draw an animation; ``current`` and ``plan`` say where it is).
+        perceive: The conditions of a robot in a world (default: Figure 6's,
+            ``perception.conditions``).
 
     Raises:
         ConfigError: for an empty goal or one naming conditions no operator mentions.
@@ -80,6 +82,7 @@ class Imitator:
         max_depth: int = D_MAX,
         max_time: float = MAX_TIME,
         watch: Callable[[World, Imitator], None] | None = None,
+        perceive: Perceive = conditions,
     ) -> None:
         if not goal:
             raise ConfigError("imitator: the goal is empty")
@@ -97,6 +100,7 @@ class Imitator:
         self.modules: dict[str, ReactiveModule] = observed.modules
         self.log = EventLog()
         self.watch = watch
+        self.perceive = perceive
         self.plan: Plan | None = None
         self.current: str = ""
 
@@ -136,7 +140,7 @@ class Imitator:
             self.robot,
             t0=self.t0,
             rho=self.rho,
-            perceive=conditions,
+            perceive=self.perceive,
             log=self.log,
             deadline=start + self.max_time,
             watch=None if watch is None else (lambda w: watch(w, self)),
@@ -156,10 +160,10 @@ class Imitator:
     def run(self, world: World) -> ImitatorOutcome:
         """Plan, execute, monitor and repair until the goal holds or time runs out."""
         start = world.time
-        plan = self._plan(conditions(world, self.robot), world)
+        plan = self._plan(self.perceive(world, self.robot), world)
         step = 0
         while plan is not None and world.time - start < self.max_time:
-            state = conditions(world, self.robot)
+            state = self.perceive(world, self.robot)
             self.plan = plan
             if self.goal <= state:
                 self.log.add(world.time, world.t, "goal-reached")
@@ -169,7 +173,7 @@ class Imitator:
                 continue
             op = plan.operators[step]
             monitor = self._execute(op, world, start)
-            state = conditions(world, self.robot)
+            state = self.perceive(world, self.robot)
             if op.add <= state:
                 step += 1
                 continue
@@ -195,7 +199,7 @@ class Imitator:
             current = next(o for o in self.operators if o.name == op.name)
             self._repair_operator(current, monitor.suspects, world)
             plan, step = self._plan(state, world), 0
-        success = self.goal <= conditions(world, self.robot)
+        success = self.goal <= self.perceive(world, self.robot)
         if not success:
             self.log.add(world.time, world.t, "gave-up")
         return ImitatorOutcome(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any, Protocol
 
@@ -10,21 +11,26 @@ import numpy as np
 from vicarious.demonstration import RecordingWorld, Trace
 from vicarious.errors import ConfigError
 from vicarious.execution import (
+    EFFECTORS,
     MAX_TIME,
     RHO,
     T0,
     Imitator,
     ImitatorOutcome,
+    Observed,
+    Perceive,
     observe,
     record_run,
 )
 from vicarious.experiments.base import Experiment, ExperimentResult, register
 from vicarious.experiments.planning_ch import FIGURE7, GOAL, implied_aside, record_demonstration
 from vicarious.experiments.stats import summarise
+from vicarious.perception import HAND_EMPTY, conditions, conditions_with_hand
 from vicarious.world import Colour, World, WorldConfig, ch_demo2_scene
 
 __all__ = [
     "FIGURE7",
+    "ROUTES",
     "FullPlanningConfig",
     "ImitatorSettings",
     "check_imitator_settings",
@@ -32,11 +38,16 @@ __all__ = [
     "figure7_rows",
     "plan_targets",
     "record_imitator_run",
+    "route",
     "run",
 ]
 
 #: The colours the imitator's modules see.
 COLOURS = (Colour.GREEN, Colour.RED, Colour.BLUE)
+
+
+#: The ways a run can end (``route``).
+ROUTES = ("green carried", "blue brought to green", "not reached")
 
 
 @dataclass(frozen=True)
@@ -55,6 +66,14 @@ class FullPlanningConfig:
     """Timeout factor per newly true effect (spec §7)."""
     max_time: float = MAX_TIME
     """A run gives up after this many simulated seconds."""
+    effectors: str = "all"
+    """Which primitives each module drives (``execution.EFFECTORS``): ``all`` is CH's;
+    ``observed``, beyond the paper, lets a module work the gripper only as its segment's
+    demonstrator did, so that a go-to step cannot pick up or drop what it meets."""
+    hand_empty: bool = False
+    """Beyond the paper: the imitator also perceives ``Hand-Empty``
+    (``perception.conditions_with_hand``), so that its operators learn whether a step
+    needs an empty gripper; CH's imitator knows Figure 6's conditions only."""
 
     @property
     def n_runs(self) -> int:
@@ -66,7 +85,9 @@ def figure7_rows(observed_ops: Any, sources: dict[str, tuple[str, str]]) -> list
     """Our operator table beside Figure 7, row by row (implied Near-X set aside)."""
     rows = []
     for op, (step, _name, pre, eff) in zip(observed_ops, FIGURE7, strict=False):
-        ours_pre, ours_eff = implied_aside(op.pre), implied_aside(op.add)
+        # Hand-Empty is not one of Figure 6's conditions: it is set aside like implied Near-X.
+        ours_pre = implied_aside(op.pre - {HAND_EMPTY})
+        ours_eff = implied_aside(op.add - {HAND_EMPTY})
         rows.append(
             {
                 "operator": op.name,
@@ -101,6 +122,7 @@ def plan_targets(
     seq = distinct_plans(plans)
     first = seq[0] if seq else ()
     second = seq[1] if len(seq) > 1 else ()
+    third = seq[2] if len(seq) > 2 else ()
     final = seq[-1] if seq else ()
 
     def before(plan: tuple[str, ...], a: str, b: str) -> bool:
@@ -110,6 +132,9 @@ def plan_targets(
         "plan1_is_op0_op1_op2_op3": first == ("Op0", "Op1", "Op2", "Op3"),
         "first_repair_deletes_clear_green_from_op0": first_deletion == ("Op0", ("Clear-Green",)),
         "plan2_begins_op4_uses_op8": bool(second) and second[0] == "Op4" and "Op8" in second,
+        # Spec §7: "plan 3 succeeds and contains Op5 and Op7 before Op8"; the issue asks it
+        # of the final plan, which is plan 3 only in a run that needs no later repair.
+        "plan3_has_op5_op7_before_op8": before(third, "Op5", "Op8") and before(third, "Op7", "Op8"),
         "final_has_op5_op7_before_op8": before(final, "Op5", "Op8") and before(final, "Op7", "Op8"),
     }
 
@@ -145,6 +170,25 @@ def check_imitator_settings(experiment: str, config: ImitatorSettings) -> None:
 
 def _check(config: FullPlanningConfig) -> None:
     check_imitator_settings("full-planning", config)
+    if config.effectors not in EFFECTORS:
+        raise ConfigError(
+            f"full-planning: effectors must be one of {EFFECTORS}, got {config.effectors!r}"
+        )
+
+
+def _perceive(config: FullPlanningConfig) -> Perceive:
+    return conditions_with_hand if config.hand_empty else conditions
+
+
+def _observe(config: FullPlanningConfig, traces: list[Trace], seed: int) -> Observed:
+    """The operators and primed modules from both demonstrations under ``config``."""
+    return observe(
+        traces,
+        COLOURS,
+        seed=seed,
+        effectors=config.effectors,
+        perceive=conditions_with_hand if config.hand_empty else None,
+    )
 
 
 def _demonstrations(seed: int) -> list[Trace]:
@@ -155,18 +199,48 @@ def _imitator_and_scene(
     config: FullPlanningConfig, traces: list[Trace], k: int
 ) -> tuple[Imitator, WorldConfig, int]:
     """Run k's imitator (its modules primed by both demonstrations) and blocked scene."""
-    observed = observe(traces, COLOURS, seed=config.seed * 1000 + k)
+    observed = _observe(config, traces, config.seed * 1000 + k)
     rng = np.random.default_rng(np.random.SeedSequence([config.seed, 44, k]))
     scene = ch_demo2_scene(rng)
     world_seed = int(rng.integers(2**63 - 1))
     cap = min(config.max_time, 3600.0) if config.quick else config.max_time
-    imitator = Imitator(observed, GOAL, t0=config.t0, rho=config.rho, max_time=cap)
+    imitator = Imitator(
+        observed, GOAL, t0=config.t0, rho=config.rho, max_time=cap, perceive=_perceive(config)
+    )
     return imitator, scene, world_seed
 
 
-def _run_once(config: FullPlanningConfig, traces: list[Trace], k: int) -> ImitatorOutcome:
+def _run_once(
+    config: FullPlanningConfig, traces: list[Trace], k: int
+) -> tuple[ImitatorOutcome, dict[str, Any]]:
+    """Run k's outcome, and what it did with the objects: held green, how far each moved."""
     imitator, scene, world_seed = _imitator_and_scene(config, traces, k)
-    return imitator.run(World(scene, seed=world_seed))
+    world = World(scene, seed=world_seed)
+    green = next(j for j, o in enumerate(scene.objects) if o.colour is Colour.GREEN)
+    held_green = False
+
+    def watch(w: World, _: Imitator) -> None:
+        nonlocal held_green
+        held_green = held_green or w.robots[imitator.robot].held == green
+
+    imitator.watch = watch
+    out = imitator.run(world)
+    moved = {
+        spec.colour.title.lower(): 100.0 * math.hypot(o.x - spec.x, o.y - spec.y)
+        for spec, o in zip(scene.objects, world.objects, strict=True)
+    }
+    return out, {"held_green": held_green, "moved_cm": moved}
+
+
+def route(success: bool, held_green: bool) -> str:
+    """How a run reached the goal: by carrying green (CH's route) or by bringing blue to it.
+
+    Near-GreenBlue-Collection asks only that green and blue stand together, so an
+    imitator may also carry blue to green where it stands blocked.
+    """
+    if not success:
+        return "not reached"
+    return "green carried" if held_green else "blue brought to green"
 
 
 def record_imitator_run(config: FullPlanningConfig, k: int = 0) -> tuple[ImitatorOutcome, Trace]:
@@ -187,11 +261,11 @@ def run(config: FullPlanningConfig) -> ExperimentResult:
     """Observe both demonstrators, then run the imitator ``n_runs`` times in the blocked scene."""
     _check(config)
     traces = _demonstrations(config.seed)
-    observed = observe(traces, COLOURS, seed=config.seed)
+    observed = _observe(config, traces, config.seed)
     records: list[dict[str, Any]] = []
     times: list[float] = []
     for k in range(config.n_runs):
-        out = _run_once(config, traces, k)
+        out, handled = _run_once(config, traces, k)
         deletions = out.log.of("effect-deleted")
         first_deletion = (
             (deletions[0].detail["operator"], tuple(deletions[0].detail["effects"]))
@@ -212,6 +286,8 @@ def run(config: FullPlanningConfig) -> ExperimentResult:
                 "time_s": out.time,
                 "plans": [list(p) for p in distinct_plans(out.plans)],
                 "attempts": len(out.log.of("step-started")),
+                **handled,
+                "route": route(out.success, handled["held_green"]),
                 "repairs": repairs,
                 **targets,
             }
@@ -230,6 +306,7 @@ def run(config: FullPlanningConfig) -> ExperimentResult:
             key: sum(bool(r[key]) for r in records) for key in plan_targets((), None)
         },
         "first_run_plans": records[0]["plans"] if records else [],
+        "routes": {name: sum(r["route"] == name for r in records) for name in ROUTES},
     }
     paper = {
         "figure7": [

@@ -9,6 +9,7 @@ from vicarious.perception.conditions import (
     collection_name,
     condition_vocabulary,
     conditions,
+    conditions_with_hand,
     is_clear,
     object_conditions,
 )
@@ -60,6 +61,7 @@ __all__ = [
     "collection_name",
     "condition_vocabulary",
     "conditions",
+    "conditions_with_hand",
     "foraging_state",
     "is_clear",
     "is_gripper_condition",

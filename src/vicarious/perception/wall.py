@@ -18,7 +18,12 @@ from __future__ import annotations
 
 import math
 
-from vicarious.perception.conditions import condition_vocabulary, conditions, object_conditions
+from vicarious.perception.conditions import (
+    HAND_EMPTY,
+    condition_vocabulary,
+    conditions,
+    object_conditions,
+)
 from vicarious.world import Colour, World, wall_markers, wall_slots
 
 __all__ = [
@@ -51,8 +56,6 @@ AT_WALL = "At-Wall"
 AT_WALL_DISTANCE = 0.30
 #: The robot's grasp point is at the wall's next free slot.
 AT_WALL_END = "At-Wall-End"
-#: The robot holds nothing.
-HAND_EMPTY = "Hand-Empty"
 
 
 def _slot_holder(world: World, x: float, y: float) -> int | None:

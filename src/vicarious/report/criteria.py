@@ -380,11 +380,23 @@ def _full_rows(doc: Doc) -> list[Row]:
         "plan1_is_op0_op1_op2_op3": "plan 1 = Op0 Op1 Op2 Op3",
         "first_repair_deletes_clear_green_from_op0": "first repair: Clear-Green deleted from Op0",
         "plan2_begins_op4_uses_op8": "plan 2 begins Op4 and uses Op8",
+        "plan3_has_op5_op7_before_op8": "plan 3 has Op5 and Op7 before Op8",
         "final_has_op5_op7_before_op8": "final plan has Op5 and Op7 before Op8",
     }
     for key, label in labels.items():
         rows.append(
             Row(f"runs where {label}", "the paper's run", f"{m['plan_targets_met'][key]}/{runs}")
+        )
+    routes = m.get("routes")
+    if routes is not None:
+        # CH's imitator moved red and carried green to blue; the goal also holds when
+        # blue is brought to green where it stands blocked.
+        rows.append(
+            Row(
+                "runs that carried green to blue (CH's route)",
+                f"{runs}/{runs}",
+                f"{routes['green carried']}/{runs}",
+            )
         )
     return rows
 
@@ -394,10 +406,16 @@ def _full_verdict(doc: Doc) -> Verdict:
     runs = m["runs"]
     met = m["plan_targets_met"]
     ok = [m["succeeded"] == runs, *(2 * met[k] > runs for k in met)]
+    routes = m.get("routes")
+    how = (
+        ""
+        if routes is None
+        else f", {routes['blue brought to green']} of them by bringing blue to the blocked green"
+    )
     return Verdict(
         _level(ok),
-        f"{m['succeeded']}/{runs} runs reached the goal; plan-sequence targets met in a majority "
-        f"of runs: {sum(ok[1:])}/{len(ok) - 1}",
+        f"{m['succeeded']}/{runs} runs reached the goal{how}; plan-sequence targets met in a "
+        f"majority of runs: {sum(ok[1:])}/{len(ok) - 1}",
     )
 
 
