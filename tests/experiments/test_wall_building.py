@@ -15,6 +15,7 @@ from vicarious.experiments.wall_building import (
     CONDITIONS,
     IMPROVED,
     WallBuildingConfig,
+    WallOptions,
     collect,
     run_task,
     tasks,
@@ -65,6 +66,8 @@ def test_bad_settings_are_clear_errors() -> None:
         run_task(WallBuildingConfig(quick=True), TaskKey("teleport", 0))
     with pytest.raises(ConfigError, match="cycles"):
         wall_builder(cycles=0)
+    with pytest.raises(ConfigError, match="effectors"):
+        WallOptions(effectors="wheels")
 
 
 def test_the_ablation_takes_out_one_part_at_a_time() -> None:

@@ -30,6 +30,7 @@ from vicarious.behaviours import wall_builder
 from vicarious.demonstration import RecordingWorld, Trace, record
 from vicarious.errors import ConfigError
 from vicarious.execution import (
+    EFFECTORS,
     MAX_TIME,
     RHO,
     SUCCESS_TESTS,
@@ -92,12 +93,16 @@ class WallOptions:
     """No random grasp or release while carrying (``execute_step``)."""
     guard: str = "off"
     """Guarded conditions (``execute_step``): ``off``, ``gripper`` (what it holds) or ``all``."""
+    effectors: str = "all"
+    """Which primitives each module drives (``observe``): ``all`` or the ``observed`` ones."""
 
     def __post_init__(self) -> None:
         if self.guard not in ("off", "gripper", "all"):
             raise ConfigError(
                 f"wall-building: guard must be off, gripper or all, got {self.guard!r}"
             )
+        if self.effectors not in EFFECTORS:
+            raise ConfigError(f"wall-building: effectors must be one of {EFFECTORS}")
         if self.success not in SUCCESS_TESTS:
             raise ConfigError(f"wall-building: success must be one of {SUCCESS_TESTS}")
         if self.replay < 0 or not self.shaping >= 0:
@@ -200,6 +205,7 @@ def learn_from(trace: Trace, options: WallOptions, seed: int) -> Observed:
         perceive=wall_conditions,
         replay=options.replay,
         shaping=options.shaping,
+        effectors=options.effectors,
     )
 
 
