@@ -7,10 +7,11 @@ import dataclasses
 import numpy as np
 import pytest
 
+import vicarious.execution.imitator as imitator_module
 from vicarious.behaviours import scenario, scenario_seeds
 from vicarious.demonstration import Trace, record
 from vicarious.errors import ConfigError, DataError
-from vicarious.execution import Imitator, Observed, StepMonitor, observe
+from vicarious.execution import GUARDS, Imitator, Observed, StepMonitor, observe
 from vicarious.execution.modules import (
     ALL_PRIMITIVES,
     DRIVE_PRIMITIVES,
@@ -159,3 +160,28 @@ def test_route_tells_green_carried_from_blue_brought() -> None:
     assert route(False, held_green=True) == "not reached"
     with pytest.raises(ConfigError, match="effectors"):
         run(FullPlanningConfig(quick=True, effectors="wheels"))
+    with pytest.raises(ConfigError, match="guard"):
+        run(FullPlanningConfig(quick=True, guard="sometimes"))
+
+
+def test_the_imitator_hands_its_guard_to_every_step(monkeypatch: pytest.MonkeyPatch) -> None:
+    seen: list[dict[str, object]] = []
+    real = imitator_module.execute_step
+
+    def spy(*args: object, **kwargs: object) -> StepMonitor:
+        seen.append(kwargs)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(imitator_module, "execute_step", spy)
+    ops = [Operator("Op0", frozenset(), frozenset({"Holding-Blue"}))]
+    world = World(ch_demo2_scene(np.random.default_rng(1)), seed=1)
+    guard = GUARDS["gripper"]
+    Imitator(
+        _observed(ops),
+        frozenset({"Holding-Blue"}),
+        t0=5.0,
+        max_time=5.0,
+        guard=guard,
+        safe_exploration=True,
+    ).run(world)
+    assert seen and all(k["guard"] is guard and k["safe_exploration"] for k in seen)

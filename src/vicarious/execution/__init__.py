@@ -36,12 +36,13 @@ from vicarious.execution.sequence import (
     resume_step,
     success_test,
 )
-from vicarious.execution.step import execute_step
+from vicarious.execution.step import GUARDS, execute_step
 
 __all__ = [
     "DECISION_STEPS",
     "EFFECTORS",
     "EVENTS_PATH",
+    "GUARDS",
     "IDLE_LABEL",
     "MAX_TIME",
     "PRIMITIVES",

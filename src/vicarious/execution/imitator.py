@@ -66,6 +66,10 @@ class Imitator:
             (to draw an animation; ``current`` and ``plan`` say where it is).
         perceive: The conditions of a robot in a world (default: Figure 6's,
             ``perception.conditions``).
+        guard: Beyond the paper: which kept conditions end an attempt the moment they
+            are lost (``execute_step``); None, the default, guards nothing (CH).
+        safe_exploration: Beyond the paper: no random grasp or release while a
+            guarded condition is kept (``execute_step``).
 
     Raises:
         ConfigError: for an empty goal or one naming conditions no operator mentions.
@@ -83,6 +87,8 @@ class Imitator:
         max_time: float = MAX_TIME,
         watch: Callable[[World, Imitator], None] | None = None,
         perceive: Perceive = conditions,
+        guard: Callable[[str], bool] | None = None,
+        safe_exploration: bool = False,
     ) -> None:
         if not goal:
             raise ConfigError("imitator: the goal is empty")
@@ -101,6 +107,8 @@ class Imitator:
         self.log = EventLog()
         self.watch = watch
         self.perceive = perceive
+        self.guard = guard
+        self.safe_exploration = safe_exploration
         self.plan: Plan | None = None
         self.current: str = ""
 
@@ -144,6 +152,8 @@ class Imitator:
             log=self.log,
             deadline=start + self.max_time,
             watch=None if watch is None else (lambda w: watch(w, self)),
+            guard=self.guard,
+            safe_exploration=self.safe_exploration,
         )
 
     def _repair_operator(self, op: Operator, suspects: frozenset[str], world: World) -> None:

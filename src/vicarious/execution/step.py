@@ -8,10 +8,19 @@ from vicarious.execution.events import EventLog
 from vicarious.execution.modules import DRIVE_PRIMITIVES, ReactiveModule, execute_primitive
 from vicarious.execution.monitor import StepMonitor
 from vicarious.execution.observe import Perceive
+from vicarious.perception import is_gripper_condition
 from vicarious.planning import Operator
 from vicarious.world import World
 
-__all__ = ["execute_step"]
+__all__ = ["GUARDS", "execute_step"]
+
+#: Named guards for ``execute_step(guard=…)``: nothing (CH), what the gripper holds
+#: (Holding-X, Hand-Empty), or every condition a step must keep.
+GUARDS: dict[str, Callable[[str], bool] | None] = {
+    "off": None,
+    "gripper": is_gripper_condition,
+    "all": lambda name: True,
+}
 
 
 def execute_step(

@@ -12,6 +12,7 @@ from vicarious.demonstration import RecordingWorld, Trace
 from vicarious.errors import ConfigError
 from vicarious.execution import (
     EFFECTORS,
+    GUARDS,
     MAX_TIME,
     RHO,
     T0,
@@ -70,6 +71,13 @@ class FullPlanningConfig:
     """Which primitives each module drives (``execution.EFFECTORS``): ``all`` is CH's;
     ``observed``, beyond the paper, lets a module work the gripper only as its segment's
     demonstrator did, so that a go-to step cannot pick up or drop what it meets."""
+    guard: str = "off"
+    """Beyond the paper, as in ``wall-building`` (``execution.GUARDS``): ``off`` (CH),
+    ``gripper``, a step that drops what it must carry ends at once with reward −1, or
+    ``all`` kept conditions."""
+    safe_exploration: bool = False
+    """Beyond the paper, as in ``wall-building``: no random grasp or release while a
+    guarded condition is kept."""
     hand_empty: bool = False
     """Beyond the paper: the imitator also perceives ``Hand-Empty``
     (``perception.conditions_with_hand``), so that its operators learn whether a step
@@ -174,6 +182,10 @@ def _check(config: FullPlanningConfig) -> None:
         raise ConfigError(
             f"full-planning: effectors must be one of {EFFECTORS}, got {config.effectors!r}"
         )
+    if config.guard not in GUARDS:
+        raise ConfigError(
+            f"full-planning: guard must be one of {tuple(GUARDS)}, got {config.guard!r}"
+        )
 
 
 def _perceive(config: FullPlanningConfig) -> Perceive:
@@ -205,7 +217,14 @@ def _imitator_and_scene(
     world_seed = int(rng.integers(2**63 - 1))
     cap = min(config.max_time, 3600.0) if config.quick else config.max_time
     imitator = Imitator(
-        observed, GOAL, t0=config.t0, rho=config.rho, max_time=cap, perceive=_perceive(config)
+        observed,
+        GOAL,
+        t0=config.t0,
+        rho=config.rho,
+        max_time=cap,
+        perceive=_perceive(config),
+        guard=GUARDS[config.guard],
+        safe_exploration=config.safe_exploration,
     )
     return imitator, scene, world_seed
 

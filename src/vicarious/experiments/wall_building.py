@@ -31,6 +31,7 @@ from vicarious.demonstration import RecordingWorld, Trace, record
 from vicarious.errors import ConfigError
 from vicarious.execution import (
     EFFECTORS,
+    GUARDS,
     MAX_TIME,
     RHO,
     SUCCESS_TESTS,
@@ -47,7 +48,6 @@ from vicarious.experiments.demonstrators import run_demonstration
 from vicarious.experiments.full_planning import check_imitator_settings
 from vicarious.experiments.stats import summarise
 from vicarious.perception import (
-    is_gripper_condition,
     wall_complete,
     wall_condition_vocabulary,
     wall_conditions,
@@ -97,7 +97,7 @@ class WallOptions:
     """Which primitives each module drives (``observe``): ``all`` or the ``observed`` ones."""
 
     def __post_init__(self) -> None:
-        if self.guard not in ("off", "gripper", "all"):
+        if self.guard not in GUARDS:
             raise ConfigError(
                 f"wall-building: guard must be off, gripper or all, got {self.guard!r}"
             )
@@ -109,12 +109,6 @@ class WallOptions:
             raise ConfigError(f"wall-building: replay and shaping must be ≥ 0, got {self}")
 
 
-#: What each ``WallOptions.guard`` guards.
-GUARDS: dict[str, Callable[[str], bool] | None] = {
-    "off": None,
-    "gripper": is_gripper_condition,
-    "all": lambda name: True,
-}
 #: The improved imitator (our choice, measured beside the faithful one): 10 replay
 #: passes, shaping 1.0, steps waiting for the effects they change, the gripper's load
 #: guarded and no random grasp or release while carrying. Chosen on runs of root seed 100.
