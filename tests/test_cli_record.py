@@ -11,6 +11,7 @@ from vicarious.cli import main
 from vicarious.cli.demonstrations import default_stride
 from vicarious.demonstration import load_trace
 from vicarious.execution import load_events
+from vicarious.experiments.full_planning import FullPlanningConfig, improved
 
 
 def _files(directory: Path) -> dict[str, bytes]:
@@ -98,3 +99,13 @@ def test_imitate_a_wall_builder(tmp_path: Path, capsys: pytest.CaptureFixture[st
     bad = ["imitate", "--task", "wall-building", "--run", "-1", "--out", str(tmp_path / "bad")]
     assert main(bad) == 2 and not (tmp_path / "bad").exists()
     assert "run index" in capsys.readouterr().err
+
+
+def test_imitate_the_improved_full_planning_imitator(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    args = ["imitate", "--imitator", "improved", "--max-time", "300"]
+    assert main([*args, "--out", str(tmp_path / "run")]) == 0
+    assert "improved imitator" in capsys.readouterr().out
+    assert improved(FullPlanningConfig()).guard == "gripper"
+    assert improved(FullPlanningConfig()).safe_exploration

@@ -11,7 +11,11 @@ from vicarious.cli._args import seed
 from vicarious.demonstration import animate, annotation
 from vicarious.errors import ConfigError
 from vicarious.execution import MAX_TIME, event_panel, save_run
-from vicarious.experiments.full_planning import FullPlanningConfig, record_imitator_run
+from vicarious.experiments.full_planning import (
+    FullPlanningConfig,
+    improved,
+    record_imitator_run,
+)
 from vicarious.experiments.wall_building import WallBuildingConfig, record_wall_run
 
 __all__ = ["add_commands"]
@@ -33,7 +37,7 @@ def add_commands(sub: Any) -> None:
         "--imitator",
         choices=("faithful", "improved"),
         default="faithful",
-        help="wall-building: CH's imitator or the improved one (default faithful)",
+        help="CH's imitator or the improved one of the task (docs/execution.md; default faithful)",
     )
     cmd.add_argument("--out", type=Path, required=True, help="run directory to write")
     cmd.add_argument("--seed", type=seed, default=0, help="the experiment's root seed (default 0)")
@@ -61,8 +65,10 @@ def _imitate(args: argparse.Namespace) -> None:
         done = "built the wall"
     else:
         config = FullPlanningConfig(seed=args.seed, max_time=args.max_time)
+        if args.imitator == "improved":
+            config = improved(config)
         outcome, trace = record_imitator_run(config, args.run)
-        what = f"{len(outcome.plans)} plans"
+        what = f"{args.imitator} imitator, {len(outcome.plans)} plans"
         done = "reached the goal"
     path = save_run(trace, outcome.log, args.out)
     status = done if outcome.success else "gave up"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from typing import Any, Protocol
@@ -37,6 +38,7 @@ __all__ = [
     "check_imitator_settings",
     "distinct_plans",
     "figure7_rows",
+    "improved",
     "plan_targets",
     "record_imitator_run",
     "route",
@@ -87,6 +89,15 @@ class FullPlanningConfig:
     def n_runs(self) -> int:
         """Runs after the quick flag."""
         return min(self.runs, 2) if self.quick else self.runs
+
+
+def improved(config: FullPlanningConfig) -> FullPlanningConfig:
+    """``config`` with the improved imitator (measured beside CH's, docs/execution.md).
+
+    The gripper's load guarded (``guard="gripper"``) and no random grasp or release
+    while carrying (``safe_exploration``), as in the improved wall builder.
+    """
+    return dataclasses.replace(config, guard="gripper", safe_exploration=True)
 
 
 def figure7_rows(observed_ops: Any, sources: dict[str, tuple[str, str]]) -> list[dict[str, Any]]:
