@@ -119,7 +119,11 @@ def test_full_planning_quick_is_deterministic_and_repairs_op0() -> None:
     assert a.metrics["figure7_rows_matching"] >= 6
     first = a.records[0]
     assert first["plans"][0] == ["Op0", "Op1", "Op2", "Op3"]
-    assert sum(a.metrics["routes"].values()) == len(a.records)
+    ours = [r for r in a.records if r["condition"] == "imitator"]
+    assert sum(a.metrics["routes"].values()) == len(ours) == 2
+    better = a.metrics["improved"]
+    assert better["runs"] == 2 and sum(better["routes"].values()) == 2
+    assert "improved" not in run(FullPlanningConfig(quick=True, beside_improved=False)).metrics
     assert any(r["kind"] == "step-failed" and r["operator"] == "Op0" for r in first["repairs"])
 
 

@@ -80,6 +80,9 @@ class FullPlanningConfig:
     safe_exploration: bool = False
     """Beyond the paper, as in ``wall-building``: no random grasp or release while a
     guarded condition is kept."""
+    beside_improved: bool = True
+    """Also run the improved imitator (``improved``: guard and safe exploration) on the
+    same runs, and report it beside this one under ``metrics["improved"]``."""
     hand_empty: bool = False
     """Beyond the paper: the imitator also perceives ``Hand-Empty``
     (``perception.conditions_with_hand``), so that its operators learn whether a step
@@ -287,13 +290,11 @@ def record_imitator_run(config: FullPlanningConfig, k: int = 0) -> tuple[Imitato
     return record_run(imitator, world, f"full-planning run {k}")
 
 
-def run(config: FullPlanningConfig) -> ExperimentResult:
-    """Observe both demonstrators, then run the imitator ``n_runs`` times in the blocked scene."""
-    _check(config)
-    traces = _demonstrations(config.seed)
-    observed = _observe(config, traces, config.seed)
+def _run_records(
+    config: FullPlanningConfig, traces: list[Trace], condition: str
+) -> list[dict[str, Any]]:
+    """One record per run of the imitator ``config`` describes, labelled ``condition``."""
     records: list[dict[str, Any]] = []
-    times: list[float] = []
     for k in range(config.n_runs):
         out, handled = _run_once(config, traces, k)
         deletions = out.log.of("effect-deleted")
@@ -302,7 +303,6 @@ def run(config: FullPlanningConfig) -> ExperimentResult:
             if deletions
             else None
         )
-        targets = plan_targets(out.plans, first_deletion)
         repairs = [
             {"kind": e.kind, "time": e.time, **e.detail}
             for e in out.log.events
@@ -310,7 +310,7 @@ def run(config: FullPlanningConfig) -> ExperimentResult:
         ]
         records.append(
             {
-                "condition": "imitator",
+                "condition": condition,
                 "seed": k,
                 "success": out.success,
                 "time_s": out.time,
@@ -319,25 +319,47 @@ def run(config: FullPlanningConfig) -> ExperimentResult:
                 **handled,
                 "route": route(out.success, handled["held_green"]),
                 "repairs": repairs,
-                **targets,
+                **plan_targets(out.plans, first_deletion),
             }
         )
-        if out.success:
-            times.append(out.time)
-    stats_rng = np.random.default_rng(np.random.SeedSequence([config.seed, 45]))
-    rows = figure7_rows(observed.operators, observed.sources)
-    metrics = {
-        "operators": rows,
-        "figure7_rows_matching": sum(r["pre_matches"] and r["effects_match"] for r in rows),
+    return records
+
+
+def _outcomes(records: list[dict[str, Any]], stats_rng: np.random.Generator) -> dict[str, Any]:
+    """Success, time, plan targets and routes over one imitator's runs."""
+    return {
         "succeeded": sum(r["success"] for r in records),
-        "runs": config.n_runs,
-        "time_s": summarise(times, stats_rng),
+        "runs": len(records),
+        "time_s": summarise([r["time_s"] for r in records if r["success"]], stats_rng),
         "plan_targets_met": {
             key: sum(bool(r[key]) for r in records) for key in plan_targets((), None)
         },
-        "first_run_plans": records[0]["plans"] if records else [],
         "routes": {name: sum(r["route"] == name for r in records) for name in ROUTES},
     }
+
+
+def run(config: FullPlanningConfig) -> ExperimentResult:
+    """Observe both demonstrators, then run the imitator ``n_runs`` times in the blocked scene.
+
+    With ``beside_improved`` the improved imitator (``improved``) runs the same runs
+    too, reported under ``metrics["improved"]``.
+    """
+    _check(config)
+    traces = _demonstrations(config.seed)
+    observed = _observe(config, traces, config.seed)
+    records = _run_records(config, traces, "imitator")
+    rows = figure7_rows(observed.operators, observed.sources)
+    metrics: dict[str, Any] = {
+        "operators": rows,
+        "figure7_rows_matching": sum(r["pre_matches"] and r["effects_match"] for r in rows),
+        **_outcomes(records, np.random.default_rng(np.random.SeedSequence([config.seed, 45]))),
+        "first_run_plans": records[0]["plans"] if records else [],
+    }
+    if config.beside_improved and improved(config) != config:
+        better = _run_records(improved(config), traces, "improved")
+        rng = np.random.default_rng(np.random.SeedSequence([config.seed, 46]))
+        metrics["improved"] = _outcomes(better, rng)
+        records += better
     paper = {
         "figure7": [
             {"operator": name, "step": step, "preconditions": list(pre), "effects": list(eff)}

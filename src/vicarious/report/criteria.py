@@ -398,6 +398,17 @@ def _full_rows(doc: Doc) -> list[Row]:
                 f"{routes['green carried']}/{runs}",
             )
         )
+    better = m.get("improved")
+    if better is not None:
+        label = "improved imitator (guard, safe exploration)"
+        rows += [
+            Row(
+                f"{label}: runs that reached the goal",
+                "10/10",
+                f"{better['succeeded']}/{better['runs']}",
+            ),
+            _stat(f"{label}: time to complete, simulated s", 3496.3, better["time_s"]),
+        ]
     return rows
 
 
