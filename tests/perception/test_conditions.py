@@ -12,6 +12,7 @@ from vicarious.perception import (
     collection_name,
     condition_vocabulary,
     conditions,
+    conditions_with_hand,
     is_clear,
 )
 from vicarious.world import (
@@ -149,6 +150,28 @@ def test_clear_false_when_every_approach_collides():
     state = conditions(world, 0)
     assert {"Near-Green", "Near-Blue", "Clear-Blue"} <= state
     assert "Clear-Green" not in state
+
+
+def test_clear_needs_room_for_the_fingers_too():
+    """Green 3 mm from the wall between two blocks 3 mm away along it.
+
+    The only collision-free grasp pose faces green from the open side, and there the
+    fingers would close into its neighbours.
+    """
+    x, y, gap = OR + 0.003, 0.4, 2 * OR + 0.003
+    green = ObjectSpec(Colour.GREEN, x, y)
+    blues = [ObjectSpec(Colour.BLUE, x, y + gap), ObjectSpec(Colour.BLUE, x, y - gap)]
+    world = scene([green, *blues], robots=((0.3, 0.4, math.pi),))
+    assert not is_clear(world, 0, 0)
+    assert is_clear(scene([green], robots=((0.3, 0.4, math.pi),)), 0, 0)
+
+
+def test_conditions_with_hand_add_hand_empty_only_to_an_empty_gripper():
+    world = scene([obj(Colour.GREEN, G)])
+    assert conditions_with_hand(world, 0) == conditions(world, 0) | {"Hand-Empty"}
+    world.step([Action(fingers=1.0)])
+    assert world.robots[0].held == 0
+    assert conditions_with_hand(world, 0) == conditions(world, 0) == {"Holding-Green"}
 
 
 def test_clear_again_once_the_blocker_is_gone():

@@ -99,10 +99,12 @@ class WallOptions:
     def __post_init__(self) -> None:
         if self.guard not in GUARDS:
             raise ConfigError(
-                f"wall-building: guard must be off, gripper or all, got {self.guard!r}"
+                f"wall-building: guard must be one of {tuple(GUARDS)}, got {self.guard!r}"
             )
         if self.effectors not in EFFECTORS:
-            raise ConfigError(f"wall-building: effectors must be one of {EFFECTORS}")
+            raise ConfigError(
+                f"wall-building: effectors must be one of {EFFECTORS}, got {self.effectors!r}"
+            )
         if self.success not in SUCCESS_TESTS:
             raise ConfigError(f"wall-building: success must be one of {SUCCESS_TESTS}")
         if self.replay < 0 or not self.shaping >= 0:
