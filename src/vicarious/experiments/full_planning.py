@@ -36,6 +36,7 @@ __all__ = [
     "FullPlanningConfig",
     "ImitatorSettings",
     "check_imitator_settings",
+    "check_step_options",
     "distinct_plans",
     "figure7_rows",
     "improved",
@@ -190,16 +191,19 @@ def check_imitator_settings(experiment: str, config: ImitatorSettings) -> None:
             raise ConfigError(f"{experiment}: {what} (config {config})")
 
 
+def check_step_options(experiment: str, guard: str, effectors: str) -> None:
+    """ConfigError naming ``experiment`` for an unknown guard or effectors option."""
+    for what, value, choices in (
+        ("guard", guard, tuple(GUARDS)),
+        ("effectors", effectors, EFFECTORS),
+    ):
+        if value not in choices:
+            raise ConfigError(f"{experiment}: {what} must be one of {choices}, got {value!r}")
+
+
 def _check(config: FullPlanningConfig) -> None:
     check_imitator_settings("full-planning", config)
-    if config.effectors not in EFFECTORS:
-        raise ConfigError(
-            f"full-planning: effectors must be one of {EFFECTORS}, got {config.effectors!r}"
-        )
-    if config.guard not in GUARDS:
-        raise ConfigError(
-            f"full-planning: guard must be one of {tuple(GUARDS)}, got {config.guard!r}"
-        )
+    check_step_options("full-planning", config.guard, config.effectors)
 
 
 def _perceive(config: FullPlanningConfig) -> Perceive:

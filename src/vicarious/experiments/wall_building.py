@@ -30,7 +30,6 @@ from vicarious.behaviours import wall_builder
 from vicarious.demonstration import RecordingWorld, Trace, record
 from vicarious.errors import ConfigError
 from vicarious.execution import (
-    EFFECTORS,
     GUARDS,
     MAX_TIME,
     RHO,
@@ -45,7 +44,7 @@ from vicarious.execution import (
 )
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.experiments.demonstrators import run_demonstration
-from vicarious.experiments.full_planning import check_imitator_settings
+from vicarious.experiments.full_planning import check_imitator_settings, check_step_options
 from vicarious.experiments.stats import summarise
 from vicarious.perception import (
     wall_complete,
@@ -97,14 +96,7 @@ class WallOptions:
     """Which primitives each module drives (``observe``): ``all`` or the ``observed`` ones."""
 
     def __post_init__(self) -> None:
-        if self.guard not in GUARDS:
-            raise ConfigError(
-                f"wall-building: guard must be one of {tuple(GUARDS)}, got {self.guard!r}"
-            )
-        if self.effectors not in EFFECTORS:
-            raise ConfigError(
-                f"wall-building: effectors must be one of {EFFECTORS}, got {self.effectors!r}"
-            )
+        check_step_options("wall-building", self.guard, self.effectors)
         if self.success not in SUCCESS_TESTS:
             raise ConfigError(f"wall-building: success must be one of {SUCCESS_TESTS}")
         if self.replay < 0 or not self.shaping >= 0:
