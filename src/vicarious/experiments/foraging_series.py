@@ -37,6 +37,7 @@ __all__ = [
     "Series4Config",
     "SeriesConfig",
     "collect",
+    "paired_gains",
     "run",
     "run_task",
     "tasks",
@@ -79,6 +80,10 @@ class SeriesConfig:
     """Also run this recall rule on the same sets and scenes, reported beside."""
     teacher_steps: bool = False
     """Also run the teacher in every recall scene, for its mean steps (GMMH §7)."""
+    paired: bool = True
+    """Recall every n in the same scenes (episode r of set s draws from (seed, s, r)), so
+    that score(n) − score(first n) is measured scene by scene; False draws each n's
+    scenes afresh from (seed, n, s, r)."""
 
     def scaled(self) -> SeriesConfig:
         """The config after the quick flag."""
@@ -221,7 +226,8 @@ def run_task(config: SeriesConfig, key: TaskKey) -> dict[str, Any]:
 
     The pool is trained from ``config.seed`` and the sets are drawn in (n, set) order from
     the stream (seed, 3), so every task sees the same sets wherever it runs; episode r of
-    set s draws from the stream (seed, n, s, r), the same for both recall rules.
+    set s draws from the stream (seed, s, r) — the same scene at every n and for both
+    recall rules (``paired``; (seed, n, s, r) without it).
     """
     cfg = config.scaled()
     vote, _, n_text = key.condition.partition("/n=")
@@ -244,7 +250,8 @@ def run_task(config: SeriesConfig, key: TaskKey) -> dict[str, Any]:
     rows: list[dict[str, Any]] = []
     teacher: list[float] = []
     for r in range(cfg.runs):
-        rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, n, s, r]))
+        stream = [cfg.seed, s, r] if cfg.paired else [cfg.seed, n, s, r]
+        rng = np.random.default_rng(np.random.SeedSequence(stream))
         scene = gmmh_recall_scene(rng, corridor=cfg.corridor, n_food=cfg.n_food)
         world_seed = int(rng.integers(2**63 - 1))
         out = recall_episode(learner, scene, world_seed, rng, cfg.max_steps)
@@ -267,14 +274,53 @@ def run_task(config: SeriesConfig, key: TaskKey) -> dict[str, Any]:
     return {"rows": rows, "teacher_steps": teacher, "pool": pool_summary}
 
 
+def paired_gains(
+    rows: dict[int, list[dict[str, Any]]], stats_rng: np.random.Generator
+) -> dict[str, dict[str, Any]]:
+    """Each n's score against the smallest n's in the same recall scenes (``paired``).
+
+    Args:
+        rows: Per n, its episodes' rows; row ``seed`` names the scene (set s, run r).
+
+    Returns:
+        Per n after the first: the per-scene score difference (mean, sd, 95 % bootstrap
+        interval) and the share of scenes in which the episode was identical (the same
+        steps and the same number of correct ones, so the same behaviour at every step).
+
+    Raises:
+        ConfigError: when the two n were not recalled in the same scenes.
+    """
+    first, *rest = sorted(rows)
+    base = {int(r["seed"]): r for r in rows[first]}
+    out: dict[str, dict[str, Any]] = {}
+    for n in rest:
+        mine = {int(r["seed"]): r for r in rows[n]}
+        if mine.keys() != base.keys():
+            raise ConfigError(f"forage series: n={n} and n={first} were recalled in other scenes")
+        keys = sorted(base)
+        diff = [float(mine[k]["score"]) - float(base[k]["score"]) for k in keys]
+        same = [
+            (mine[k]["steps"], mine[k]["correct"]) == (base[k]["steps"], base[k]["correct"])
+            for k in keys
+        ]
+        out[str(n)] = {
+            "vs_n": first,
+            "score_gain": summarise(diff, stats_rng),
+            "identical_share": float(np.mean(same)),
+        }
+    return out
+
+
 def _summary(
     cfg: SeriesConfig, vote: str, by_key: dict[tuple[str, int], dict[str, Any]]
 ) -> dict[str, Any]:
     stats_rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, 77]))
     metrics: dict[str, Any] = {}
+    by_n: dict[int, list[dict[str, Any]]] = {}
     for n in cfg.ns:
         parts = [by_key[(f"{vote}/n={n}", s)] for s in range(cfg.sets)]
         rows = [row for part in parts for row in part["rows"]]
+        by_n[n] = rows
         teacher = [t for part in parts for t in part["teacher_steps"]]
         if not teacher and cfg.teacher_steps:
             teacher = [
@@ -291,6 +337,9 @@ def _summary(
         if teacher:
             entry["teacher_steps_mean"] = float(np.mean(teacher))
         metrics[str(n)] = entry
+    if cfg.paired and len(by_n) > 1:
+        for n_text, gain in paired_gains(by_n, stats_rng).items():
+            metrics[n_text]["paired"] = gain
     return metrics
 
 

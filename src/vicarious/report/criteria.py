@@ -97,6 +97,17 @@ def _forage_rows(doc: Doc) -> list[Row]:
             for key, label in _FORAGE_EXTRA
             if key in theirs or key == "collected"
         ]
+        paired = ours.get("paired")
+        if paired:
+            label = f"n={n}: score gain over n={paired['vs_n']} in the same scenes"
+            rows.append(_stat(label, None, paired["score_gain"]))
+            rows.append(
+                Row(
+                    f"n={n}: episodes identical to n={paired['vs_n']}'s",
+                    None,
+                    f"{100 * paired['identical_share']:.0f} %",
+                )
+            )
     beyond = doc["metrics"].get("beyond")
     if beyond:
         for n, ours in beyond["by_n"].items():
@@ -111,8 +122,18 @@ def _forage_verdict(doc: Doc) -> Verdict:
     paper = doc["paper_values"]
     ns = sorted(by_n, key=int)
     first, last = by_n[ns[0]]["score"]["mean"], by_n[ns[-1]]["score"]["mean"]
-    rises = len(ns) > 1 and last > first
-    why = [f"score {'rises' if rises else 'does not rise'} with n ({first:.1f} → {last:.1f})"]
+    gain = by_n[ns[-1]].get("paired", {}).get("score_gain")
+    if gain:
+        # Same scenes at every n: the rise is real only if its interval clears zero.
+        rises = gain["ci_low"] > 0
+        why = [
+            f"score {'rises' if rises else 'does not rise'} with n ({first:.1f} → {last:.1f}; "
+            f"gain in the same scenes {gain['mean']:+.1f}, 95 % CI "
+            f"[{gain['ci_low']:+.1f}, {gain['ci_high']:+.1f}])"
+        ]
+    else:
+        rises = len(ns) > 1 and last > first
+        why = [f"score {'rises' if rises else 'does not rise'} with n ({first:.1f} → {last:.1f})"]
     if doc["config"]["series"] == 3:
         top = by_n.get("20")
         if top is None:

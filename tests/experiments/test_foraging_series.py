@@ -1,0 +1,73 @@
+"""The GMMH series runner: paired scenes across n and the gains measured in them."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pytest
+
+from vicarious.errors import ConfigError
+from vicarious.experiments.foraging_series import (
+    Series3Config,
+    paired_gains,
+    run,
+    run_task,
+    tasks,
+)
+
+
+def _row(seed: int, score: float, steps: int = 100, correct: int = 80) -> dict[str, Any]:
+    return {"seed": seed, "score": score, "steps": steps, "correct": correct}
+
+
+def test_paired_gains_subtract_scene_by_scene_and_count_identical_episodes() -> None:
+    rows = {
+        1: [_row(0, 80.0), _row(1, 70.0), _row(2, 90.0)],
+        # listed in another order: pairing goes by scene, not by position
+        3: [_row(2, 90.0), _row(0, 84.0, correct=84), _row(1, 72.0, correct=72)],
+    }
+    gains = paired_gains(rows, np.random.default_rng(0))
+    assert set(gains) == {"3"}
+    assert gains["3"]["vs_n"] == 1
+    assert gains["3"]["score_gain"]["mean"] == pytest.approx(2.0)
+    assert gains["3"]["score_gain"]["n"] == 3
+    assert gains["3"]["identical_share"] == pytest.approx(1 / 3)
+
+
+def test_paired_gains_refuse_episodes_from_other_scenes() -> None:
+    rows = {1: [_row(0, 80.0), _row(1, 70.0)], 5: [_row(0, 80.0), _row(7, 70.0)]}
+    with pytest.raises(ConfigError, match="n=5 and n=1"):
+        paired_gains(rows, np.random.default_rng(0))
+
+
+def _teacher_steps(config: Series3Config) -> dict[str, list[float]]:
+    """Per n, the teacher's steps in each recall scene (the teacher is deterministic)."""
+    out: dict[str, list[float]] = {}
+    for key in tasks(config):
+        if key.condition.startswith("nearest/"):
+            steps = run_task(config, key)["teacher_steps"]
+            out.setdefault(key.condition, []).extend(steps)
+    return out
+
+
+def test_paired_scenes_are_the_same_at_every_n_and_fresh_without_pairing() -> None:
+    base = Series3Config(quick=True, compare_vote=None)
+    paired = _teacher_steps(base)
+    assert len(paired) == 2
+    first, second = paired.values()
+    assert first == second
+    fresh = _teacher_steps(Series3Config(quick=True, compare_vote=None, paired=False))
+    first, second = fresh.values()
+    assert first != second
+
+
+def test_a_paired_run_reports_each_later_n_against_the_first() -> None:
+    by_n = run(Series3Config(quick=True, compare_vote=None)).metrics["by_n"]
+    first, second = sorted(by_n, key=int)
+    assert "paired" not in by_n[first]
+    gain = by_n[second]["paired"]
+    assert gain["vs_n"] == int(first)
+    diff = by_n[second]["score"]["mean"] - by_n[first]["score"]["mean"]
+    assert gain["score_gain"]["mean"] == pytest.approx(diff)
+    assert 0.0 <= gain["identical_share"] <= 1.0
