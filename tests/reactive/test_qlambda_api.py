@@ -61,6 +61,19 @@ def test_trajectory_priming_credits_the_observed_path() -> None:
     np.testing.assert_allclose(traj.weights_[:, 1], 0.15 * 0.16)  # decayed by γλ once
 
 
+def test_action_priming_moves_only_the_seen_action_and_so_the_choice() -> None:
+    x_m = np.array([0, 0, 0, 0, 1, 0.0])  # red in front, where the model bumped it
+    seen = WatkinsQLambda(6, 3, seed=0).prime(x_m, -1, action=0)
+    # δ = −1 − 0 for the seen action alone: Q(x_m, 0) = −α‖φ‖² = −0.3, the others stay 0.
+    np.testing.assert_allclose(seen.q_values(x_m), [-0.3, 0.0, 0.0])
+    assert seen.greedy_action(x_m) != 0 and not seen.trace_.any()
+    every = WatkinsQLambda(6, 3, seed=0).prime(x_m, -1)
+    q = every.q_values(x_m)
+    assert q[0] == q[1] == q[2]  # spec §6's priming moves every action alike
+    with pytest.raises(ReactiveError, match="outside"):
+        WatkinsQLambda(6, 3, seed=0).prime(x_m, -1, action=3)
+
+
 def test_similarity_reward_adds_reward_at_primed_inputs() -> None:
     x_m = np.array([0, 1, 0, 0, 0, 0.0])
     agents = [WatkinsQLambda(6, 3, seed=0, similarity_reward=s).prime(x_m, 1) for s in (0.0, 0.5)]

@@ -2,14 +2,17 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from vicarious.envs import GO_TO_GREEN_ACTIONS
 from vicarious.errors import ConfigError
 from vicarious.experiments import EXPERIMENTS, make_config
-from vicarious.experiments.vl_curves import demonstrate, random_point_distance_cm
+from vicarious.experiments.base import TaskKey
+from vicarious.experiments.vl_curves import demonstrate, random_point_distance_cm, seen_action
 from vicarious.world import Colour, World, ch_vl_scene
 from vicarious.world import constants as WC
 
@@ -20,6 +23,24 @@ def test_demonstration_signals_red_then_green() -> None:
     assert all(e.path and all(x.shape == (6,) for x in e.path) for e in events)
     x_green = events[-1].x
     assert x_green.shape == (6,) and x_green[:3].any()  # green seen when touching it
+    # The demonstrator creeps into red and into green: both are seen as forward.
+    assert {e.action for e in events} == {GO_TO_GREEN_ACTIONS.index("forward")}
+
+
+@pytest.mark.parametrize(
+    ("turned_deg", "expected"),
+    [
+        (0.0, "forward"),
+        (25.0, "forward"),
+        (35.0, "turn-left"),
+        (-35.0, "turn-right"),
+        (350.0, "forward"),
+        (-320.0, "turn-left"),
+    ],
+)
+def test_seen_action_reads_a_turn_from_the_heading_change(turned_deg: float, expected: str) -> None:
+    after = (0.1, 0.0, math.radians(10.0 + turned_deg))
+    assert GO_TO_GREEN_ACTIONS[seen_action((0.0, 0.0, math.radians(10.0)), after)] == expected
 
 
 def test_vl_curves_quick_is_deterministic_and_draws(tmp_path: Path) -> None:
@@ -43,6 +64,16 @@ def test_negative_signal_quick() -> None:
     ref = res.metrics["random_point_distance_cm"]
     # Scenes in the 4 ft arena: a random point lies some 40-80 cm from red.
     assert ref["n"] == 2 and 40.0 < ref["mean"] < 80.0
+    beside = res.metrics["beside"]
+    assert beside["priming"] == "action"
+    assert set(beside["avg_distance_cm"]) == {"without", "with"}
+    assert set(beside["goals"]) == {"farther_with", "fewer_touches_with"}
+    conditions = {r["condition"] for r in res.records}
+    assert conditions == {"without", "with", "without/action", "with/action"}
+    alone = exp.run(make_config(exp, quick=True, beside=None))
+    assert "beside" not in alone.metrics
+    # the imitators beside change nothing of CH's own
+    assert alone.metrics["avg_distance_cm"] == res.metrics["avg_distance_cm"]
 
 
 def test_random_point_distance_reads_the_scene() -> None:
@@ -65,3 +96,7 @@ def test_priming_variants_are_options_and_bad_ones_are_refused() -> None:
     assert point.records != similar.records  # the option changes what is learned
     with pytest.raises(ConfigError, match="priming"):
         exp.run(make_config(exp, quick=True, priming="telepathy"))
+    with pytest.raises(ConfigError, match="priming"):
+        exp.run(make_config(exp, quick=True, beside="telepathy"))
+    with pytest.raises(ConfigError, match="unknown condition"):
+        exp.run_task(make_config(exp, quick=True), TaskKey("with/path", 0))

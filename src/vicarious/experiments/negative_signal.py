@@ -59,9 +59,13 @@ class NegativeSignalConfig:
     """ε of the imitator's ε-greedy exploration (spec §6)."""
     priming: str = "point"
     """How a signal primes (``vl_curves.PRIMING``): ``point`` is CH's; the others go beyond."""
+    beside: str | None = "action"
+    """Also run both imitators with this priming on the same runs and scenes, reported
+    under ``metrics["beside"]`` (beyond the paper: ``action`` primes only the action the
+    demonstrator was seen taking); None runs ``priming`` alone."""
 
-    def as_vl(self) -> VLCurvesConfig:
-        """The same settings in ``vl-curves`` form."""
+    def as_vl(self, priming: str | None = None) -> VLCurvesConfig:
+        """The same settings in ``vl-curves`` form (with ``priming`` instead, if given)."""
         return VLCurvesConfig(
             seed=self.seed,
             quick=self.quick,
@@ -72,34 +76,49 @@ class NegativeSignalConfig:
             demonstrations=self.demonstrations,
             bump_red=True,
             epsilon=self.epsilon,
-            priming=self.priming,
+            priming=self.priming if priming is None else priming,
         )
 
 
 def _sizes(config: NegativeSignalConfig) -> tuple[int, int]:
     """Runs per condition and episodes per run after the quick flag."""
     check_config(config.as_vl(), "negative-signal")
+    if config.beside is not None:
+        check_config(config.as_vl(config.beside), "negative-signal (beside)")
     n_runs = min(config.runs, 2) if config.quick else config.runs
     n_episodes = min(config.episodes, 2) if config.quick else config.episodes
     return n_runs, n_episodes
 
 
+def _beside(config: NegativeSignalConfig) -> str | None:
+    """The priming run beside ``config.priming``, if any."""
+    return None if config.beside in (None, config.priming) else config.beside
+
+
 def tasks(config: NegativeSignalConfig) -> list[TaskKey]:
-    """One task per (condition, run)."""
+    """One task per (condition, run); ``CONDITION/PRIMING`` for the imitators beside."""
     n_runs, _ = _sizes(config)
-    return [TaskKey(name, k) for name in CONDITIONS for k in range(n_runs)]
+    names = list(CONDITIONS)
+    beside = _beside(config)
+    if beside is not None:
+        names += [f"{name}/{beside}" for name in CONDITIONS]
+    return [TaskKey(name, k) for name in names for k in range(n_runs)]
 
 
 def run_task(config: NegativeSignalConfig, key: TaskKey) -> dict[str, Any]:
-    """Run ``key.seed`` of one condition: the step-weighted distance from red and touches."""
-    if key.condition not in CONDITIONS:
+    """Run ``key.seed`` of one condition: the step-weighted distance from red and touches.
+
+    Both primings of a run watch the same demonstration and meet the same scenes.
+    """
+    condition, _, priming = key.condition.partition("/")
+    if condition not in CONDITIONS or (priming and priming != _beside(config)):
         raise ConfigError(f"negative-signal: unknown condition {key.condition!r}")
-    vl = config.as_vl()
+    vl = config.as_vl(priming or None)
     _, n_episodes = _sizes(config)
     k = key.seed
     rng = np.random.default_rng([config.seed, k])
     demo_rng = np.random.default_rng([config.seed, k, 1])
-    agent = make_imitator(vl, CONDITIONS[key.condition], int(rng.integers(2**63 - 1)), demo_rng)
+    agent = make_imitator(vl, CONDITIONS[condition], int(rng.integers(2**63 - 1)), demo_rng)
     env = GoToGreenEnv(max_steps=config.max_steps)
     eps = [
         imitator_episode(agent, env, vl, int(rng.integers(2**31 - 1))) for _ in range(n_episodes)
@@ -118,33 +137,45 @@ def run_task(config: NegativeSignalConfig, key: TaskKey) -> dict[str, Any]:
     }
 
 
+def _measured(
+    records: list[dict[str, Any]], stats_rng: np.random.Generator, suffix: str = ""
+) -> dict[str, Any]:
+    """Distances, touches and the two goals of the records of ``CONDITION + suffix``."""
+
+    def values(key: str, name: str) -> list[float]:
+        return [float(r[key]) for r in records if r["condition"] == name + suffix]
+
+    distance = {n: summarise(values("avg_distance_cm", n), stats_rng) for n in CONDITIONS}
+    touches = {n: summarise(values("touches", n), stats_rng) for n in CONDITIONS}
+    return {
+        "avg_distance_cm": distance,
+        "touches": touches,
+        "goals": {
+            "farther_with": bool(distance["with"]["mean"] > distance["without"]["mean"]),
+            "fewer_touches_with": bool(touches["with"]["mean"] < touches["without"]["mean"]),
+        },
+    }
+
+
 def collect(config: NegativeSignalConfig, records: list[dict[str, Any]]) -> ExperimentResult:
     """Both conditions' distances and touches with 95 % intervals, from every run's record."""
     keys = tasks(config)
     if len(records) != len(keys):
         raise ConfigError(f"negative-signal: {len(records)} task records for {len(keys)} tasks")
     stats_rng = np.random.default_rng([config.seed, 2**20])
-    distance = {
-        n: [float(r["avg_distance_cm"]) for r in records if r["condition"] == n] for n in CONDITIONS
-    }
-    touches = {n: [float(r["touches"]) for r in records if r["condition"] == n] for n in CONDITIONS}
+    main = _measured(records, stats_rng)
     # The scenes are the same in both conditions (run k's episodes draw the same seeds),
     # so one reference serves both: where a robot that ignored red would keep from it.
     reference = [float(r["random_distance_cm"]) for r in records if r["condition"] == "without"]
     metrics: dict[str, Any] = {
-        "avg_distance_cm": {n: summarise(v, stats_rng) for n, v in distance.items()},
-        "touches": {n: summarise(v, stats_rng) for n, v in touches.items()},
+        "avg_distance_cm": main["avg_distance_cm"],
+        "touches": main["touches"],
         "random_point_distance_cm": summarise(reference, stats_rng),
+        "goals": main["goals"],
     }
-    metrics["goals"] = {
-        "farther_with": bool(
-            metrics["avg_distance_cm"]["with"]["mean"]
-            > metrics["avg_distance_cm"]["without"]["mean"]
-        ),
-        "fewer_touches_with": bool(
-            metrics["touches"]["with"]["mean"] < metrics["touches"]["without"]["mean"]
-        ),
-    }
+    beside = _beside(config)
+    if beside is not None:
+        metrics["beside"] = {"priming": beside, **_measured(records, stats_rng, f"/{beside}")}
     return ExperimentResult(metrics=metrics, paper_values=PAPER_VALUES, records=list(records))
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from typing import Any, NamedTuple
@@ -12,7 +13,7 @@ from matplotlib.figure import Figure
 
 from vicarious.behaviours import Approach
 from vicarious.behaviours.reactive import nearest_of_colour
-from vicarious.envs import GoToGreenEnv
+from vicarious.envs import GO_TO_GREEN_ACTIONS, GoToGreenEnv
 from vicarious.errors import ConfigError
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.experiments.stats import summarise
@@ -21,6 +22,7 @@ from vicarious.perception import sector_input
 from vicarious.reactive import WatkinsQLambda
 from vicarious.world import Action, Colour, World, ch_vl_scene
 from vicarious.world import constants as WC
+from vicarious.world.physics import wrap_angle
 
 __all__ = [
     "CONDITIONS",
@@ -36,6 +38,7 @@ __all__ = [
     "run",
     "run_one",
     "run_task",
+    "seen_action",
     "tasks",
 ]
 
@@ -48,11 +51,13 @@ CONDITIONS: dict[str, tuple[float, ...]] = {
 #: Steps the demonstrator backs away after bumping red (our choice: 12 cm).
 _BACK_OFF = 30
 #: How a vicarious signal primes the module (``VLCurvesConfig.priming``).
-PRIMING = ("point", "path", "similarity")
+PRIMING = ("point", "path", "similarity", "action")
 #: ``path`` priming: the demonstrator's inputs, one per decision, before its signal.
 PATH_INPUTS = 8
 #: ``similarity`` priming: the reward per matching input, times σ.
 SIMILARITY = 0.5
+#: ``seen_action``: half the heading change of one turning decision (1 s at 60°/s).
+_SEEN_TURN = WC.MAX_TURN_RATE * 1.0 / 2.0
 
 
 class Signal(NamedTuple):
@@ -64,6 +69,9 @@ class Signal(NamedTuple):
     """+1 or −1."""
     path: list[npt.NDArray[np.float64]]
     """The inputs before it, one per decision of ``decision_steps`` world steps, oldest first."""
+    action: int
+    """What the demonstrator was seen doing over the last decision before it (an index
+    into ``GO_TO_GREEN_ACTIONS``, ``seen_action``)."""
 
 
 @dataclass(frozen=True)
@@ -94,8 +102,9 @@ class VLCurvesConfig:
     priming: str = "point"
     """How a signal primes (``PRIMING``): ``point``, spec §6's trace at the input alone
     (CH); beyond the paper, ``path``, a trajectory trace along the demonstrator's last
-    ``PATH_INPUTS`` observed inputs, or ``similarity``, a reward of ``SIMILARITY`` × σ
-    whenever the imitator's input matches a primed one."""
+    ``PATH_INPUTS`` observed inputs, ``similarity``, a reward of ``SIMILARITY`` × σ
+    whenever the imitator's input matches a primed one, or ``action``, the point trace
+    set for the action the demonstrator was seen taking only (``seen_action``)."""
 
     @property
     def n_runs(self) -> int:
@@ -110,6 +119,20 @@ class VLCurvesConfig:
 
 def _touching(world: World, colour: Colour) -> bool:
     return any(world.objects[j].colour is colour for j in world.touching[0])
+
+
+def seen_action(before: tuple[float, float, float], after: tuple[float, float, float]) -> int:
+    """The VL action a robot was seen taking between two poses one decision apart.
+
+    A turn (left for a heading that grew) when the heading changed by at least half of
+    what one turning decision turns at 60°/s, forward otherwise: the imitator reads
+    the demonstrator's motion in its own action set (CH §3.2: vicarious learning
+    observes "both the actions of and rewards to the other agent").
+    """
+    turned = wrap_angle(after[2] - before[2])
+    if abs(turned) >= _SEEN_TURN:
+        return GO_TO_GREEN_ACTIONS.index("turn-left" if turned > 0 else "turn-right")
+    return GO_TO_GREEN_ACTIONS.index("forward")
 
 
 def demonstrate(
@@ -135,20 +158,23 @@ def demonstrate(
             raise ConfigError(f"vl-curves: the scene has no {colour.name.lower()} object")
         behaviour = Approach(0, target)
         path: list[npt.NDArray[np.float64]] = []
+        poses: deque[tuple[float, float, float]] = deque(maxlen=decision_steps)
         for step in range(max_steps):
             if step % decision_steps == 0:
                 path.append(sector_input(world, 0))
+            poses.append(world.robots[0].pose)
             creep = Action(WC.SLOW_SPEED, WC.SLOW_SPEED)
             world.step([creep if behaviour.finished(world) else behaviour.act(world)])
             red = _touching(world, Colour.RED)
             pose = world.robots[0].pose
+            seen = seen_action(poses[0], pose)
             if red and not was_red:
-                events.append(Signal(sector_input(world, 0, pose=pose), -1.0, list(path)))
+                events.append(Signal(sector_input(world, 0, pose=pose), -1.0, list(path), seen))
             was_red = red
             if colour is Colour.RED and red:
                 break
             if _touching(world, Colour.GREEN):
-                events.append(Signal(sector_input(world, 0, pose=pose), 1.0, list(path)))
+                events.append(Signal(sector_input(world, 0, pose=pose), 1.0, list(path), seen))
                 break
         if colour is Colour.RED:
             for _ in range(_BACK_OFF):
@@ -176,7 +202,8 @@ def make_imitator(
             for event in demonstrate(rng, config.bump_red, decision_steps=config.decision_steps):
                 if event.sigma in signals:
                     path = event.path[-PATH_INPUTS:] if config.priming == "path" else None
-                    agent.prime(event.x, event.sigma, path=path)
+                    action = event.action if config.priming == "action" else None
+                    agent.prime(event.x, event.sigma, path=path, action=action)
     return agent
 
 

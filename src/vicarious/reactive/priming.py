@@ -47,7 +47,12 @@ def trajectory_trace(phis: Sequence[FloatArray], decay: float) -> FloatArray:
 
 
 def primed_update(
-    weights: FloatArray, trace: FloatArray, phi_m: FloatArray, signal: float, alpha: float
+    weights: FloatArray,
+    trace: FloatArray,
+    phi_m: FloatArray,
+    signal: float,
+    alpha: float,
+    action: int | None = None,
 ) -> None:
     """Spec §6 priming, in place: for every action a, δ_a = σ − Q(x_m, a); w_a += α δ_a z_a.
 
@@ -60,6 +65,12 @@ def primed_update(
         phi_m: φ of the demonstrator's input at the signal, as the imitator senses it.
         signal: σ, +1 or −1.
         alpha: The step size.
+        action: Beyond the paper: the model's action, seen in its motion. Only that
+            action's trace is set and only its weights move — CH §3.2's vicarious
+            learning "by observing both the actions of and rewards to the other agent".
     """
+    if action is not None:
+        weights[action] += alpha * (signal - float(weights[action] @ phi_m)) * trace
+        return
     deltas = signal - weights @ phi_m
     weights += alpha * np.outer(deltas, trace)

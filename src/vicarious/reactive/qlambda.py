@@ -310,7 +310,13 @@ class WatkinsQLambda:
         return 0.0
 
     # -- vicarious priming (CH §3.2, spec §6) ------------------------------
-    def prime(self, x_m: Any, signal: float, path: Sequence[Any] | None = None) -> WatkinsQLambda:
+    def prime(
+        self,
+        x_m: Any,
+        signal: float,
+        path: Sequence[Any] | None = None,
+        action: int | None = None,
+    ) -> WatkinsQLambda:
         """Prime on a demonstrator's signal σ at its input ``x_m`` (as the imitator senses it).
 
         Spec §6: for every action a, z_a ← φ(x_m); δ_a = σ − Q(x_m, a);
@@ -322,18 +328,23 @@ class WatkinsQLambda:
             path: Beyond the paper (spec §6 variant): the demonstrator's inputs observed
                 before ``x_m``, oldest first; the trace is then decayed by γλ along
                 them instead of being φ(x_m) alone.
+            action: Beyond the paper: the action the demonstrator was seen to take;
+                only its trace is set and only its weights move (``primed_update``).
+                None (spec §6) primes every action alike.
 
         Raises:
-            ReactiveError: for a signal other than ±1 or a bad input.
+            ReactiveError: for a signal other than ±1, a bad input or an action outside
+                the action set.
         """
         self._ready()
         sigma = check_signal(signal)
         phi_m = self.features_(x_m)
+        chosen = None if action is None else self._check_action(action)
         if path is None or len(path) == 0:
             trace = phi_m
         else:
             trace = trajectory_trace([*(self.features_(x) for x in path), phi_m], self._gl)
-        primed_update(self.weights_, trace, phi_m, sigma, self._a)
+        primed_update(self.weights_, trace, phi_m, sigma, self._a, chosen)
         self.primed_.append((phi_m, sigma))
         self.end_episode()
         return self

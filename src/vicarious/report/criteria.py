@@ -279,6 +279,18 @@ def _neg_rows(doc: Doc) -> list[Row]:
                 m["random_point_distance_cm"],
             )
         )
+    beside = m.get("beside")
+    if beside:
+        rows += [
+            _stat(
+                f"beside, {beside['priming']} priming: {what} ({c} −1 signal)", None, beside[key][c]
+            )
+            for key, what in (
+                ("avg_distance_cm", "average distance from red, cm"),
+                ("touches", "red touches"),
+            )
+            for c in ("without", "with")
+        ]
     return rows
 
 
