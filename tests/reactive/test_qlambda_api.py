@@ -64,9 +64,12 @@ def test_trajectory_priming_credits_the_observed_path() -> None:
 def test_action_priming_moves_only_the_seen_action_and_so_the_choice() -> None:
     x_m = np.array([0, 0, 0, 0, 1, 0.0])  # red in front, where the model bumped it
     seen = WatkinsQLambda(6, 3, seed=0).prime(x_m, -1, action=0)
-    # δ = −1 − 0 for the seen action alone: Q(x_m, 0) = −α‖φ‖² = −0.3, the others stay 0.
-    np.testing.assert_allclose(seen.q_values(x_m), [-0.3, 0.0, 0.0])
+    # δ = −1 − 0 for the seen action alone, its trace on the input's features only:
+    # Q(x_m, 0) = −α = −0.15, the other actions stay 0, and so does every bias weight.
+    np.testing.assert_allclose(seen.q_values(x_m), [-0.15, 0.0, 0.0])
     assert seen.greedy_action(x_m) != 0 and not seen.trace_.any()
+    assert not seen.weights_[:, 0].any()
+    np.testing.assert_allclose(seen.q_values(np.zeros(6)), 0.0)  # nothing seen: unchanged
     every = WatkinsQLambda(6, 3, seed=0).prime(x_m, -1)
     q = every.q_values(x_m)
     assert q[0] == q[1] == q[2]  # spec §6's priming moves every action alike

@@ -50,6 +50,11 @@ class FeatureMap:
         self._template = np.zeros(self.size)
         self._template[0] = 1.0  # the bias feature of φ(x) = [1, x, …]
 
+    @property
+    def has_bias(self) -> bool:
+        """Whether φ_0 is the constant feature 1 (linear and quadratic; not one-hot)."""
+        return self.kind != "onehot"
+
     def __call__(self, obs: Any, check_finite: bool = True) -> FloatArray:
         """φ(obs) as a new float64 vector of length ``size``.
 

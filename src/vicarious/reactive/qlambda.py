@@ -329,8 +329,11 @@ class WatkinsQLambda:
                 before ``x_m``, oldest first; the trace is then decayed by γλ along
                 them instead of being φ(x_m) alone.
             action: Beyond the paper: the action the demonstrator was seen to take;
-                only its trace is set and only its weights move (``primed_update``).
-                None (spec §6) primes every action alike.
+                only its trace is set, over the input's own features (the constant
+                feature, active in every state, is left out, so that one observation
+                does not make the action better or worse everywhere), and only its
+                weights move (``primed_update``). None (spec §6) primes every action
+                alike.
 
         Raises:
             ReactiveError: for a signal other than ±1, a bad input or an action outside
@@ -344,6 +347,9 @@ class WatkinsQLambda:
             trace = phi_m
         else:
             trace = trajectory_trace([*(self.features_(x) for x in path), phi_m], self._gl)
+        if chosen is not None and self.features_.has_bias:
+            trace = trace.copy()
+            trace[0] = 0.0
         primed_update(self.weights_, trace, phi_m, sigma, self._a, chosen)
         self.primed_.append((phi_m, sigma))
         self.end_episode()
