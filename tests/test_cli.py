@@ -43,6 +43,15 @@ def test_run_sets_config_fields(tmp_path: Path, capsys: pytest.CaptureFixture[st
         assert err.count("\n") == 1 and says in err
 
 
+def test_run_unsets_an_optional_field_with_none(tmp_path: Path) -> None:
+    args = ["run", "negative-signal", "--quick", "--out", str(tmp_path)]
+    assert main([*args, "--set", "beside=none"]) == 0
+    doc = json.loads((tmp_path / "negative-signal" / "results.json").read_text())
+    assert doc["config"]["beside"] is None and "beside" not in doc["metrics"]
+    # a field that cannot be None keeps the text: priming=none is refused by name
+    assert main([*args, "--set", "priming=none"]) == 2
+
+
 def test_unknown_experiment_is_one_line_and_status_2(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["run", "no-such-thing"]) == 2
     err = capsys.readouterr().err

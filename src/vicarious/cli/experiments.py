@@ -60,6 +60,8 @@ def _setting(exp_name: str, config_type: type, item: str) -> tuple[str, object]:
     if name not in fields:
         raise ConfigError(f"run {exp_name}: unknown config field {name!r}; known: {sorted(fields)}")
     default = fields[name].default
+    if text in ("none", "null") and "None" in str(fields[name].type):
+        return name, None  # an optional field (e.g. beside=none): leave it unset
     try:
         value: object = json.loads(text)
     except json.JSONDecodeError:
