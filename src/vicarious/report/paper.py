@@ -60,7 +60,12 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "CH says the eligibility trace is set with the model's input and a reward matching "
         "the signal is fed in. We apply, for every action (the model's action is not "
         "observed), one Q(λ) update toward σ at the demonstrator's sector input, then clear "
-        "the trace. One demonstration (bump red, back off, reach green) is watched first.",
+        "the trace. One demonstration (bump red, back off, reach green) is watched first. "
+        "Moving every action alike leaves a fresh learner's choices as they were, so the −1 "
+        "signal changes neither distance nor touches here; negative-signal shows beside it "
+        "our 'action' priming, which credits only the action the demonstrator was seen "
+        "taking (CH §3.2: vicarious learning observes 'the actions of and rewards to the "
+        "other agent').",
     ),
     (
         "ε-greedy exploration with ε = 0.1",
@@ -91,7 +96,8 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "Recall scenes and 'collected'",
         "Robot and food are placed at random at least 100 mm from home and from each other; "
         "a food counts as collected when it is released inside the home ellipse "
-        "(60 × 40 mm semi-axes, our choice).",
+        "(60 × 40 mm semi-axes, our choice). Every n recalls in the same scenes, so that "
+        "the gain from more training is measured scene by scene.",
     ),
     (
         "Segmentation: TANGO adapted, one-to-one matching",
