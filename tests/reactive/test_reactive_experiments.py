@@ -48,8 +48,16 @@ def test_vl_curves_quick_is_deterministic_and_draws(tmp_path: Path) -> None:
     a = exp.run(make_config(exp, quick=True, seed=1))
     b = exp.run(make_config(exp, quick=True, seed=1))
     assert a.records == b.records
-    assert set(a.metrics) == {"baseline", "positive", "positive+negative", "goals"}
+    assert set(a.metrics) == {"baseline", "positive", "positive+negative", "goals", "beside"}
     assert len(a.metrics["positive"]["steps"]) == 3
+    beside = a.metrics["beside"]
+    assert beside["priming"] == "action" and len(beside["positive"]["steps"]) == 3
+    assert set(beside["goals"]) == set(a.metrics["goals"])
+    alone = exp.run(make_config(exp, quick=True, seed=1, beside=None))
+    assert "beside" not in alone.metrics
+    assert alone.metrics["positive"] == a.metrics["positive"]  # CH's curves unchanged
+    with pytest.raises(ConfigError, match="unknown condition"):
+        exp.run_task(make_config(exp, quick=True), TaskKey("baseline/action", 0))
     path = tmp_path / "vl_curves.png"
     a.figures["vl_curves.png"](str(path))
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections import deque
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
@@ -105,6 +106,9 @@ class VLCurvesConfig:
     ``PATH_INPUTS`` observed inputs, ``similarity``, a reward of ``SIMILARITY`` × σ
     whenever the imitator's input matches a primed one, or ``action``, the point trace
     set for the action the demonstrator was seen taking only (``seen_action``)."""
+    beside: str | None = "action"
+    """Also run the primed conditions with this priming on the same runs and scenes,
+    reported under ``metrics["beside"]`` and drawn dashed (None: ``priming`` alone)."""
 
     @property
     def n_runs(self) -> int:
@@ -266,8 +270,10 @@ def imitator_episode(
     }
 
 
-def run_one(config: VLCurvesConfig, name: str, k: int) -> list[dict[str, Any]]:
-    """Run k of condition ``name``: one record per episode."""
+def run_one(
+    config: VLCurvesConfig, name: str, k: int, label: str | None = None
+) -> list[dict[str, Any]]:
+    """Run k of condition ``name``: one record per episode (its condition ``label``)."""
     # The same stream per run in every condition: the scenes match across curves.
     rng = np.random.default_rng([config.seed, k])
     demo_rng = np.random.default_rng([config.seed, k, 1])
@@ -277,7 +283,7 @@ def run_one(config: VLCurvesConfig, name: str, k: int) -> list[dict[str, Any]]:
     records = []
     for e in range(config.n_episodes):
         out = imitator_episode(agent, env, config, int(rng.integers(2**31 - 1)))
-        records.append({"condition": name, "seed": k, "episode": e + 1, **out})
+        records.append({"condition": label or name, "seed": k, "episode": e + 1, **out})
     return records
 
 
@@ -286,35 +292,55 @@ def run_condition(config: VLCurvesConfig, name: str) -> list[dict[str, Any]]:
     return [r for k in range(config.n_runs) for r in run_one(config, name, k)]
 
 
+#: The conditions a priming changes (the baseline watches nothing).
+PRIMED = ("positive", "positive+negative")
+
+
+def _beside(config: VLCurvesConfig) -> str | None:
+    """The priming run beside ``config.priming``, if any."""
+    return None if config.beside in (None, config.priming) else config.beside
+
+
 def tasks(config: VLCurvesConfig) -> list[TaskKey]:
-    """One task per (condition, run)."""
+    """One task per (condition, run); ``CONDITION/PRIMING`` for the primed ones beside."""
     check_config(config)
-    return [TaskKey(name, k) for name in CONDITIONS for k in range(config.n_runs)]
+    names = list(CONDITIONS)
+    beside = _beside(config)
+    if beside is not None:
+        names += [f"{name}/{beside}" for name in PRIMED]
+    return [TaskKey(name, k) for name in names for k in range(config.n_runs)]
 
 
 def run_task(config: VLCurvesConfig, key: TaskKey) -> dict[str, Any]:
     """One run of one condition; its randomness comes from (seed, run) alone."""
-    if key.condition not in CONDITIONS:
+    name, _, priming = key.condition.partition("/")
+    if name not in CONDITIONS or (priming and (name not in PRIMED or priming != _beside(config))):
         raise ConfigError(f"vl-curves: unknown condition {key.condition!r}")
-    return {"rows": run_one(config, key.condition, key.seed)}
+    if priming:
+        other = dataclasses.replace(config, priming=priming)
+        return {"rows": run_one(other, name, key.seed, key.condition)}
+    return {"rows": run_one(config, name, key.seed)}
 
 
 def _figure(curves: dict[str, list[dict[str, float | int]]]) -> Callable[[str], None]:
     def write(path: str) -> None:
         # The object-oriented API draws on the Agg canvas without touching pyplot state.
-        fig = Figure(figsize=(6.0, 4.0))
+        fig = Figure(figsize=(8.0, 4.0))
         ax = fig.add_subplot()
         for name, rows in curves.items():
             x = np.arange(1, len(rows) + 1)
             mean = np.array([r["mean"] for r in rows]) * WC.DT
             low = np.array([r["ci_low"] for r in rows]) * WC.DT
             high = np.array([r["ci_high"] for r in rows]) * WC.DT
-            ax.plot(x, mean, marker="o", label=name)
-            ax.fill_between(x, low, high, alpha=0.2)
+            # The other priming's curve of a condition: its colour, dashed.
+            base, beside = name.split(" (")[0], " (" in name
+            colour = f"C{list(CONDITIONS).index(base)}"
+            ax.plot(x, mean, marker="o", label=name, ls="--" if beside else "-", color=colour)
+            ax.fill_between(x, low, high, alpha=0.1 if beside else 0.2, color=colour)
         ax.set_xlabel("episode")
         ax.set_ylabel("seconds to reach green (mean, 95 % CI)")
         ax.set_title("Vicarious learning (CH Fig. 3)")
-        ax.legend()
+        ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
         fig.tight_layout()
         with atomic_path(path) as tmp:
             fig.savefig(tmp, format="png", dpi=120)
@@ -333,8 +359,21 @@ def check_config(config: VLCurvesConfig, name: str = "vl-curves") -> None:
         or not 0.0 <= config.epsilon <= 1.0
     ):
         raise ConfigError(f"{name}: invalid config {asdict(config)}")
-    if config.priming not in PRIMING:
-        raise ConfigError(f"{name}: priming must be one of {PRIMING}, got {config.priming!r}")
+    for field, value in (("priming", config.priming), ("beside", config.beside)):
+        if value not in PRIMING and not (field == "beside" and value is None):
+            raise ConfigError(f"{name}: {field} must be one of {PRIMING}, got {value!r}")
+
+
+def _goals(metrics: dict[str, Any]) -> dict[str, Any]:
+    """The Figure 3 goals on one set of curves (the baseline's and both primed ones)."""
+    base1 = metrics["baseline"]["steps"][0]["mean"]
+    pos = [c["mean"] for c in metrics["positive"]["steps"]]
+    posneg1 = metrics["positive+negative"]["steps"][0]["mean"]
+    return {
+        "positive_ep1_over_baseline_ep1": pos[0] / base1,
+        "positive_ep2_over_final": pos[min(1, len(pos) - 1)] / pos[-1],
+        "positive+negative_ep1_between": bool(pos[0] <= posneg1 <= base1),
+    }
 
 
 def collect(config: VLCurvesConfig, task_records: list[dict[str, Any]]) -> ExperimentResult:
@@ -342,15 +381,14 @@ def collect(config: VLCurvesConfig, task_records: list[dict[str, Any]]) -> Exper
     keys = tasks(config)
     if len(task_records) != len(keys):
         raise ConfigError(f"vl-curves: {len(task_records)} task records for {len(keys)} tasks")
-    by_condition: dict[str, list[dict[str, Any]]] = {name: [] for name in CONDITIONS}
+    by_condition: dict[str, list[dict[str, Any]]] = {key.condition: [] for key in keys}
     for key, rec in zip(keys, task_records, strict=True):
         by_condition[key.condition].extend(rec["rows"])
     stats_rng = np.random.default_rng([config.seed, 2**20])
     records: list[dict[str, Any]] = []
     metrics: dict[str, Any] = {}
     curves: dict[str, list[dict[str, float | int]]] = {}
-    for name in CONDITIONS:
-        rows = by_condition[name]
+    for name, rows in by_condition.items():
         records.extend(rows)
         per_episode = [
             [float(r["steps"]) for r in rows if r["episode"] == e]
@@ -363,14 +401,15 @@ def collect(config: VLCurvesConfig, task_records: list[dict[str, Any]]) -> Exper
             "reached": sum(bool(r["reached"]) for r in rows),
             "episodes": len(rows),
         }
-    base1 = metrics["baseline"]["steps"][0]["mean"]
-    pos = [c["mean"] for c in metrics["positive"]["steps"]]
-    posneg1 = metrics["positive+negative"]["steps"][0]["mean"]
-    metrics["goals"] = {
-        "positive_ep1_over_baseline_ep1": pos[0] / base1,
-        "positive_ep2_over_final": pos[min(1, len(pos) - 1)] / pos[-1],
-        "positive+negative_ep1_between": bool(pos[0] <= posneg1 <= base1),
-    }
+    metrics["goals"] = _goals(metrics)
+    beside = _beside(config)
+    if beside is not None:
+        other = {name: metrics.pop(f"{name}/{beside}") for name in PRIMED}
+        other["goals"] = _goals({"baseline": metrics["baseline"], **other})
+        metrics["beside"] = {"priming": beside, **other}
+        curves = {
+            (f"{n.split('/')[0]} ({beside})" if "/" in n else n): c for n, c in curves.items()
+        }
     paper = {
         "summary": "positive-primed: excellent in episode 1, converged by episode 2; "
         "positive+negative: slower, but much faster than the baseline (CH Fig. 3, 10 runs)"

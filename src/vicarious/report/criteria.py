@@ -246,6 +246,30 @@ def _vl_rows(doc: Doc) -> list[Row]:
         ),
         Row("+1 primed ep. 1 / baseline ep. 1", None, m["goals"]["positive_ep1_over_baseline_ep1"]),
     ]
+    beside = m.get("beside")
+    if beside:
+        how = f"beside, {beside['priming']} priming"
+        rows += [
+            _stat(
+                f"{how}: +1 primed, episode 1: seconds", None, beside["positive"]["steps"][0], 0.1
+            ),
+            Row(
+                f"{how}: +1 primed: episode 2 / last episode",
+                None,
+                beside["goals"]["positive_ep2_over_final"],
+            ),
+            _stat(
+                f"{how}: +1 and −1 primed, episode 1: seconds",
+                None,
+                beside["positive+negative"]["steps"][0],
+                0.1,
+            ),
+            Row(
+                f"{how}: +1 primed ep. 1 / baseline ep. 1",
+                None,
+                beside["goals"]["positive_ep1_over_baseline_ep1"],
+            ),
+        ]
     return rows
 
 
