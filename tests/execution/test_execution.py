@@ -150,6 +150,25 @@ def test_observed_effectors_keep_the_gripper_out_of_steps_shown_without_it(
         observe(traces, COLOURS, seed=0, effectors="some")
 
 
+def test_action_priming_credits_the_primitive_the_demonstrator_was_seen_taking(
+    traces: list[Trace],
+) -> None:
+    every = observe(traces, COLOURS, seed=0)
+    seen = observe(traces, COLOURS, seed=0, priming="action")
+    grasp = PRIMITIVES.index("grasp")
+    by_step = {seen.sources[name][1]: name for name in seen.modules}
+    for step, primitive in (("Pickup-Green", grasp), ("Go-Green", PRIMITIVES.index("forward"))):
+        name = by_step[step]
+        w = seen.modules[name].learner.weights_
+        moved = np.flatnonzero(np.any(w != 0.0, axis=1))
+        assert moved.tolist() == [primitive], step  # only the seen primitive's weights
+        assert not w[:, 0].any()  # and not the constant feature's
+        w_every = every.modules[name].learner.weights_
+        assert np.all(w_every == w_every[0])  # spec §6: every primitive alike
+    with pytest.raises(ConfigError, match="priming"):
+        observe(traces, COLOURS, seed=0, priming="telepathy")
+
+
 def test_a_module_refuses_primitives_it_cannot_drive() -> None:
     for bad in ((), (0, 0), (0, 9)):
         with pytest.raises(ConfigError, match="primitives"):

@@ -68,6 +68,8 @@ def test_bad_settings_are_clear_errors() -> None:
         wall_builder(cycles=0)
     with pytest.raises(ConfigError, match="effectors"):
         WallOptions(effectors="wheels")
+    with pytest.raises(ConfigError, match="priming must be one of"):
+        WallOptions(priming="telepathy")
 
 
 def test_the_ablation_takes_out_one_part_at_a_time() -> None:
@@ -77,7 +79,7 @@ def test_the_ablation_takes_out_one_part_at_a_time() -> None:
     for name, options in ABLATIONS.items():
         changed = {
             f
-            for f in ("replay", "shaping", "success", "guard", "safe_exploration")
+            for f in ("replay", "shaping", "success", "guard", "safe_exploration", "priming")
             if getattr(options, f) != getattr(IMPROVED, f)
         }
         assert changed and (len(changed) == 1 or changed == {"guard", "safe_exploration"}), name

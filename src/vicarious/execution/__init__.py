@@ -15,6 +15,7 @@ from vicarious.execution.modules import DECISION_STEPS, PRIMITIVES, ReactiveModu
 from vicarious.execution.monitor import RHO, T0, StepMonitor
 from vicarious.execution.observe import (
     EFFECTORS,
+    PRIMINGS,
     Observed,
     Perceive,
     observe,
@@ -45,6 +46,7 @@ __all__ = [
     "GUARDS",
     "IDLE_LABEL",
     "MAX_TIME",
+    "PRIMINGS",
     "PRIMITIVES",
     "RHO",
     "SUCCESS_TESTS",

@@ -138,9 +138,13 @@ class ReactiveModule:
         """The module's input for robot ``robot``."""
         return self.sensor(world, robot)
 
-    def prime(self, x_m: npt.NDArray[np.float64], signal: int) -> None:
-        """Vicarious priming on a demonstrator's signal at its input (CH §3.2)."""
-        self.learner.prime(x_m, signal)
+    def prime(self, x_m: npt.NDArray[np.float64], signal: int, action: int | None = None) -> None:
+        """Vicarious priming on a demonstrator's signal at its input (CH §3.2).
+
+        ``action``: beyond the paper, the learner's action the demonstrator was seen
+        taking (``WatkinsQLambda.prime``); None primes every action alike (spec §6).
+        """
+        self.learner.prime(x_m, signal, action=action)
         self.primed[signal] += 1
 
     def begin(self, world: World, robot: int) -> int:

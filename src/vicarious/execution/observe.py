@@ -18,17 +18,27 @@ from vicarious.execution.modules import (
     PRIMITIVES,
     ReactiveModule,
 )
-from vicarious.execution.replay import replay_segment
+from vicarious.execution.replay import infer_primitives, replay_segment
 from vicarious.planning import Operator, OperatorLearner
 from vicarious.world import Colour, World
 
-__all__ = ["EFFECTORS", "Observed", "Perceive", "observe", "observed_primitives", "segments_of"]
+__all__ = [
+    "EFFECTORS",
+    "PRIMINGS",
+    "Observed",
+    "Perceive",
+    "observe",
+    "observed_primitives",
+    "segments_of",
+]
 
 #: A domain's conditions: the names that hold for a robot of a world.
 Perceive = Callable[[World, int], frozenset[str]]
 #: ``observe(effectors=…)``: every module drives all primitives (CH), or only those
 #: whose motors the demonstrator used in the module's segment (beyond CH).
 EFFECTORS = ("all", "observed")
+#: How a signal primes a module (``observe(priming=…)``): every primitive, or the seen one.
+PRIMINGS = ("point", "action")
 _GRASP, _RELEASE = PRIMITIVES.index("grasp"), PRIMITIVES.index("release")
 
 
@@ -81,6 +91,12 @@ def segments_of(trace: Trace, boundaries: npt.NDArray[np.int64] | None = None) -
     return spans
 
 
+def _seen_action(module: ReactiveModule, seen: list[tuple[int, int]], t: int) -> int | None:
+    """The module's action for the primitive the demonstrator last began by frame ``t``."""
+    last = [primitive for frame, primitive in seen if frame <= t]
+    return module.action_of(last[-1]) if last else None
+
+
 def observe(
     traces: Sequence[Trace],
     colours: tuple[Colour, ...] | ModuleSensor,
@@ -91,6 +107,7 @@ def observe(
     replay: int = 0,
     shaping: float = 0.0,
     effectors: str = "all",
+    priming: str = "point",
 ) -> Observed:
     """Watch each demonstration; learn an operator and prime a module per segment.
 
@@ -113,11 +130,18 @@ def observe(
             ``"observed"``, beyond the paper: a module drives the gripper only as its
             segment's demonstrator did (``observed_primitives``), so that a step shown
             with the wheels alone cannot pick up or drop what it meets.
+        priming: ``"point"`` (CH, spec §6) primes every primitive alike; ``"action"``,
+            beyond the paper, primes only the primitive the demonstrator was seen
+            taking last before the signal (``replay.infer_primitives``), as
+            ``WatkinsQLambda.prime(action=…)`` does; a signal with no primitive seen
+            before it, or one the module does not drive, primes every primitive.
 
     Raises:
         DataError: for a demonstration with no segments.
-        ConfigError: for a negative ``replay`` or an unknown ``effectors``.
+        ConfigError: for a negative ``replay``, an unknown ``effectors`` or ``priming``.
     """
+    if priming not in PRIMINGS:
+        raise ConfigError(f"observe: priming must be one of {PRIMINGS}, got {priming!r}")
     if replay < 0:
         raise ConfigError(f"observe: replay must be ≥ 0 passes, got {replay}")
     if effectors not in EFFECTORS:
@@ -147,12 +171,13 @@ def observe(
         )
         world = trace.world_at(span[0])
         robot = trace.demonstrator_robot
+        seen = infer_primitives(trace, span) if priming == "action" else []
         for t in span:
             if trace.signal[t] < 0:
                 trace.world_at(t, world)
-                module.prime(module.sense(world, robot), -1)
+                module.prime(module.sense(world, robot), -1, _seen_action(module, seen, t))
         trace.world_at(span[-1], world)
-        module.prime(module.sense(world, robot), +1)
+        module.prime(module.sense(world, robot), +1, _seen_action(module, seen, span[-1]))
         if replay:
             replay_segment(module, trace, span, world, replay)
         modules[op.name] = module

@@ -15,6 +15,7 @@ from vicarious.execution import (
     EFFECTORS,
     GUARDS,
     MAX_TIME,
+    PRIMINGS,
     RHO,
     T0,
     Imitator,
@@ -84,6 +85,10 @@ class FullPlanningConfig:
     beside_improved: bool = True
     """Also run the improved imitator (``improved``: guard and safe exploration) on the
     same runs, and report it beside this one under ``metrics["improved"]``."""
+    priming: str = "point"
+    """How a demonstrator's signal primes a module (``execution.PRIMINGS``): ``point``,
+    every primitive alike (CH, spec §6), or, beyond the paper, ``action``, only the
+    primitive the demonstrator was seen taking."""
     hand_empty: bool = False
     """Beyond the paper: the imitator also perceives ``Hand-Empty``
     (``perception.conditions_with_hand``), so that its operators learn whether a step
@@ -98,10 +103,11 @@ class FullPlanningConfig:
 def improved(config: FullPlanningConfig) -> FullPlanningConfig:
     """``config`` with the improved imitator (measured beside CH's, docs/execution.md).
 
-    The gripper's load guarded (``guard="gripper"``) and no random grasp or release
-    while carrying (``safe_exploration``), as in the improved wall builder.
+    The gripper's load guarded (``guard="gripper"``), no random grasp or release
+    while carrying (``safe_exploration``) and each module primed for the primitive the
+    demonstrator was seen taking (``priming="action"``), as in the improved wall builder.
     """
-    return dataclasses.replace(config, guard="gripper", safe_exploration=True)
+    return dataclasses.replace(config, guard="gripper", safe_exploration=True, priming="action")
 
 
 def figure7_rows(observed_ops: Any, sources: dict[str, tuple[str, str]]) -> list[dict[str, Any]]:
@@ -191,11 +197,12 @@ def check_imitator_settings(experiment: str, config: ImitatorSettings) -> None:
             raise ConfigError(f"{experiment}: {what} (config {config})")
 
 
-def check_step_options(experiment: str, guard: str, effectors: str) -> None:
-    """ConfigError naming ``experiment`` for an unknown guard or effectors option."""
+def check_step_options(experiment: str, guard: str, effectors: str, priming: str = "point") -> None:
+    """ConfigError naming ``experiment`` for an unknown guard, effectors or priming option."""
     for what, value, choices in (
         ("guard", guard, tuple(GUARDS)),
         ("effectors", effectors, EFFECTORS),
+        ("priming", priming, PRIMINGS),
     ):
         if value not in choices:
             raise ConfigError(f"{experiment}: {what} must be one of {choices}, got {value!r}")
@@ -203,7 +210,7 @@ def check_step_options(experiment: str, guard: str, effectors: str) -> None:
 
 def _check(config: FullPlanningConfig) -> None:
     check_imitator_settings("full-planning", config)
-    check_step_options("full-planning", config.guard, config.effectors)
+    check_step_options("full-planning", config.guard, config.effectors, config.priming)
 
 
 def _perceive(config: FullPlanningConfig) -> Perceive:
@@ -218,6 +225,7 @@ def _observe(config: FullPlanningConfig, traces: list[Trace], seed: int) -> Obse
         seed=seed,
         effectors=config.effectors,
         perceive=conditions_with_hand if config.hand_empty else None,
+        priming=config.priming,
     )
 
 

@@ -94,9 +94,12 @@ class WallOptions:
     """Guarded conditions (``execute_step``): ``off``, ``gripper`` (what it holds) or ``all``."""
     effectors: str = "all"
     """Which primitives each module drives (``observe``): ``all`` or the ``observed`` ones."""
+    priming: str = "point"
+    """How a signal primes a module (``observe``): every primitive (``point``, CH) or the
+    one the demonstrator was seen taking (``action``)."""
 
     def __post_init__(self) -> None:
-        check_step_options("wall-building", self.guard, self.effectors)
+        check_step_options("wall-building", self.guard, self.effectors, self.priming)
         if self.success not in SUCCESS_TESTS:
             raise ConfigError(f"wall-building: success must be one of {SUCCESS_TESTS}")
         if self.replay < 0 or not self.shaping >= 0:
@@ -105,9 +108,16 @@ class WallOptions:
 
 #: The improved imitator (our choice, measured beside the faithful one): 10 replay
 #: passes, shaping 1.0, steps waiting for the effects they change, the gripper's load
-#: guarded and no random grasp or release while carrying. Chosen on runs of root seed 100.
+#: guarded, no random grasp or release while carrying (chosen on runs of root seed
+#: 100), and each module primed for the primitive the demonstrator was seen taking
+#: (added later: as many walls over root seeds 0, 100 and 200, in about half the time).
 IMPROVED = WallOptions(
-    replay=10, shaping=1.0, success="changes", guard="gripper", safe_exploration=True
+    replay=10,
+    shaping=1.0,
+    success="changes",
+    guard="gripper",
+    safe_exploration=True,
+    priming="action",
 )
 #: The conditions: who builds the wall, and how.
 CONDITIONS: dict[str, WallOptions | None] = {
@@ -118,6 +128,7 @@ CONDITIONS: dict[str, WallOptions | None] = {
 #: With ``ablation``: the improved imitator with one part taken out at a time (the
 #: guard goes with safe exploration, which works through it).
 ABLATIONS: dict[str, WallOptions] = {
+    "improved-point-priming": dataclasses.replace(IMPROVED, priming="point"),
     "improved-no-replay": dataclasses.replace(IMPROVED, replay=0),
     "improved-no-shaping": dataclasses.replace(IMPROVED, shaping=0.0),
     "improved-all-effects": dataclasses.replace(IMPROVED, success="effects"),
@@ -194,6 +205,7 @@ def learn_from(trace: Trace, options: WallOptions, seed: int) -> Observed:
         replay=options.replay,
         shaping=options.shaping,
         effectors=options.effectors,
+        priming=options.priming,
     )
 
 
