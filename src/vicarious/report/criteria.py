@@ -457,7 +457,7 @@ def _full_rows(doc: Doc) -> list[Row]:
         )
     better = m.get("improved")
     if better is not None:
-        label = "improved imitator (guard, safe exploration)"
+        label = "improved imitator (guard, safe exploration, action priming)"
         rows += [
             Row(
                 f"{label}: runs that reached the goal",
