@@ -57,8 +57,6 @@ PRIMING = ("point", "path", "similarity", "action")
 PATH_INPUTS = 8
 #: ``similarity`` priming: the reward per matching input, times σ.
 SIMILARITY = 0.5
-#: ``seen_action``: half the heading change of one turning decision (1 s at 60°/s).
-_SEEN_TURN = WC.MAX_TURN_RATE * 1.0 / 2.0
 
 
 class Signal(NamedTuple):
@@ -125,16 +123,18 @@ def _touching(world: World, colour: Colour) -> bool:
     return any(world.objects[j].colour is colour for j in world.touching[0])
 
 
-def seen_action(before: tuple[float, float, float], after: tuple[float, float, float]) -> int:
-    """The VL action a robot was seen taking between two poses one decision apart.
+def seen_action(
+    before: tuple[float, float, float], after: tuple[float, float, float], seconds: float = 1.0
+) -> int:
+    """The VL action a robot was seen taking between two poses ``seconds`` apart.
 
     A turn (left for a heading that grew) when the heading changed by at least half of
-    what one turning decision turns at 60°/s, forward otherwise: the imitator reads
+    what turning for that long at 60°/s turns, forward otherwise: the imitator reads
     the demonstrator's motion in its own action set (CH §3.2: vicarious learning
     observes "both the actions of and rewards to the other agent").
     """
     turned = wrap_angle(after[2] - before[2])
-    if abs(turned) >= _SEEN_TURN:
+    if abs(turned) >= WC.MAX_TURN_RATE * seconds / 2.0:
         return GO_TO_GREEN_ACTIONS.index("turn-left" if turned > 0 else "turn-right")
     return GO_TO_GREEN_ACTIONS.index("forward")
 
@@ -171,7 +171,7 @@ def demonstrate(
             world.step([creep if behaviour.finished(world) else behaviour.act(world)])
             red = _touching(world, Colour.RED)
             pose = world.robots[0].pose
-            seen = seen_action(poses[0], pose)
+            seen = seen_action(poses[0], pose, len(poses) * WC.DT)
             if red and not was_red:
                 events.append(Signal(sector_input(world, 0, pose=pose), -1.0, list(path), seen))
             was_red = red
