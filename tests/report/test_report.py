@@ -105,6 +105,26 @@ def test_series3_verdict_follows_its_coded_criteria() -> None:
     assert verdict(flat).level == "not"
 
 
+def test_series_verdict_asks_the_paired_gain_to_clear_zero() -> None:
+    doc = _series3({"1": 70.0, "20": 90.0}, {"1": 30, "20": 47})
+    gain = {"n": 25, "mean": 20.0, "std": 5.0, "ci_low": 18.0, "ci_high": 22.0}
+    doc["metrics"]["by_n"]["20"]["paired"] = {
+        "vs_n": 1,
+        "score_gain": gain,
+        "identical_share": 0.0,
+    }
+    assert (
+        verdict(doc).level == "reproduced"
+        and "gain in the same scenes +20.0" in verdict(doc).reason
+    )
+    # a higher mean whose paired interval reaches zero is not a rise
+    gain.update(mean=1.0, ci_low=-0.5, ci_high=2.5)
+    assert verdict(doc).level == "partly" and "does not rise" in verdict(doc).reason
+    rows = compare(doc)
+    assert any(r.label == "n=20: score gain over n=1 in the same scenes" for r in rows)
+    assert any(r.label == "n=20: episodes identical to n=1's" and r.ours == "0 %" for r in rows)
+
+
 def test_segmentation_verdict_needs_arm_and_khepera() -> None:
     def doc(arm: tuple[float, float], khepera: tuple[float, float]) -> dict[str, Any]:
         def pr(p: float, r: float) -> dict[str, Any]:
