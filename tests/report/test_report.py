@@ -125,6 +125,36 @@ def test_series_verdict_asks_the_paired_gain_to_clear_zero() -> None:
     assert any(r.label == "n=20: episodes identical to n=1's" and r.ours == "0 %" for r in rows)
 
 
+def test_the_priming_beside_is_shown_but_not_judged() -> None:
+    def pair(without: float, with_: float) -> dict[str, Any]:
+        return {
+            c: {"n": 10, "mean": v, "std": 1.0, "ci_low": v, "ci_high": v}
+            for c, v in (("without", without), ("with", with_))
+        }
+
+    doc = {
+        "experiment": "negative-signal",
+        "paper_values": {
+            "avg_distance_cm": {"without": 33.83, "with": 84.3},
+            "touches": {"without": 3.2, "with": 1.6},
+        },
+        "metrics": {
+            "avg_distance_cm": pair(64.6, 64.5),
+            "touches": pair(1.2, 1.5),
+            "goals": {"farther_with": False, "fewer_touches_with": False},
+            "beside": {
+                "priming": "action",
+                "avg_distance_cm": pair(61.2, 66.5),
+                "touches": pair(1.1, 0.5),
+                "goals": {"farther_with": True, "fewer_touches_with": True},
+            },
+        },
+    }
+    labels = [r.label for r in compare(doc)]
+    assert "beside, action priming: average distance from red, cm (with −1 signal)" in labels
+    assert verdict(doc).level == "not"  # judged on CH's priming alone
+
+
 def test_segmentation_verdict_needs_arm_and_khepera() -> None:
     def doc(arm: tuple[float, float], khepera: tuple[float, float]) -> dict[str, Any]:
         def pr(p: float, r: float) -> dict[str, Any]:
