@@ -71,3 +71,11 @@ def test_a_paired_run_reports_each_later_n_against_the_first() -> None:
     diff = by_n[second]["score"]["mean"] - by_n[first]["score"]["mean"]
     assert gain["score_gain"]["mean"] == pytest.approx(diff)
     assert 0.0 <= gain["identical_share"] <= 1.0
+
+
+def test_series3_compares_the_learners_steps_with_the_teachers_scene_by_scene() -> None:
+    by_n = run(Series3Config(quick=True, compare_vote=None)).metrics["by_n"]
+    for entry in by_n.values():
+        gap = entry["steps_minus_teacher"]
+        assert gap["n"] == 4  # 2 sets x 2 runs, one teacher run per scene
+        assert gap["mean"] == pytest.approx(entry["steps_mean"] - entry["teacher_steps_mean"])

@@ -315,6 +315,7 @@ def _summary(
     cfg: SeriesConfig, vote: str, by_key: dict[tuple[str, int], dict[str, Any]]
 ) -> dict[str, Any]:
     stats_rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, 77]))
+    steps_rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, 78]))
     metrics: dict[str, Any] = {}
     by_n: dict[int, list[dict[str, Any]]] = {}
     for n in cfg.ns:
@@ -336,6 +337,9 @@ def _summary(
         }
         if teacher:
             entry["teacher_steps_mean"] = float(np.mean(teacher))
+            # The teacher ran in each of the learner's scenes, in the same order.
+            gaps = [float(r["steps"]) - t for r, t in zip(rows, teacher, strict=True)]
+            entry["steps_minus_teacher"] = summarise(gaps, steps_rng)
         metrics[str(n)] = entry
     if cfg.paired and len(by_n) > 1:
         for n_text, gain in paired_gains(by_n, stats_rng).items():

@@ -97,6 +97,9 @@ def _forage_rows(doc: Doc) -> list[Row]:
             for key, label in _FORAGE_EXTRA
             if key in theirs or key == "collected"
         ]
+        if "steps_minus_teacher" in ours:
+            label = f"n={n}: learner's steps minus the teacher's, same scenes"
+            rows.append(_stat(label, None, ours["steps_minus_teacher"]))
         paired = ours.get("paired")
         if paired:
             label = f"n={n}: score gain over n={paired['vs_n']} in the same scenes"
