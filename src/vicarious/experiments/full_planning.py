@@ -83,8 +83,8 @@ class FullPlanningConfig:
     """Beyond the paper, as in ``wall-building``: no random grasp or release while a
     guarded condition is kept."""
     beside_improved: bool = True
-    """Also run the improved imitator (``improved``: guard and safe exploration) on the
-    same runs, and report it beside this one under ``metrics["improved"]``."""
+    """Also run the improved imitator (``improved``: guard, safe exploration, action
+    priming) on the same runs, and report it beside this one under ``metrics["improved"]``."""
     priming: str = "point"
     """How a demonstrator's signal primes a module (``execution.PRIMINGS``): ``point``,
     every primitive alike (CH, spec §6), or, beyond the paper, ``action``, only the

@@ -12,8 +12,9 @@ demonstration (recorded in a scene of its own). Conditions:
 
 - ``faithful``: CH's imitator — priming at the demonstrator's signals only (spec §6);
 - ``improved``: beyond the paper, vicarious replay of the demonstrator's inferred
-  primitives, similarity shaping, and guarding the conditions a step must keep
-  (``IMPROVED``), compared beside it.
+  primitives, similarity shaping, guarding the conditions a step must keep, and
+  priming the primitive the demonstrator was seen taking (``IMPROVED``), compared
+  beside it.
 """
 
 from __future__ import annotations
