@@ -13,6 +13,7 @@ from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, re
 from vicarious.experiments.stats import summarise
 from vicarious.experiments.vl_curves import (
     VLCurvesConfig,
+    beside_priming,
     check_config,
     imitator_episode,
     make_imitator,
@@ -77,6 +78,7 @@ class NegativeSignalConfig:
             bump_red=True,
             epsilon=self.epsilon,
             priming=self.priming if priming is None else priming,
+            beside=None,
         )
 
 
@@ -90,16 +92,11 @@ def _sizes(config: NegativeSignalConfig) -> tuple[int, int]:
     return n_runs, n_episodes
 
 
-def _beside(config: NegativeSignalConfig) -> str | None:
-    """The priming run beside ``config.priming``, if any."""
-    return None if config.beside in (None, config.priming) else config.beside
-
-
 def tasks(config: NegativeSignalConfig) -> list[TaskKey]:
     """One task per (condition, run); ``CONDITION/PRIMING`` for the imitators beside."""
     n_runs, _ = _sizes(config)
     names = list(CONDITIONS)
-    beside = _beside(config)
+    beside = beside_priming(config.priming, config.beside)
     if beside is not None:
         names += [f"{name}/{beside}" for name in CONDITIONS]
     return [TaskKey(name, k) for name in names for k in range(n_runs)]
@@ -111,7 +108,9 @@ def run_task(config: NegativeSignalConfig, key: TaskKey) -> dict[str, Any]:
     Both primings of a run watch the same demonstration and meet the same scenes.
     """
     condition, _, priming = key.condition.partition("/")
-    if condition not in CONDITIONS or (priming and priming != _beside(config)):
+    if condition not in CONDITIONS or (
+        priming and priming != beside_priming(config.priming, config.beside)
+    ):
         raise ConfigError(f"negative-signal: unknown condition {key.condition!r}")
     vl = config.as_vl(priming or None)
     _, n_episodes = _sizes(config)
@@ -173,7 +172,7 @@ def collect(config: NegativeSignalConfig, records: list[dict[str, Any]]) -> Expe
         "random_point_distance_cm": summarise(reference, stats_rng),
         "goals": main["goals"],
     }
-    beside = _beside(config)
+    beside = beside_priming(config.priming, config.beside)
     if beside is not None:
         metrics["beside"] = {"priming": beside, **_measured(records, stats_rng, f"/{beside}")}
     return ExperimentResult(metrics=metrics, paper_values=PAPER_VALUES, records=list(records))

@@ -32,6 +32,7 @@ __all__ = [
     "SIMILARITY",
     "Signal",
     "VLCurvesConfig",
+    "beside_priming",
     "collect",
     "demonstrate",
     "imitator_episode",
@@ -296,16 +297,16 @@ def run_condition(config: VLCurvesConfig, name: str) -> list[dict[str, Any]]:
 PRIMED = ("positive", "positive+negative")
 
 
-def _beside(config: VLCurvesConfig) -> str | None:
-    """The priming run beside ``config.priming``, if any."""
-    return None if config.beside in (None, config.priming) else config.beside
+def beside_priming(priming: str, beside: str | None) -> str | None:
+    """The priming to run beside ``priming``: ``beside``, unless it is None or the same."""
+    return None if beside in (None, priming) else beside
 
 
 def tasks(config: VLCurvesConfig) -> list[TaskKey]:
     """One task per (condition, run); ``CONDITION/PRIMING`` for the primed ones beside."""
     check_config(config)
     names = list(CONDITIONS)
-    beside = _beside(config)
+    beside = beside_priming(config.priming, config.beside)
     if beside is not None:
         names += [f"{name}/{beside}" for name in PRIMED]
     return [TaskKey(name, k) for name in names for k in range(config.n_runs)]
@@ -314,7 +315,9 @@ def tasks(config: VLCurvesConfig) -> list[TaskKey]:
 def run_task(config: VLCurvesConfig, key: TaskKey) -> dict[str, Any]:
     """One run of one condition; its randomness comes from (seed, run) alone."""
     name, _, priming = key.condition.partition("/")
-    if name not in CONDITIONS or (priming and (name not in PRIMED or priming != _beside(config))):
+    if name not in CONDITIONS or (
+        priming and (name not in PRIMED or priming != beside_priming(config.priming, config.beside))
+    ):
         raise ConfigError(f"vl-curves: unknown condition {key.condition!r}")
     if priming:
         other = dataclasses.replace(config, priming=priming)
@@ -402,7 +405,7 @@ def collect(config: VLCurvesConfig, task_records: list[dict[str, Any]]) -> Exper
             "episodes": len(rows),
         }
     metrics["goals"] = _goals(metrics)
-    beside = _beside(config)
+    beside = beside_priming(config.priming, config.beside)
     if beside is not None:
         other = {name: metrics.pop(f"{name}/{beside}") for name in PRIMED}
         other["goals"] = _goals({"baseline": metrics["baseline"], **other})

@@ -288,14 +288,15 @@ def _vl_verdict(doc: Doc) -> Verdict:
     )
 
 
+#: negative-signal's two measures, each reported without and with the −1 signal.
+_NEG_MEASURES = (("avg_distance_cm", "average distance from red, cm"), ("touches", "red touches"))
+
+
 def _neg_rows(doc: Doc) -> list[Row]:
     m, p = doc["metrics"], doc["paper_values"]
     rows = [
         _stat(f"{what} ({c} −1 signal)", p[key][c], m[key][c])
-        for key, what in (
-            ("avg_distance_cm", "average distance from red, cm"),
-            ("touches", "red touches"),
-        )
+        for key, what in _NEG_MEASURES
         for c in ("without", "with")
     ]
     if "random_point_distance_cm" in m:
@@ -312,10 +313,7 @@ def _neg_rows(doc: Doc) -> list[Row]:
             _stat(
                 f"beside, {beside['priming']} priming: {what} ({c} −1 signal)", None, beside[key][c]
             )
-            for key, what in (
-                ("avg_distance_cm", "average distance from red, cm"),
-                ("touches", "red touches"),
-            )
+            for key, what in _NEG_MEASURES
             for c in ("without", "with")
         ]
     return rows
