@@ -14,12 +14,14 @@ def test_train_then_recall(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -
     out = tmp_path / "exp"
     assert main(["forage", "train", "--episodes", "2", "--filtered", "--out", str(out)]) == 0
     assert main(["forage", "train", "--episodes", "1", "--setup", "B", "--out", str(out)]) == 0
+    assert main(["forage", "train", "--episodes", "1", "--setup", "R", "--out", str(out)]) == 0
     files = load_experience_dir(out)
-    assert len(files) == 3 and sum(f.complete for f in files) == 2
+    assert len(files) == 4 and sum(f.complete for f in files) == 3
+    assert sorted(f.setup for f in files) == ["A", "A", "B", "R"]
     capsys.readouterr()
     assert main(["forage", "recall", str(out), "--runs", "1", "--series", "3"]) == 0
     text = capsys.readouterr().out
-    assert "3 experience files" in text and "mean score" in text
+    assert "4 experience files" in text and "mean score" in text
 
 
 def test_mixed_variants_and_missing_files_are_errors(

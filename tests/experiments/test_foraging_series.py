@@ -79,3 +79,39 @@ def test_series3_compares_the_learners_steps_with_the_teachers_scene_by_scene() 
         gap = entry["steps_minus_teacher"]
         assert gap["n"] == 4  # 2 sets x 2 runs, one teacher run per scene
         assert gap["mean"] == pytest.approx(entry["steps_mean"] - entry["teacher_steps_mean"])
+
+
+def test_the_spatial_variety_pool_is_recalled_beside_in_the_same_scenes() -> None:
+    config = Series3Config(quick=True, compare_vote=None)
+    names = {key.condition for key in tasks(config)}
+    assert {"setup=R/nearest/n=1", "nearest/n=1"} <= names
+    metrics = run(config).metrics
+    variety = metrics["spatial_variety"]
+    assert variety["setup"] == "R" and variety["vote"] == "nearest"
+    assert variety["pool"]["setup"] == "R" and metrics["pool"]["setup"] == "A"
+    assert set(variety["by_n"]) == set(metrics["by_n"])
+    for n, entry in variety["by_n"].items():
+        assert entry["score"]["n"] == metrics["by_n"][n]["score"]["n"]
+        # Same scenes, so the same teacher runs: its steps are the primary pool's.
+        assert entry["teacher_steps_mean"] == metrics["by_n"][n]["teacher_steps_mean"]
+    assert (
+        "spatial_variety"
+        not in run(Series3Config(quick=True, compare_vote=None, beside_setup=None)).metrics
+    )
+
+
+def test_a_spatial_variety_pool_learns_from_other_files() -> None:
+    config = Series3Config(quick=True, compare_vote=None, teacher_steps=False)
+    a = run_task(config, tasks(config)[0])
+    r = run_task(config, next(k for k in tasks(config) if k.condition.startswith("setup=R/")))
+    assert a["pool"]["setup"] == "A" and r["pool"]["setup"] == "R"
+    assert a["pool"]["training_steps_mean"] != r["pool"]["training_steps_mean"]
+
+
+def test_unknown_training_setups_are_config_errors() -> None:
+    with pytest.raises(ConfigError, match="training_setup"):
+        tasks(Series3Config(quick=True, training_setup="B"))
+    key = tasks(Series3Config(quick=True))[0]
+    bad = type(key)("setup=Q/nearest/n=1", 0)
+    with pytest.raises(ConfigError, match="unknown condition"):
+        run_task(Series3Config(quick=True), bad)

@@ -36,6 +36,17 @@ def test_setup_a_is_complete_and_setup_b_stops_after_pick_up(episode_a) -> None:
     assert b.steps < episode_a.steps
 
 
+def test_setup_r_runs_to_the_end_from_places_drawn_from_its_seed() -> None:
+    episodes = [train_episode("R", s) for s in range(3)]
+    assert all(e.complete and e.setup == "R" for e in episodes)
+    assert all(Behaviour.RELEASE_FOOD in e.heard for e in episodes)
+    starts = {(e.states[0].food_distance, e.states[0].home_distance) for e in episodes}
+    assert len(starts) == 3  # three different places
+    again = train_episode("R", 1).experience()
+    np.testing.assert_array_equal(again.vectors, episodes[1].experience().vectors)
+    assert again.setup == "R" and again.complete
+
+
 def test_same_seed_same_experience(episode_a) -> None:  # type: ignore[no-untyped-def]
     again = train_episode("A", 3).experience()
     first = episode_a.experience()

@@ -95,6 +95,29 @@ def test_gmmh_training_scene_a_and_b_swap_robot_and_food(food_type):
 def test_gmmh_training_scene_bad_setup():
     with pytest.raises(ConfigError, match="'C'"):
         gmmh_training_scene("C")
+    with pytest.raises(ConfigError, match="pass rng"):
+        gmmh_training_scene("R")
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_gmmh_training_setup_r_draws_places_apart_and_repeats_them_in_the_twin(seed: int):
+    config = gmmh_training_scene("R", rng=np.random.default_rng(seed))
+    for k in range(2):
+        room = config.arena.rooms[k]
+        assert room.home is not None
+        robot, food = config.robots[k], config.objects[k]
+        assert robot.room == food.room == k
+        assert room.x0 < robot.x < room.x1 and room.y0 < robot.y < room.y1
+        assert room.x0 < food.x < room.x1 and room.y0 < food.y < room.y1
+        home = (room.home.cx, room.home.cy)
+        for a, b in combinations([home, (robot.x, robot.y), (food.x, food.y)], 2):
+            assert math.dist(a, b) >= 0.100
+    shift = config.arena.rooms[1].x0 - config.arena.rooms[0].x0
+    r0, r1 = config.robots
+    assert (r1.x - shift, r1.y, r1.theta) == pytest.approx((r0.x, r0.y, r0.theta))
+    other = gmmh_training_scene("R", rng=np.random.default_rng(seed + 100))
+    assert (other.robots[0].x, other.robots[0].y) != (r0.x, r0.y)
+    World(config, seed=0)
 
 
 @pytest.mark.parametrize("seed", range(6))

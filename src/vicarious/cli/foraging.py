@@ -22,7 +22,7 @@ from vicarious.foraging import (
     train_episode,
 )
 from vicarious.perception import StateVariant
-from vicarious.world import gmmh_recall_scene
+from vicarious.world import TRAINING_SETUPS, gmmh_recall_scene
 
 __all__ = ["add_commands"]
 
@@ -34,7 +34,12 @@ def add_commands(sub: Any) -> None:
 
     train = fsub.add_parser("train", help="record N training episodes as experience files")
     train.add_argument("--episodes", type=int, default=10, help="episodes (default 10)")
-    train.add_argument("--setup", choices=("A", "B"), default="A", help="GMMH §5 setup")
+    train.add_argument(
+        "--setup",
+        choices=TRAINING_SETUPS,
+        default="A",
+        help="GMMH §5 setup A or B, or R: robot and food at random places (beyond the paper)",
+    )
     train.add_argument("--variant", choices=[v.value for v in StateVariant], default="euclidean")
     train.add_argument("--filtered", action="store_true", help="keep unique vectors only")
     train.add_argument("--seed", type=seed, default=0, help="root seed (default 0)")

@@ -67,7 +67,15 @@ class SeriesConfig:
     max_steps: int = 500
     """Step limit of a recall episode."""
     complete_pool: int = 10
-    """Complete training episodes in setup A (GMMH §5: ten)."""
+    """Complete training episodes in ``training_setup`` (GMMH §5: ten, setup A)."""
+    training_setup: str = "A"
+    """Where the complete episodes start: ``A``, GMMH Figure 1's setup (robot
+    mid-corridor, food at the far end), or ``R``, beyond the paper, robot and food at
+    random places drawn per episode, for the "spatial variety" of GMMH §7-§8."""
+    beside_setup: str | None = "R"
+    """Also recall, with ``vote``, from a pool whose complete episodes start in this
+    setup, on the same set indices and scenes; reported under
+    ``metrics["spatial_variety"]`` and drawn dashed (None, or ``training_setup``: off)."""
     incomplete_pool: int = 0
     """Incomplete episodes in setup B, stopped after PICK_UP_FOOD (series 3-4: ten)."""
     filtered: bool = False
@@ -176,6 +184,10 @@ def _check(config: SeriesConfig) -> None:
         raise ConfigError(f"forage series: every n must lie in 1..{pool} (the training pool)")
     if config.sets < 1 or config.runs < 1 or config.max_steps < 1 or config.n_food < 1:
         raise ConfigError("forage series: sets, runs, max_steps and n_food must be ≥ 1")
+    if config.training_setup not in ("A", "R"):
+        raise ConfigError(
+            f"forage series: training_setup must be 'A' or 'R', got {config.training_setup!r}"
+        )
     StateVariant(config.variant)
 
 
@@ -189,14 +201,15 @@ def _draw_set(pool: list[ExperienceFile], n: int, rng: np.random.Generator) -> l
 
 @lru_cache(maxsize=8)
 def _pool(
-    seed: int, complete: int, incomplete: int, variant: str, filtered: bool
+    seed: int, complete: int, incomplete: int, variant: str, filtered: bool, setup: str = "A"
 ) -> tuple[tuple[ExperienceFile, ...], dict[str, Any]]:
     """The experience files of the training pool and its summary (cached per process)."""
-    episodes = training_pool(seed, complete, incomplete)
+    episodes = training_pool(seed, complete, incomplete, setup)
     files = [e.experience(StateVariant(variant)) for e in episodes]
     if filtered:
         files = [f.unique() for f in files]
     summary = {
+        "setup": setup,
         "complete": complete,
         "incomplete": incomplete,
         "vectors_per_file_mean": float(np.mean([len(f) for f in files])),
@@ -211,14 +224,32 @@ def _votes(cfg: SeriesConfig) -> list[str]:
     return [cfg.vote]
 
 
+def _beside_setup(cfg: SeriesConfig) -> str | None:
+    """The training setup recalled beside, if any (``beside_setup``)."""
+    return None if cfg.beside_setup in (None, cfg.training_setup) else cfg.beside_setup
+
+
+#: A condition recalled from the ``beside_setup`` pool: ``SETUP_PREFIX + setup + "/" + rule``.
+SETUP_PREFIX = "setup="
+
+
 def tasks(config: SeriesConfig) -> list[TaskKey]:
-    """One task per (recall rule, n, set): the set's ``runs`` recall episodes."""
+    """One task per (recall rule, n, set): the set's ``runs`` recall episodes.
+
+    With ``beside_setup``, also one per (n, set) for ``vote`` on that setup's pool,
+    named ``setup=R/nearest/n=…``.
+    """
     _check(config)
     cfg = config.scaled()
     _check(cfg)
-    return [
+    keys = [
         TaskKey(f"{vote}/n={n}", s) for vote in _votes(cfg) for n in cfg.ns for s in range(cfg.sets)
     ]
+    setup = _beside_setup(cfg)
+    if setup is not None:
+        prefix = f"{SETUP_PREFIX}{setup}/{cfg.vote}"
+        keys += [TaskKey(f"{prefix}/n={n}", s) for n in cfg.ns for s in range(cfg.sets)]
+    return keys
 
 
 def run_task(config: SeriesConfig, key: TaskKey) -> dict[str, Any]:
@@ -230,10 +261,21 @@ def run_task(config: SeriesConfig, key: TaskKey) -> dict[str, Any]:
     recall rules (``paired``; (seed, n, s, r) without it).
     """
     cfg = config.scaled()
-    vote, _, n_text = key.condition.partition("/n=")
+    condition = key.condition
+    if condition.startswith(SETUP_PREFIX):
+        setup, _, condition = condition.removeprefix(SETUP_PREFIX).partition("/")
+        if setup != _beside_setup(cfg):
+            raise ConfigError(f"forage series: unknown condition {key.condition!r}")
+        cfg = replace(cfg, training_setup=setup)
+    vote, _, n_text = condition.partition("/n=")
     n, s = int(n_text), key.seed
     files, pool_summary = _pool(
-        cfg.seed, cfg.complete_pool, cfg.incomplete_pool, cfg.variant, cfg.filtered
+        cfg.seed,
+        cfg.complete_pool,
+        cfg.incomplete_pool,
+        cfg.variant,
+        cfg.filtered,
+        cfg.training_setup,
     )
     pool = list(files)
     set_rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, 3]))
@@ -256,8 +298,9 @@ def run_task(config: SeriesConfig, key: TaskKey) -> dict[str, Any]:
         world_seed = int(rng.integers(2**63 - 1))
         out = recall_episode(learner, scene, world_seed, rng, cfg.max_steps)
         value = score(out.correct, out.steps, penalty(out.total - out.collected, out.total))
-        # The teacher is deterministic in the scene: run it once, for the primary rule.
-        if cfg.teacher_steps and vote == cfg.vote:
+        # The teacher is deterministic in the scene: run it once, for the primary rule
+        # on the primary pool (the scenes do not depend on the pool).
+        if cfg.teacher_steps and key.condition == f"{config.vote}/n={n}":
             teacher.append(float(teacher_episode(scene, world_seed, cfg.max_steps).steps))
         rows.append(
             {
@@ -314,6 +357,11 @@ def paired_gains(
 def _summary(
     cfg: SeriesConfig, vote: str, by_key: dict[tuple[str, int], dict[str, Any]]
 ) -> dict[str, Any]:
+    """Per n: score, food, steps (and the teacher's, the paired gains) of condition ``vote``.
+
+    ``vote`` is the condition's name before ``/n=``: a recall rule, or
+    ``setup=R/nearest`` for the ``beside_setup`` pool.
+    """
     stats_rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, 77]))
     steps_rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, 78]))
     metrics: dict[str, Any] = {}
@@ -361,6 +409,20 @@ def collect(config: SeriesConfig, records: list[dict[str, Any]]) -> ExperimentRe
     votes = _votes(cfg)
     if len(votes) > 1:
         result_metrics["beyond"] = {"vote": votes[1], "by_n": _summary(cfg, votes[1], by_key)}
+    setup = _beside_setup(cfg)
+    if setup is not None:
+        prefix = f"{SETUP_PREFIX}{setup}/{cfg.vote}"
+        pool = next(
+            rec["pool"]
+            for k, rec in zip(keys, records, strict=True)
+            if k.condition.startswith(prefix)
+        )
+        result_metrics["spatial_variety"] = {
+            "setup": setup,
+            "vote": cfg.vote,
+            "pool": dict(pool),
+            "by_n": _summary(cfg, prefix, by_key),
+        }
     rows = [
         {k: v for k, v in row.items() if k != "possible"} for rec in records for row in rec["rows"]
     ]

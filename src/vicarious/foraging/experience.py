@@ -62,7 +62,8 @@ class ExperienceFile:
         vectors: (N, 8) state vectors of the learner, in ``variant``'s encoding.
         behaviours: (N,) the behaviour heard with each vector (``Behaviour`` values).
         variant: The state-vector variant.
-        setup: Training setup, ``"A"`` or ``"B"`` (GMMH §5).
+        setup: Training setup, ``"A"`` or ``"B"`` (GMMH §5), or ``"R"`` (random places,
+            beyond the paper).
         complete: Whether the episode ran to the end (setup B's stop at PICK_UP_FOOD).
         seed: The training episode's seed.
         filtered: Whether only unique (vector, behaviour) pairs are kept (GMMH §6, series 3).
@@ -94,8 +95,8 @@ class ExperienceFile:
         if unknown.size:
             row = int(unknown[0])
             raise DataError(f"{where}: row {row} has unknown behaviour {int(b[row])}")
-        if self.setup not in ("A", "B"):
-            raise DataError(f"{where}: setup must be 'A' or 'B', got {self.setup!r}")
+        if self.setup not in ("A", "B", "R"):
+            raise DataError(f"{where}: setup must be 'A', 'B' or 'R', got {self.setup!r}")
 
     def __len__(self) -> int:
         return int(self.vectors.shape[0])

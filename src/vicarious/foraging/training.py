@@ -84,14 +84,17 @@ def train_episode(
     stores the pair and executes the behaviour; both move (the teacher's step is
     decided first); then the learner corrects a little toward the teacher's pose.
     Setup A runs until the teacher has brought its food home; setup B stops once
-    PICK_UP_FOOD is over (the incomplete episodes of §5).
+    PICK_UP_FOOD is over (the incomplete episodes of §5). Setup R (beyond the paper)
+    places the robot and the food at random, drawn from ``seed``, and runs to the end
+    as A does: complete episodes with the "spatial variety" GMMH §7-§8 credit.
 
     Raises:
         ConfigError: for an unknown setup or a step cap below 1.
     """
     if max_steps < 1:
         raise ConfigError(f"train_episode: max_steps must be ≥ 1, got {max_steps}")
-    world = World(gmmh_training_scene(setup), seed=seed)
+    places = np.random.default_rng(np.random.SeedSequence([seed, 11])) if setup == "R" else None
+    world = World(gmmh_training_scene(setup, rng=places), seed=seed)
     teacher, learner = ForagingAgent(TEACHER), ForagingAgent(LEARNER)
     states: list[ForagingState] = []
     heard: list[Behaviour] = []
@@ -115,16 +118,23 @@ def train_episode(
         _correct(world)
     # Setup B's episodes are incomplete by design: they stop after PICK_UP_FOOD.
     return TrainingEpisode(
-        tuple(states), tuple(heard), setup, complete and setup == "A", seed, world.t
+        tuple(states), tuple(heard), setup, complete and setup != "B", seed, world.t
     )
 
 
 def training_pool(
-    seed: int, n_complete: int = 10, n_incomplete: int = 0
+    seed: int, n_complete: int = 10, n_incomplete: int = 0, complete_setup: str = "A"
 ) -> tuple[TrainingEpisode, ...]:
-    """The pool of training episodes: ``n_complete`` in setup A, ``n_incomplete`` in B."""
+    """The pool of training episodes: ``n_complete`` in ``complete_setup``, ``n_incomplete`` in B.
+
+    ``complete_setup`` is ``"A"`` (GMMH) or, beyond the paper, ``"R"`` (random places).
+    """
     seed = check_seed(seed, "training_pool")
+    if complete_setup not in ("A", "R"):
+        raise ConfigError(
+            f"training_pool: complete_setup must be 'A' or 'R', got {complete_setup!r}"
+        )
     seeds = np.random.SeedSequence([seed, 5]).generate_state(n_complete + n_incomplete)
-    out = [train_episode("A", int(s)) for s in seeds[:n_complete]]
+    out = [train_episode(complete_setup, int(s)) for s in seeds[:n_complete]]
     out += [train_episode("B", int(s)) for s in seeds[n_complete:]]
     return tuple(out)

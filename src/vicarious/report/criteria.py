@@ -117,6 +117,16 @@ def _forage_rows(doc: Doc) -> list[Row]:
             rows.append(
                 _stat(f"beyond, {beyond['vote']} recall, n={n}: score", None, ours["score"])
             )
+    variety = doc["metrics"].get("spatial_variety")
+    if variety:
+        where = f"beyond, training setup {variety['setup']}"
+        for n, ours in variety["by_n"].items():
+            food = f"{ours['collected']}/{ours['possible']}"
+            rows.append(_stat(f"{where}, n={n}: score ({food} food)", None, ours["score"]))
+            paired = ours.get("paired")
+            if paired:
+                label = f"{where}, n={n}: score gain over n={paired['vs_n']}, same scenes"
+                rows.append(_stat(label, None, paired["score_gain"]))
     return rows
 
 

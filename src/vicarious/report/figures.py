@@ -18,16 +18,25 @@ __all__ = ["plot_comparison", "plot_series"]
 def plot_series(path: str, series: int, metrics: dict[str, Any], paper: dict[str, Any]) -> None:
     """GMMH Figures 2–5: score against training episodes, error bars = 1 sd, food above."""
     fig, ax = plt.subplots(figsize=(6.0, 4.0), dpi=110)
-    blocks = [("ours (GMMH recall)", metrics["by_n"], "tab:blue")]
+    blocks = [("ours (GMMH recall)", metrics["by_n"], "tab:blue", "-")]
     if "beyond" in metrics:
         blocks.append(
-            (f"ours, {metrics['beyond']['vote']} (beyond)", metrics["beyond"]["by_n"], "tab:green")
+            (
+                f"ours, {metrics['beyond']['vote']} (beyond)",
+                metrics["beyond"]["by_n"],
+                "tab:green",
+                "-",
+            )
         )
-    for label, by_n, colour in blocks:
+    if "spatial_variety" in metrics:
+        variety = metrics["spatial_variety"]
+        label = f"ours, training setup {variety['setup']} (beyond)"
+        blocks.append((label, variety["by_n"], "tab:purple", "--"))
+    for label, by_n, colour, style in blocks:
         ns = [int(n) for n in by_n]
         means = [by_n[n]["score"]["mean"] for n in by_n]
         sds = [by_n[n]["score"]["std"] for n in by_n]
-        ax.errorbar(ns, means, yerr=sds, marker="o", capsize=4, label=label, color=colour)
+        ax.errorbar(ns, means, yerr=sds, marker="o", capsize=4, label=label, color=colour, ls=style)
         for n, m, key in zip(ns, means, by_n, strict=True):
             food = f"({by_n[key]['collected']}/{by_n[key]['possible']})"
             ax.annotate(

@@ -29,6 +29,7 @@ from vicarious.world.render import (
     write_gif,
 )
 from vicarious.world.scenes import (
+    TRAINING_SETUPS,
     VL_COLOURS,
     WALL_LENGTH,
     ch_demo1_scene,
@@ -47,6 +48,7 @@ from vicarious.world.world import CameraView, World, WorldState
 __all__ = [
     "COLOUR_RGB",
     "IDLE",
+    "TRAINING_SETUPS",
     "VL_COLOURS",
     "WALL_LENGTH",
     "Action",

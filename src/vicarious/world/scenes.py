@@ -81,25 +81,54 @@ def ch_vl_scene(
     )
 
 
+#: GMMH training setups: Figure 1's (A), robot and food swapped (B), and, beyond the
+#: paper, robot and food at random places (R) for the "spatial variety" of GMMH §7-§8.
+TRAINING_SETUPS = ("A", "B", "R")
+
+
 def gmmh_training_scene(
     setup: str = "A",
     *,
     food_type: FoodType = FoodType.LIFTABLE,
     motor_noise: float = C.MOTOR_NOISE_SIGMA,
+    rng: np.random.Generator | None = None,
 ) -> WorldConfig:
     """GMMH §5, Figure 1: teacher (robot 0) and learner (robot 1) in twin corridors.
 
     Setup A: home at one end, robot mid-corridor facing the far end, food at the far
-    end. Setup B swaps the robot and the food (spec §1).
+    end. Setup B swaps the robot and the food (spec §1). Setup R, beyond the paper:
+    the food and the robot (with its heading) drawn from ``rng`` as a recall scene
+    draws them (≥ 100 mm from home and each other), the same in both corridors.
 
     Raises:
-        ConfigError: for an unknown setup.
+        ConfigError: for an unknown setup, or setup R without ``rng``.
     """
-    if setup not in ("A", "B"):
-        raise ConfigError(f"GMMH training setup must be 'A' or 'B', got {setup!r}")
+    if setup not in TRAINING_SETUPS:
+        raise ConfigError(f"GMMH training setup must be one of {TRAINING_SETUPS}, got {setup!r}")
+    if setup == "R" and rng is None:
+        raise ConfigError("GMMH training setup 'R' draws its places: pass rng")
     arena = gmmh_twin_corridors()
     robots, objects = [], []
+    placed: tuple[float, float, float, float, float] | None = None
+    if setup == "R":
+        assert rng is not None  # checked above
+        first = arena.rooms[0]
+        assert first.home is not None
+        taken = [(first.home.cx, first.home.cy)]
+        fx, fy = random_free_point(rng, first, C.OBJECT_RADIUS, taken, RECALL_MIN_SPACING)
+        taken.append((fx, fy))
+        rx, ry = random_free_point(rng, first, C.ROBOT_RADIUS, taken, RECALL_MIN_SPACING)
+        theta = float(rng.uniform(-math.pi, math.pi))
+        # Offsets from the first corridor's corner, repeated in the twin.
+        placed = (rx - first.x0, ry - first.y0, theta, fx - first.x0, fy - first.y0)
     for k, (room, name) in enumerate(zip(arena.rooms, ("teacher", "learner"), strict=True)):
+        if placed is not None:
+            rx, ry, theta, fx, fy = placed
+            robots.append(RobotSpec(room.x0 + rx, room.y0 + ry, theta, k, name))
+            objects.append(
+                ObjectSpec(Colour.GREEN, room.x0 + fx, room.y0 + fy, Kind.FOOD, food_type, k)
+            )
+            continue
         cx = room.x0 + room.width / 2.0
         mid = room.y0 + room.height / 2.0
         far = room.y1 - 0.06
