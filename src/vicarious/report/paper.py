@@ -100,6 +100,14 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "the gain from more training is measured scene by scene.",
     ),
     (
+        "Training setups, and spatial variety beside them (GMMH §5, §7)",
+        "The complete files come from GMMH Figure 1's fixed setup A, and they barely vary "
+        "in simulation, so ten hold what one holds and series 1 and 2 stay flat. Beside "
+        "each series a second pool is trained with robot and food at random places "
+        "(setup R, beyond the paper) and recalled on the same sets and scenes: with it the "
+        "score rises with n in series 1-3, the 'spatial variety' GMMH §7-§8 credit.",
+    ),
+    (
         "Segmentation: TANGO adapted, one-to-one matching",
         "CH's induced segmenter is TANGO with window 4; our thresholds (ε = 0, t = 1.0, "
         "local-maximum rule) and the one-to-one boundary matching within 0 or ±2 samples "
