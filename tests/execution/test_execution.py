@@ -61,6 +61,18 @@ def test_observing_both_demonstrators_gives_nine_primed_operators(traces: list[T
         assert np.any(module.learner.weights_ != 0.0)
 
 
+def test_merging_repeats_primes_one_module_on_every_instance(traces: list[Trace]) -> None:
+    # The same demonstration twice: each step is seen twice, one operator per step.
+    merged = observe([traces[0], traces[0]], COLOURS, seed=0, merge_every=4)
+    single = observe([traces[0]], COLOURS, seed=0)
+    assert [op.name for op in merged.operators] == ["Op0", "Op1", "Op2", "Op3"]
+    assert merged.operators == single.operators  # identical instances share everything
+    for name, module in merged.modules.items():
+        assert module.primed[1] == 2 * single.modules[name].primed[1]
+    with pytest.raises(ConfigError, match="merge_every=3"):
+        observe([traces[0], traces[0]], COLOURS, seed=0, merge_every=3)
+
+
 def test_a_demonstration_without_step_signals_has_no_segments(traces: list[Trace]) -> None:
     silent = dataclasses.replace(traces[0], signal=np.zeros_like(traces[0].signal))
     with pytest.raises(DataError, match="never signalled"):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import pytest
@@ -17,8 +18,10 @@ from vicarious.experiments.wall_building import (
     WallBuildingConfig,
     WallOptions,
     collect,
+    learn_from,
     run_task,
     tasks,
+    watch_one_cycle,
 )
 from vicarious.report.criteria import COMPARE
 
@@ -54,7 +57,10 @@ def test_a_task_is_the_same_each_time() -> None:
     config = WallBuildingConfig(quick=True, max_time=300.0)
     key = TaskKey("improved", 0)
     assert run_task(config, key) == run_task(config, key)
-    assert tasks(config) == [TaskKey(name, 0) for name in CONDITIONS]
+    names = [*CONDITIONS, "improved-watched-2"]
+    assert tasks(config) == [TaskKey(name, 0) for name in names]
+    alone = WallBuildingConfig(quick=True, watched_beside=0)
+    assert [key.condition for key in tasks(alone)] == list(CONDITIONS)
 
 
 def test_bad_settings_are_clear_errors() -> None:
@@ -70,12 +76,33 @@ def test_bad_settings_are_clear_errors() -> None:
         WallOptions(effectors="wheels")
     with pytest.raises(ConfigError, match="priming must be one of"):
         WallOptions(priming="telepathy")
+    with pytest.raises(ConfigError, match="watched must be"):
+        WallOptions(watched=0)
+    with pytest.raises(ConfigError, match="watched_beside"):
+        tasks(WallBuildingConfig(watched_beside=9))
+
+
+def test_two_watched_cycles_make_one_operator_per_step_of_what_both_share() -> None:
+    config = WallBuildingConfig(quick=True)
+    trace = watch_one_cycle(config, 0, cycles=2)
+    single = learn_from(trace, IMPROVED, 0)
+    assert len(single.operators) == 10  # CH: one operator per segment
+    merged = learn_from(trace, dataclasses.replace(IMPROVED, watched=2), 0)
+    assert [op.name for op in merged.operators] == [f"Op{k}" for k in range(5)]
+    assert set(merged.modules) == {f"Op{k}" for k in range(5)}
+    for k, op in enumerate(merged.operators):
+        first, second = single.operators[k], single.operators[k + 5]
+        assert op.pre == first.pre & second.pre
+        assert op.add == first.add & second.add
+        assert op.delete == op.pre - op.add
+    with pytest.raises(ConfigError, match="whole cycles"):
+        learn_from(watch_one_cycle(config, 0), dataclasses.replace(IMPROVED, watched=2), 0)
 
 
 def test_the_ablation_takes_out_one_part_at_a_time() -> None:
     config = WallBuildingConfig(quick=True, max_time=200.0, ablation=True)
     names = [key.condition for key in tasks(config)]
-    assert names == [*CONDITIONS, *ABLATIONS]
+    assert names == [*CONDITIONS, "improved-watched-2", *ABLATIONS]
     for name, options in ABLATIONS.items():
         changed = {
             f

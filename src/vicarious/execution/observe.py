@@ -108,6 +108,7 @@ def observe(
     shaping: float = 0.0,
     effectors: str = "all",
     priming: str = "point",
+    merge_every: int = 0,
 ) -> Observed:
     """Watch each demonstration; learn an operator and prime a module per segment.
 
@@ -135,10 +136,18 @@ def observe(
             taking last before the signal (``replay.infer_primitives``), as
             ``WatkinsQLambda.prime(action=…)`` does; a signal with no primitive seen
             before it, or one the module does not drive, primes every primitive.
+        merge_every: Beyond the paper (CH §6 leaves "merging multiple operators into
+            one" to future work): segments k, k + merge_every, k + 2·merge_every, … show
+            the same step, repeated; they make one operator ``Op{k}`` whose
+            preconditions and effects are those all its instances share (Wang's
+            refinement "through resolving multiple instances", CH §3.3), and one module
+            primed (and replayed) on every instance. 0, the default, is CH's one
+            operator per segment.
 
     Raises:
         DataError: for a demonstration with no segments.
-        ConfigError: for a negative ``replay``, an unknown ``effectors`` or ``priming``.
+        ConfigError: for a negative ``replay``, an unknown ``effectors`` or ``priming``,
+            or a ``merge_every`` that does not divide the segments into whole repeats.
     """
     if priming not in PRIMINGS:
         raise ConfigError(f"observe: priming must be one of {PRIMINGS}, got {priming!r}")
@@ -160,26 +169,56 @@ def observe(
         for span in segments_of(trace, cuts):
             segs.append((conditions_at(trace, span[0]), conditions_at(trace, span[-1])))
             spans.append((trace, span))
-    operators = OperatorLearner().fit(segs).operators_
+    operators = list(OperatorLearner().fit(segs).operators_)
+    groups = [[k] for k in range(len(operators))]
+    if merge_every:
+        if merge_every < 0 or len(operators) % merge_every:
+            raise ConfigError(
+                f"observe: merge_every={merge_every} does not divide the {len(operators)} "
+                "segments into whole repeats"
+            )
+        groups = [list(range(k, len(operators), merge_every)) for k in range(merge_every)]
+        operators = [_merged(f"Op{k}", [operators[i] for i in g]) for k, g in enumerate(groups)]
     modules: dict[str, ReactiveModule] = {}
     sources: dict[str, tuple[str, str]] = {}
     seeds = np.random.SeedSequence([check_seed(seed, "observe"), 11]).generate_state(len(operators))
-    for op, (trace, span), s in zip(operators, spans, seeds, strict=True):
-        primitives = ALL_PRIMITIVES if effectors == "all" else observed_primitives(trace, span)
+    for op, group, s in zip(operators, groups, seeds, strict=True):
+        shown = [spans[i] for i in group]
+        primitives = (
+            ALL_PRIMITIVES
+            if effectors == "all"
+            else tuple(sorted({p for t, sp in shown for p in observed_primitives(t, sp)}))
+        )
         module = ReactiveModule.create(
             op.name, sensor, int(s), shaping=shaping, primitives=primitives
         )
-        world = trace.world_at(span[0])
-        robot = trace.demonstrator_robot
-        seen = infer_primitives(trace, span) if priming == "action" else []
-        for t in span:
-            if trace.signal[t] < 0:
-                trace.world_at(t, world)
-                module.prime(module.sense(world, robot), -1, _seen_action(module, seen, t))
-        trace.world_at(span[-1], world)
-        module.prime(module.sense(world, robot), +1, _seen_action(module, seen, span[-1]))
-        if replay:
-            replay_segment(module, trace, span, world, replay)
-        modules[op.name] = module
+        for trace, span in shown:
+            _learn_from_segment(module, trace, span, priming, replay)
+        trace, span = shown[0]
         sources[op.name] = (trace.scenario, trace.label_at(span[-1]))
-    return Observed(operators, modules, sources)
+        modules[op.name] = module
+    return Observed(tuple(operators), modules, sources)
+
+
+def _merged(name: str, instances: list[Operator]) -> Operator:
+    """One operator from instances of the same step: what they all require and achieve."""
+    pre = frozenset.intersection(*(op.pre for op in instances))
+    add = frozenset.intersection(*(op.add for op in instances))
+    return Operator(name, pre, add, pre - add)
+
+
+def _learn_from_segment(
+    module: ReactiveModule, trace: Trace, span: range, priming: str, replay: int
+) -> None:
+    """Prime ``module`` at the segment's signals (CH §3.2) and replay it ``replay`` times."""
+    world = trace.world_at(span[0])
+    robot = trace.demonstrator_robot
+    seen = infer_primitives(trace, span) if priming == "action" else []
+    for t in span:
+        if trace.signal[t] < 0:
+            trace.world_at(t, world)
+            module.prime(module.sense(world, robot), -1, _seen_action(module, seen, t))
+    trace.world_at(span[-1], world)
+    module.prime(module.sense(world, robot), +1, _seen_action(module, seen, span[-1]))
+    if replay:
+        replay_segment(module, trace, span, world, replay)

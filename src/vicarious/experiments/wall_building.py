@@ -42,6 +42,7 @@ from vicarious.execution import (
     WallSensor,
     observe,
     record_run,
+    segments_of,
 )
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.experiments.demonstrators import run_demonstration
@@ -52,7 +53,14 @@ from vicarious.perception import (
     wall_condition_vocabulary,
     wall_conditions,
 )
-from vicarious.world import Colour, World, WorldConfig, ch_wall_scene, compose_panels
+from vicarious.world import (
+    WALL_LENGTH,
+    Colour,
+    World,
+    WorldConfig,
+    ch_wall_scene,
+    compose_panels,
+)
 from vicarious.world import constants as WC
 
 __all__ = [
@@ -98,6 +106,10 @@ class WallOptions:
     priming: str = "point"
     """How a signal primes a module (``observe``): every primitive (``point``, CH) or the
     one the demonstrator was seen taking (``action``)."""
+    watched: int = 1
+    """Cycles watched (CH §4.3: one). Beyond the paper, more: the same step seen in
+    each cycle makes one operator of what all its instances share and one module
+    primed on all of them (``observe(merge_every=…)``)."""
 
     def __post_init__(self) -> None:
         check_step_options("wall-building", self.guard, self.effectors, self.priming)
@@ -105,6 +117,10 @@ class WallOptions:
             raise ConfigError(f"wall-building: success must be one of {SUCCESS_TESTS}")
         if self.replay < 0 or not self.shaping >= 0:
             raise ConfigError(f"wall-building: replay and shaping must be ≥ 0, got {self}")
+        if not 1 <= self.watched <= WALL_LENGTH:
+            raise ConfigError(
+                f"wall-building: watched must be 1-{WALL_LENGTH} cycles, got {self.watched}"
+            )
 
 
 #: The improved imitator (our choice, measured beside the faithful one): 10 replay
@@ -156,11 +172,18 @@ class WallBuildingConfig:
     """An imitator gives up after this many simulated seconds."""
     ablation: bool = False
     """Also run the improved imitator with each of its parts taken out (``ABLATIONS``)."""
+    watched_beside: int = 2
+    """Also run the improved imitator after watching this many cycles instead of one
+    (``WallOptions.watched``), as condition ``improved-watched-N``; 1 or 0: not."""
 
     @property
     def conditions(self) -> dict[str, WallOptions | None]:
         """The conditions this config runs, in order."""
-        return {**CONDITIONS, **ABLATIONS} if self.ablation else dict(CONDITIONS)
+        out: dict[str, WallOptions | None] = dict(CONDITIONS)
+        if self.watched_beside > 1:
+            watched = dataclasses.replace(IMPROVED, watched=self.watched_beside)
+            out[f"improved-watched-{self.watched_beside}"] = watched
+        return {**out, **ABLATIONS} if self.ablation else out
 
     @property
     def n_runs(self) -> int:
@@ -175,6 +198,10 @@ class WallBuildingConfig:
 
 def _check(config: WallBuildingConfig) -> None:
     check_imitator_settings("wall-building", config)
+    if not 0 <= config.watched_beside <= WALL_LENGTH:
+        raise ConfigError(
+            f"wall-building: watched_beside must be 0-{WALL_LENGTH}, got {config.watched_beside}"
+        )
 
 
 def _seeded(config: WallBuildingConfig, purpose: int, k: int) -> tuple[WorldConfig, int]:
@@ -183,12 +210,14 @@ def _seeded(config: WallBuildingConfig, purpose: int, k: int) -> tuple[WorldConf
     return scene, int(rng.integers(2**63 - 1))
 
 
-def watch_one_cycle(config: WallBuildingConfig, k: int) -> Trace:
-    """Run k's demonstration: the builder places one block (CH §4.3: "through one cycle")."""
+def watch_one_cycle(config: WallBuildingConfig, k: int, cycles: int = 1) -> Trace:
+    """Run k's demonstration: the builder places one block (CH §4.3: "through one cycle").
+
+    ``cycles`` > 1 (beyond the paper) watches it place that many.
+    """
     scene, world_seed = _seeded(config, 61, k)
-    return record(
-        scene, wall_builder(cycles=1), seed=world_seed, max_steps=DEMO_MAX_STEPS, scenario="ch-wall"
-    )
+    builder = wall_builder(cycles=cycles)
+    return record(scene, builder, seed=world_seed, max_steps=DEMO_MAX_STEPS, scenario="ch-wall")
 
 
 def build_scene(config: WallBuildingConfig, k: int) -> tuple[WorldConfig, int]:
@@ -197,7 +226,13 @@ def build_scene(config: WallBuildingConfig, k: int) -> tuple[WorldConfig, int]:
 
 
 def learn_from(trace: Trace, options: WallOptions, seed: int) -> Observed:
-    """The imitator's operators and modules from one watched cycle."""
+    """The imitator's operators and modules from the watched cycles (``options.watched``)."""
+    steps, rest = divmod(len(segments_of(trace)), options.watched)
+    if rest:
+        raise ConfigError(
+            f"wall-building: the demonstration shows {len(segments_of(trace))} steps, not "
+            f"{options.watched} whole cycles"
+        )
     return observe(
         [trace],
         WallSensor(),
@@ -207,6 +242,7 @@ def learn_from(trace: Trace, options: WallOptions, seed: int) -> Observed:
         shaping=options.shaping,
         effectors=options.effectors,
         priming=options.priming,
+        merge_every=steps if options.watched > 1 else 0,
     )
 
 
@@ -218,7 +254,7 @@ def imitator_for(
 ) -> SequenceImitator:
     """Run k's imitator with ``options``, its modules primed by run k's watched cycle."""
     seed = int(np.random.SeedSequence([config.seed, 63, k]).generate_state(1)[0])
-    observed = learn_from(watch_one_cycle(config, k), options, seed)
+    observed = learn_from(watch_one_cycle(config, k, options.watched), options, seed)
     return SequenceImitator(
         observed,
         wall_complete,

@@ -526,9 +526,10 @@ def _wall_rows(doc: Doc) -> list[Row]:
         ]
     for name, c in m.items():
         if name.startswith("improved-"):
+            kind = "beside" if name.startswith("improved-watched-") else "ablation"
             rows.append(
                 Row(
-                    f"ablation {name}: walls completed; median s (unfinished at the cap)",
+                    f"{kind} {name}: walls completed; median s (unfinished at the cap)",
                     None,
                     f"{c['succeeded']}/{c['runs']}; {c['median_s_failures_at_cap']:.0f}",
                 )
