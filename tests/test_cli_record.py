@@ -101,6 +101,22 @@ def test_imitate_a_wall_builder(tmp_path: Path, capsys: pytest.CaptureFixture[st
     assert "run index" in capsys.readouterr().err
 
 
+def test_imitate_a_wall_builder_that_watched_two_cycles(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    run = tmp_path / "wall2"
+    args = ["imitate", "--task", "wall-building", "--imitator", "improved", "--watched", "2"]
+    assert main([*args, "--max-time", "200", "--out", str(run)]) == 0
+    assert "improved-watched-2 imitator" in capsys.readouterr().out
+    log = load_events(run)
+    assert log is not None and log.plans() == [("Op0", "Op1", "Op2", "Op3", "Op4")]
+    for bad in (["--watched", "2"], [*args[1:5], "--watched", "9"]):
+        assert main(["imitate", *bad, "--out", str(tmp_path / "bad")]) == 2
+        err = capsys.readouterr().err
+        assert "--watched" in err and err.count("\n") == 1
+    assert not (tmp_path / "bad").exists()
+
+
 def test_imitate_the_improved_full_planning_imitator(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

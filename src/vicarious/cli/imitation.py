@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 from pathlib import Path
 from typing import Any
@@ -17,6 +18,7 @@ from vicarious.experiments.full_planning import (
     record_imitator_run,
 )
 from vicarious.experiments.wall_building import WallBuildingConfig, record_wall_run
+from vicarious.world import WALL_LENGTH
 
 __all__ = ["add_commands"]
 
@@ -39,6 +41,13 @@ def add_commands(sub: Any) -> None:
         default="faithful",
         help="CH's imitator or the improved one of the task (docs/execution.md; default faithful)",
     )
+    cmd.add_argument(
+        "--watched",
+        type=int,
+        default=1,
+        help="wall-building, improved imitator: cycles watched before building (default 1, "
+        "CH §4.3; more merge each step's instances, beyond the paper)",
+    )
     cmd.add_argument("--out", type=Path, required=True, help="run directory to write")
     cmd.add_argument("--seed", type=seed, default=0, help="the experiment's root seed (default 0)")
     cmd.add_argument(
@@ -58,10 +67,18 @@ def add_commands(sub: Any) -> None:
 def _imitate(args: argparse.Namespace) -> None:
     if args.every < 1:
         raise ConfigError(f"imitate: --every must be ≥ 1, got {args.every}")
+    if args.watched != 1 and (args.task, args.imitator) != ("wall-building", "improved"):
+        raise ConfigError("imitate: --watched is for --task wall-building --imitator improved")
     if args.task == "wall-building":
         wall = WallBuildingConfig(seed=args.seed, max_time=args.max_time)
-        outcome, trace = record_wall_run(wall, args.run, args.imitator)
-        what = f"{args.imitator} imitator"
+        condition = args.imitator
+        if args.watched != 1:
+            if not 1 <= args.watched <= WALL_LENGTH:
+                raise ConfigError(f"imitate: --watched must be 1-{WALL_LENGTH}, got {args.watched}")
+            wall = dataclasses.replace(wall, watched_beside=args.watched)
+            condition = f"improved-watched-{args.watched}"
+        outcome, trace = record_wall_run(wall, args.run, condition)
+        what = f"{condition} imitator"
         done = "built the wall"
     else:
         config = FullPlanningConfig(seed=args.seed, max_time=args.max_time)
