@@ -136,7 +136,7 @@ def observe(
             taking last before the signal (``replay.infer_primitives``), as
             ``WatkinsQLambda.prime(action=…)`` does; a signal with no primitive seen
             before it, or one the module does not drive, primes every primitive.
-        merge_every: Beyond the paper (CH §6 leaves "merging multiple operators into
+        merge_every: Beyond the paper (CH §5 leaves "merging multiple operators into
             one" to future work): segments k, k + merge_every, k + 2·merge_every, … show
             the same step, repeated; they make one operator ``Op{k}`` whose
             preconditions and effects are those all its instances share (Wang's
