@@ -9,6 +9,8 @@ from pettingzoo.test import parallel_api_test, parallel_seed_test
 from vicarious.behaviours import correct_behaviour
 from vicarious.envs import forage_pair_v0
 from vicarious.errors import ActionError, ConfigError
+from vicarious.foraging import train_episode
+from vicarious.world import World
 
 
 def test_parallel_api() -> None:
@@ -42,6 +44,20 @@ def test_learner_hears_the_teachers_shout_and_both_forage() -> None:
         if "learner" in infos and "teacher" in actions:
             assert infos["learner"]["heard"] == shout
     assert collected["teacher"] == 1.0
+
+
+def test_setup_r_draws_the_places_of_train_episode_from_each_reset_seed() -> None:
+    parallel_api_test(forage_pair_v0.parallel_env(setup="R", max_steps=150), num_cycles=200)
+    env = forage_pair_v0.parallel_env(setup="R")
+    obs, _ = env.reset(seed=4)
+    np.testing.assert_array_equal(obs["teacher"], obs["learner"])  # twin places
+    episode = train_episode("R", 4)
+    assert env.world.robots[1].pose == pytest.approx(World(env.config, seed=4).robots[1].pose)
+    np.testing.assert_allclose(obs["learner"], episode.states[0].vector(), rtol=0, atol=1e-6)
+    again, _ = env.reset()  # no seed: the same places again
+    np.testing.assert_array_equal(again["learner"], obs["learner"])
+    other, _ = env.reset(seed=5)
+    assert not np.array_equal(other["learner"], obs["learner"])
 
 
 def test_replay() -> None:

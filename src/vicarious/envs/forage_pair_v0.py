@@ -19,7 +19,7 @@ from vicarious.behaviours import Behaviour, ForagingAgent, correct_behaviour
 from vicarious.envs.forage import state_space
 from vicarious.errors import ActionError, ConfigError
 from vicarious.perception import StateVariant
-from vicarious.world import Action, World, gmmh_training_scene
+from vicarious.world import Action, World, gmmh_training_scene, training_places_rng
 from vicarious.world import constants as WC
 
 __all__ = ["AGENTS", "ForagePairEnv", "env", "parallel_env"]
@@ -35,7 +35,9 @@ class ForagePairEnv(ParallelEnv[str, Obs, int]):  # type: ignore[misc]
     """Teacher (robot 0) and learner (robot 1) in twin corridors, stepped together.
 
     Args:
-        setup: ``"A"`` (robot mid-corridor, food at the far end) or ``"B"`` (swapped).
+        setup: ``"A"`` (robot mid-corridor, food at the far end), ``"B"`` (swapped), or
+            ``"R"`` (beyond the paper: robot and food at random places, drawn anew by
+            each ``reset(seed=…)`` as ``train_episode("R", seed)`` draws them).
         max_steps: Step limit.
         variant: ``"euclidean"`` or ``"discretised"`` state vector.
         motor_noise: Wheel noise of the world.
@@ -57,7 +59,9 @@ class ForagePairEnv(ParallelEnv[str, Obs, int]):  # type: ignore[misc]
         motor_noise: float = WC.MOTOR_NOISE_SIGMA,
         render_mode: str | None = None,
     ) -> None:
-        self.config = gmmh_training_scene(setup, motor_noise=motor_noise)
+        self.setup, self.motor_noise = setup, motor_noise
+        places = training_places_rng(0) if setup == "R" else None
+        self.config = gmmh_training_scene(setup, motor_noise=motor_noise, rng=places)
         if max_steps < 1:
             raise ConfigError(f"forage_pair_v0: max_steps must be ≥ 1, got {max_steps}")
         try:
@@ -93,8 +97,14 @@ class ForagePairEnv(ParallelEnv[str, Obs, int]):  # type: ignore[misc]
     def reset(
         self, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[dict[str, Obs], dict[str, dict[str, Any]]]:
-        """Start a training episode; ``seed`` seeds the world."""
+        """Start a training episode; ``seed`` seeds the world (and setup R's places).
+
+        Without a seed the episode starts again from the same places.
+        """
         if seed is not None:
+            if self.setup == "R":
+                places = training_places_rng(seed)
+                self.config = gmmh_training_scene("R", motor_noise=self.motor_noise, rng=places)
             self.world = World(self.config, seed=seed)
         else:
             self.world.reset()

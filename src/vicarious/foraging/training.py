@@ -11,7 +11,7 @@ from vicarious.behaviours import Behaviour, ForagingAgent, correct_behaviour
 from vicarious.errors import ConfigError, check_seed
 from vicarious.foraging.experience import ExperienceFile, encode
 from vicarious.perception import ForagingState, StateVariant
-from vicarious.world import World, gmmh_training_scene
+from vicarious.world import World, gmmh_training_scene, training_places_rng
 
 __all__ = [
     "CORRECTION_ANGLE",
@@ -93,7 +93,7 @@ def train_episode(
     """
     if max_steps < 1:
         raise ConfigError(f"train_episode: max_steps must be ≥ 1, got {max_steps}")
-    places = np.random.default_rng(np.random.SeedSequence([seed, 11])) if setup == "R" else None
+    places = training_places_rng(seed) if setup == "R" else None
     world = World(gmmh_training_scene(setup, rng=places), seed=seed)
     teacher, learner = ForagingAgent(TEACHER), ForagingAgent(LEARNER)
     states: list[ForagingState] = []

@@ -39,6 +39,7 @@ from vicarious.world.scenes import (
     gmmh_recall_scene,
     gmmh_training_scene,
     random_free_point,
+    training_places_rng,
     wall_markers,
     wall_slots,
 )
@@ -84,6 +85,7 @@ __all__ = [
     "gmmh_twin_corridors",
     "random_free_point",
     "render_world",
+    "training_places_rng",
     "wall_markers",
     "wall_slots",
     "with_side_panel",

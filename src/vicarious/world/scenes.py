@@ -86,6 +86,14 @@ def ch_vl_scene(
 TRAINING_SETUPS = ("A", "B", "R")
 
 
+def training_places_rng(seed: int) -> np.random.Generator:
+    """The generator that draws setup R's places for an episode with world seed ``seed``.
+
+    A stream of its own, (seed, 11), so the places do not take numbers from the world's.
+    """
+    return np.random.default_rng(np.random.SeedSequence([seed, 11]))
+
+
 def gmmh_training_scene(
     setup: str = "A",
     *,
