@@ -111,6 +111,8 @@ def test_a_spatial_variety_pool_learns_from_other_files() -> None:
 def test_unknown_training_setups_are_config_errors() -> None:
     with pytest.raises(ConfigError, match="training_setup"):
         tasks(Series3Config(quick=True, training_setup="B"))
+    with pytest.raises(ConfigError, match="beside_setup"):
+        tasks(Series3Config(quick=True, beside_setup="B"))
     key = tasks(Series3Config(quick=True))[0]
     bad = type(key)("setup=Q/nearest/n=1", 0)
     with pytest.raises(ConfigError, match="unknown condition"):

@@ -17,6 +17,7 @@ from vicarious.errors import ConfigError
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.experiments.stats import summarise
 from vicarious.foraging import (
+    COMPLETE_SETUPS,
     PENALTIES,
     VOTES,
     ExperienceFile,
@@ -184,10 +185,14 @@ def _check(config: SeriesConfig) -> None:
         raise ConfigError(f"forage series: every n must lie in 1..{pool} (the training pool)")
     if config.sets < 1 or config.runs < 1 or config.max_steps < 1 or config.n_food < 1:
         raise ConfigError("forage series: sets, runs, max_steps and n_food must be ≥ 1")
-    if config.training_setup not in ("A", "R"):
-        raise ConfigError(
-            f"forage series: training_setup must be 'A' or 'R', got {config.training_setup!r}"
-        )
+    for field, value in (
+        ("training_setup", config.training_setup),
+        ("beside_setup", config.beside_setup),
+    ):
+        if value not in COMPLETE_SETUPS and not (field == "beside_setup" and value is None):
+            raise ConfigError(
+                f"forage series: {field} must be one of {COMPLETE_SETUPS}, got {value!r}"
+            )
     StateVariant(config.variant)
 
 

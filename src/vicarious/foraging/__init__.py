@@ -18,6 +18,7 @@ from vicarious.foraging.storage import (
     save_experience,
 )
 from vicarious.foraging.training import (
+    COMPLETE_SETUPS,
     CORRECTION_ANGLE,
     CORRECTION_STEP,
     TrainingEpisode,
@@ -26,6 +27,7 @@ from vicarious.foraging.training import (
 )
 
 __all__ = [
+    "COMPLETE_SETUPS",
     "CORRECTION_ANGLE",
     "CORRECTION_STEP",
     "DISTANCE_SCALE",

@@ -14,6 +14,7 @@ from vicarious.perception import ForagingState, StateVariant
 from vicarious.world import World, gmmh_training_scene, training_places_rng
 
 __all__ = [
+    "COMPLETE_SETUPS",
     "CORRECTION_ANGLE",
     "CORRECTION_STEP",
     "TrainingEpisode",
@@ -25,6 +26,8 @@ __all__ = [
 #: "so small that are not even visually observed" (GMMH §5).
 CORRECTION_STEP = 0.002
 CORRECTION_ANGLE = math.radians(2.0)
+#: Setups whose episodes run to the end: GMMH's A and, beyond the paper, R.
+COMPLETE_SETUPS = ("A", "R")
 #: A training episode is cut off after this many steps (our choice).
 TRAINING_MAX_STEPS = 3000
 TEACHER, LEARNER = 0, 1
