@@ -13,14 +13,14 @@ from vicarious.experiments.wall_building import (
     WallBuildingConfig,
     WallOptions,
     learn_from,
-    watch_one_cycle,
+    watch_cycles,
 )
 from vicarious.perception import wall_conditions
 
 
 @pytest.fixture(scope="module")
 def cycle() -> Trace:
-    return watch_one_cycle(WallBuildingConfig(), 0)
+    return watch_cycles(WallBuildingConfig(), 0)
 
 
 def test_the_demonstrators_primitives_are_read_off_its_motion(cycle: Trace) -> None:

@@ -18,7 +18,7 @@ from vicarious.experiments.wall_building import (
     build_scene,
     imitator_for,
     learn_from,
-    watch_one_cycle,
+    watch_cycles,
 )
 from vicarious.perception import is_gripper_condition, wall_complete, wall_conditions
 from vicarious.planning import Operator
@@ -29,7 +29,7 @@ CONFIG = WallBuildingConfig(max_time=1500.0)
 
 @pytest.fixture(scope="module")
 def cycle() -> Trace:
-    return watch_one_cycle(CONFIG, 0)
+    return watch_cycles(CONFIG, 0)
 
 
 def test_one_cycle_gives_the_five_steps_of_section_4_3(cycle: Trace) -> None:

@@ -21,7 +21,7 @@ from vicarious.experiments.wall_building import (
     learn_from,
     run_task,
     tasks,
-    watch_one_cycle,
+    watch_cycles,
 )
 from vicarious.report.criteria import COMPARE
 
@@ -84,7 +84,7 @@ def test_bad_settings_are_clear_errors() -> None:
 
 def test_two_watched_cycles_make_one_operator_per_step_of_what_both_share() -> None:
     config = WallBuildingConfig(quick=True)
-    trace = watch_one_cycle(config, 0, cycles=2)
+    trace = watch_cycles(config, 0, cycles=2)
     single = learn_from(trace, IMPROVED, 0)
     assert len(single.operators) == 10  # CH: one operator per segment
     merged = learn_from(trace, dataclasses.replace(IMPROVED, watched=2), 0)
@@ -96,7 +96,7 @@ def test_two_watched_cycles_make_one_operator_per_step_of_what_both_share() -> N
         assert op.add == first.add & second.add
         assert op.delete == op.pre - op.add
     with pytest.raises(ConfigError, match="whole cycles"):
-        learn_from(watch_one_cycle(config, 0), dataclasses.replace(IMPROVED, watched=2), 0)
+        learn_from(watch_cycles(config, 0), dataclasses.replace(IMPROVED, watched=2), 0)
 
 
 def test_the_ablation_takes_out_one_part_at_a_time() -> None:

@@ -77,7 +77,7 @@ __all__ = [
     "run",
     "run_task",
     "tasks",
-    "watch_one_cycle",
+    "watch_cycles",
 ]
 
 #: Step cap of the one-cycle demonstration and of the demonstrator's whole wall.
@@ -210,10 +210,10 @@ def _seeded(config: WallBuildingConfig, purpose: int, k: int) -> tuple[WorldConf
     return scene, int(rng.integers(2**63 - 1))
 
 
-def watch_one_cycle(config: WallBuildingConfig, k: int, cycles: int = 1) -> Trace:
-    """Run k's demonstration: the builder places one block (CH §4.3: "through one cycle").
+def watch_cycles(config: WallBuildingConfig, k: int, cycles: int = 1) -> Trace:
+    """Run k's demonstration: the builder places ``cycles`` blocks.
 
-    ``cycles`` > 1 (beyond the paper) watches it place that many.
+    CH §4.3 watches "through one cycle", the default; more is beyond the paper.
     """
     scene, world_seed = _seeded(config, 61, k)
     builder = wall_builder(cycles=cycles)
@@ -254,7 +254,7 @@ def imitator_for(
 ) -> SequenceImitator:
     """Run k's imitator with ``options``, its modules primed by run k's watched cycle."""
     seed = int(np.random.SeedSequence([config.seed, 63, k]).generate_state(1)[0])
-    observed = learn_from(watch_one_cycle(config, k, options.watched), options, seed)
+    observed = learn_from(watch_cycles(config, k, options.watched), options, seed)
     return SequenceImitator(
         observed,
         wall_complete,
