@@ -52,6 +52,15 @@ def test_run_unsets_an_optional_field_with_none(tmp_path: Path) -> None:
     assert main([*args, "--set", "priming=none"]) == 2
 
 
+def test_run_sets_an_optional_field_whose_default_is_none(tmp_path: Path) -> None:
+    # forage-series4's compare_vote is ``str | None = None``: the annotation gives the type.
+    args = ["run", "forage-series4", "--quick", "--out", str(tmp_path)]
+    assert main([*args, "--set", "compare_vote=knn", "--set", "beside_setup=none"]) == 0
+    doc = json.loads((tmp_path / "forage-series4" / "results.json").read_text())
+    assert doc["config"]["compare_vote"] == "knn" and doc["metrics"]["beyond"]["vote"] == "knn"
+    assert "spatial_variety" not in doc["metrics"]
+
+
 def test_unknown_experiment_is_one_line_and_status_2(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["run", "no-such-thing"]) == 2
     err = capsys.readouterr().err

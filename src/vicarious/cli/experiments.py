@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import typing
 from pathlib import Path
 from typing import Any
 
@@ -51,8 +52,18 @@ def _list(args: argparse.Namespace) -> None:
 _KINDS = {"bool": "true or false", "int": "an integer", "float": "a number", "tuple": "a JSON list"}
 
 
+def _field_kind(config_type: type, name: str, default: object) -> type:
+    """The type a ``--set`` value must have: the default's, or, for a default of None,
+    the annotation's other member (``compare_vote: str | None = None`` takes a str)."""
+    if default is not None:
+        return type(default)
+    hint = typing.get_type_hints(config_type)[name]
+    members = [typing.get_origin(t) or t for t in typing.get_args(hint) if t is not type(None)]
+    return members[0] if len(members) == 1 and isinstance(members[0], type) else type(None)
+
+
 def _setting(exp_name: str, config_type: type, item: str) -> tuple[str, object]:
-    """``NAME=VALUE`` as a config field and a value of the field's default's type."""
+    """``NAME=VALUE`` as a config field and a value of the field's type."""
     name, sep, text = item.partition("=")
     if not sep or not name:
         raise ConfigError(f"run {exp_name}: --set takes NAME=VALUE, got {item!r}")
@@ -62,27 +73,28 @@ def _setting(exp_name: str, config_type: type, item: str) -> tuple[str, object]:
     default = fields[name].default
     if text in ("none", "null") and "None" in str(fields[name].type):
         return name, None  # an optional field (e.g. beside=none): leave it unset
+    kind = _field_kind(config_type, name, default)
     try:
         value: object = json.loads(text)
     except json.JSONDecodeError:
         value = text
-    if isinstance(default, bool):
+    if kind is bool:
         ok = isinstance(value, bool)
-    elif isinstance(default, int):
+    elif kind is int:
         ok = isinstance(value, int) and not isinstance(value, bool)
-    elif isinstance(default, float):
+    elif kind is float:
         ok = isinstance(value, int | float) and not isinstance(value, bool)
         value = float(value) if ok else value  # type: ignore[arg-type]
-    elif isinstance(default, str):
+    elif kind is str:
         ok, value = True, text
-    elif isinstance(default, tuple):
+    elif kind is tuple:
         ok = isinstance(value, list)
         value = tuple(value) if ok else value  # type: ignore[arg-type]
     else:
         ok = False
     if not ok:
-        kind = _KINDS.get(type(default).__name__, type(default).__name__)
-        raise ConfigError(f"run {exp_name}: --set {name} needs {kind}, got {text!r}")
+        needs = _KINDS.get(kind.__name__, kind.__name__)
+        raise ConfigError(f"run {exp_name}: --set {name} needs {needs}, got {text!r}")
     return name, value
 
 
