@@ -125,6 +125,20 @@ def test_series_verdict_asks_the_paired_gain_to_clear_zero() -> None:
     assert any(r.label == "n=20: episodes identical to n=1's" and r.ours == "0 %" for r in rows)
 
 
+def test_the_spatial_variety_pool_is_shown_but_not_judged() -> None:
+    doc = _series3({"1": 95.0, "20": 80.0}, {"1": 30, "20": 40})
+    gain = {"n": 25, "mean": 15.0, "std": 5.0, "ci_low": 12.0, "ci_high": 19.0}
+    variety = copy.deepcopy(doc["metrics"]["by_n"])
+    variety["20"]["paired"] = {"vs_n": 1, "score_gain": gain, "identical_share": 0.0}
+    doc["metrics"]["spatial_variety"] = {"setup": "R", "vote": "nearest", "by_n": variety}
+    # The reproduction is flat: a rise beside it does not change the verdict.
+    judged = verdict(doc)
+    assert judged.level == "not" and "does not rise" in judged.reason
+    assert "random places (beside) the gain is +15.0" in judged.reason
+    labels = [r.label for r in compare(doc)]
+    assert "beyond, training setup R, n=20: score gain over n=1, same scenes" in labels
+
+
 def test_the_priming_beside_is_shown_but_not_judged() -> None:
     def pair(without: float, with_: float) -> dict[str, Any]:
         return {

@@ -147,6 +147,14 @@ def _forage_verdict(doc: Doc) -> Verdict:
     else:
         rises = len(ns) > 1 and last > first
         why = [f"score {'rises' if rises else 'does not rise'} with n ({first:.1f} → {last:.1f})"]
+    variety = doc["metrics"].get("spatial_variety", {}).get("by_n", {})
+    beside = variety.get(ns[-1], {}).get("paired", {}).get("score_gain")
+    if beside:
+        # Shown, not judged: the reproduction keeps GMMH's setups.
+        why.append(
+            f"trained at random places (beside) the gain is {beside['mean']:+.1f}, 95 % CI "
+            f"[{beside['ci_low']:+.1f}, {beside['ci_high']:+.1f}]"
+        )
     if doc["config"]["series"] == 3:
         top = by_n.get("20")
         if top is None:
