@@ -10,13 +10,14 @@ import pyarrow.parquet as pq
 import pytest
 
 from vicarious.behaviours import Behaviour
-from vicarious.errors import DataError, VicariousError
+from vicarious.errors import ConfigError, DataError, VicariousError
 from vicarious.foraging import (
     ExperienceFile,
     load_experience,
     load_experience_dir,
     save_experience,
     train_episode,
+    training_pool,
 )
 from vicarious.perception import StateVariant
 
@@ -45,6 +46,11 @@ def test_setup_r_runs_to_the_end_from_places_drawn_from_its_seed() -> None:
     again = train_episode("R", 1).experience()
     np.testing.assert_array_equal(again.vectors, episodes[1].experience().vectors)
     assert again.setup == "R" and again.complete
+
+
+def test_a_pool_of_complete_episodes_from_setup_b_is_refused() -> None:
+    with pytest.raises(ConfigError, match="complete_setup must be one of"):
+        training_pool(0, 1, 0, complete_setup="B")
 
 
 def test_same_seed_same_experience(episode_a) -> None:  # type: ignore[no-untyped-def]

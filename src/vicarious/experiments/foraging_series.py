@@ -238,6 +238,11 @@ def _beside_setup(cfg: SeriesConfig) -> str | None:
 SETUP_PREFIX = "setup="
 
 
+def _setup_condition(cfg: SeriesConfig, setup: str) -> str:
+    """The name, before ``/n=``, of ``cfg.vote`` recalling from ``setup``'s pool."""
+    return f"{SETUP_PREFIX}{setup}/{cfg.vote}"
+
+
 def tasks(config: SeriesConfig) -> list[TaskKey]:
     """One task per (recall rule, n, set): the set's ``runs`` recall episodes.
 
@@ -252,7 +257,7 @@ def tasks(config: SeriesConfig) -> list[TaskKey]:
     ]
     setup = _beside_setup(cfg)
     if setup is not None:
-        prefix = f"{SETUP_PREFIX}{setup}/{cfg.vote}"
+        prefix = _setup_condition(cfg, setup)
         keys += [TaskKey(f"{prefix}/n={n}", s) for n in cfg.ns for s in range(cfg.sets)]
     return keys
 
@@ -416,7 +421,7 @@ def collect(config: SeriesConfig, records: list[dict[str, Any]]) -> ExperimentRe
         result_metrics["beyond"] = {"vote": votes[1], "by_n": _summary(cfg, votes[1], by_key)}
     setup = _beside_setup(cfg)
     if setup is not None:
-        prefix = f"{SETUP_PREFIX}{setup}/{cfg.vote}"
+        prefix = _setup_condition(cfg, setup)
         pool = next(
             rec["pool"]
             for k, rec in zip(keys, records, strict=True)

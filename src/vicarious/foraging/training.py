@@ -121,7 +121,7 @@ def train_episode(
         _correct(world)
     # Setup B's episodes are incomplete by design: they stop after PICK_UP_FOOD.
     return TrainingEpisode(
-        tuple(states), tuple(heard), setup, complete and setup != "B", seed, world.t
+        tuple(states), tuple(heard), setup, complete and setup in COMPLETE_SETUPS, seed, world.t
     )
 
 
@@ -133,9 +133,10 @@ def training_pool(
     ``complete_setup`` is ``"A"`` (GMMH) or, beyond the paper, ``"R"`` (random places).
     """
     seed = check_seed(seed, "training_pool")
-    if complete_setup not in ("A", "R"):
+    if complete_setup not in COMPLETE_SETUPS:
         raise ConfigError(
-            f"training_pool: complete_setup must be 'A' or 'R', got {complete_setup!r}"
+            f"training_pool: complete_setup must be one of {COMPLETE_SETUPS}, "
+            f"got {complete_setup!r}"
         )
     seeds = np.random.SeedSequence([seed, 5]).generate_state(n_complete + n_incomplete)
     out = [train_episode(complete_setup, int(s)) for s in seeds[:n_complete]]
