@@ -11,7 +11,14 @@ import vicarious.execution.imitator as imitator_module
 from vicarious.behaviours import scenario, scenario_seeds
 from vicarious.demonstration import Trace, record
 from vicarious.errors import ConfigError, DataError
-from vicarious.execution import GUARDS, Imitator, Observed, StepMonitor, observe
+from vicarious.execution import (
+    GUARDS,
+    ColourSensor,
+    Imitator,
+    Observed,
+    StepMonitor,
+    observe,
+)
 from vicarious.execution.modules import (
     ALL_PRIMITIVES,
     DRIVE_PRIMITIVES,
@@ -71,6 +78,21 @@ def test_merging_repeats_primes_one_module_on_every_instance(traces: list[Trace]
         assert module.primed[1] == 2 * single.modules[name].primed[1]
     with pytest.raises(ConfigError, match="merge_every=3"):
         observe([traces[0], traces[0]], COLOURS, seed=0, merge_every=3)
+
+
+def test_focused_modules_read_what_their_step_changes(traces: list[Trace]) -> None:
+    plain = observe(traces, COLOURS, seed=0)
+    focused = observe(traces, COLOURS, seed=0, focus=True, gamma=0.95)
+    assert focused.operators == plain.operators
+    sensor = ColourSensor(COLOURS)
+    narrower = 0
+    for op in focused.operators:
+        module = focused.modules[op.name]
+        assert module.sensor == sensor.focused(op.add - op.pre)
+        assert module.learner.gamma == 0.95 and plain.modules[op.name].learner.gamma == 0.8
+        assert module.learner.weights_.shape[1] == module.sensor.n_inputs + 1
+        narrower += module.sensor.n_inputs < sensor.n_inputs
+    assert narrower >= 5  # most steps are about one or two of the three colours
 
 
 def test_a_demonstration_without_step_signals_has_no_segments(traces: list[Trace]) -> None:
@@ -197,6 +219,8 @@ def test_route_tells_green_carried_from_blue_brought() -> None:
         run(FullPlanningConfig(quick=True, effectors="wheels"))
     with pytest.raises(ConfigError, match="guard"):
         run(FullPlanningConfig(quick=True, guard="sometimes"))
+    with pytest.raises(ConfigError, match=r"gamma must be in \(0, 1\], got 1.5"):
+        run(FullPlanningConfig(quick=True, gamma=1.5))
 
 
 def test_the_imitator_hands_its_guard_to_every_step(monkeypatch: pytest.MonkeyPatch) -> None:

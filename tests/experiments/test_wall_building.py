@@ -78,6 +78,8 @@ def test_bad_settings_are_clear_errors() -> None:
         WallOptions(priming="telepathy")
     with pytest.raises(ConfigError, match="watched must be"):
         WallOptions(watched=0)
+    with pytest.raises(ConfigError, match="gamma must be in"):
+        WallOptions(gamma=0.0)
     with pytest.raises(ConfigError, match="watched_beside"):
         tasks(WallBuildingConfig(watched_beside=9))
 

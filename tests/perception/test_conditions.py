@@ -14,6 +14,7 @@ from vicarious.perception import (
     conditions,
     conditions_with_hand,
     is_clear,
+    named_colours,
 )
 from vicarious.world import (
     Action,
@@ -268,3 +269,12 @@ def test_conditions_are_a_frozenset_of_vocabulary_names():
     assert "Near-GreenBlue-Collection" in vocabulary
     assert "Near-BlueGreen-Collection" not in vocabulary
     assert len(condition_vocabulary((Colour.GREEN, Colour.RED))) == 5 * 2 + 1
+
+
+def test_named_colours_reads_every_condition_of_the_vocabulary() -> None:
+    assert named_colours("Near-Green") == {Colour.GREEN}
+    assert named_colours("Holding-White") == {Colour.WHITE}
+    assert named_colours("Near-GreenBlue-Collection") == {Colour.GREEN, Colour.BLUE}
+    assert named_colours("Hand-Empty") == named_colours("At-Wall-End") == frozenset()
+    for name in condition_vocabulary():
+        assert 1 <= len(named_colours(name)) <= 2, name

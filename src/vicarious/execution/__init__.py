@@ -5,6 +5,7 @@ from __future__ import annotations
 from vicarious.execution.events import Event, EventLog
 from vicarious.execution.imitator import MAX_TIME, Imitator, ImitatorOutcome
 from vicarious.execution.inputs import (
+    WALL_GROUPS,
     ColourSensor,
     ModuleSensor,
     WallSensor,
@@ -51,6 +52,7 @@ __all__ = [
     "RHO",
     "SUCCESS_TESTS",
     "T0",
+    "WALL_GROUPS",
     "ColourSensor",
     "Event",
     "EventLog",

@@ -9,13 +9,15 @@ from typing import Protocol
 import numpy as np
 import numpy.typing as npt
 
-from vicarious.perception import NEAR_RADIUS, SECTORS
-from vicarious.perception.wall import wall_state
+from vicarious.errors import ConfigError
+from vicarious.perception import NEAR_RADIUS, SECTORS, named_colours
+from vicarious.perception.wall import AT_WALL, AT_WALL_END, WALL, wall_state
 from vicarious.world import Arm, Colour, Robot, World
 from vicarious.world.physics import wrap_angle
 
 __all__ = [
     "INPUTS_PER_COLOUR",
+    "WALL_GROUPS",
     "ColourSensor",
     "ModuleSensor",
     "WallSensor",
@@ -43,6 +45,11 @@ class ModuleSensor(Protocol):
 
     def __call__(self, world: World, robot: int) -> npt.NDArray[np.float64]:
         """The input of robot ``robot``."""
+        ...
+
+    def focused(self, names: frozenset[str]) -> ModuleSensor:
+        """This sensor restricted to the objects that conditions ``names`` are about
+        (itself when they name none of its objects)."""
         ...
 
 
@@ -119,6 +126,20 @@ class ColourSensor:
         """The input of robot ``robot``."""
         return module_input(world, robot, self.colours)
 
+    def focused(self, names: frozenset[str]) -> ColourSensor:
+        """The colours that ``names`` are about, in this sensor's order."""
+        named = frozenset().union(*(named_colours(n) for n in names))
+        kept = tuple(c for c in self.colours if c in named)
+        return ColourSensor(kept) if kept else self
+
+
+#: The groups of ``WallSensor``'s input, seven inputs each, in order.
+WALL_GROUPS = ("white", "yellow", "wall", "wall-end")
+_ALL_GROUPS = tuple(range(len(WALL_GROUPS)))
+_WHITE, _YELLOW, _WALL, _WALL_END = _ALL_GROUPS
+#: The groups that read a colour of ``module_input``.
+_COLOUR_GROUPS = ((_WHITE, Colour.WHITE), (_YELLOW, Colour.YELLOW))
+
 
 @dataclass(frozen=True)
 class WallSensor:
@@ -127,31 +148,73 @@ class WallSensor:
     The colour groups of ``module_input`` for white (blocks not in the wall) and yellow
     (the markers), a group for the wall's blocks, and one for the wall's end (the next
     free slot, "in the claw" when the grasp point is there), then the gripper.
+
+    Attributes:
+        groups: The groups it reads, as indices into ``WALL_GROUPS`` (default: all).
     """
+
+    groups: tuple[int, ...] = _ALL_GROUPS
+
+    def __post_init__(self) -> None:
+        groups = set(self.groups)
+        if not groups or len(groups) != len(self.groups) or not groups <= set(_ALL_GROUPS):
+            raise ConfigError(
+                f"WallSensor: groups must be distinct indices into {WALL_GROUPS}, "
+                f"got {self.groups!r}"
+            )
 
     @property
     def n_inputs(self) -> int:
-        """Four groups of seven and two for the gripper."""
-        return 4 * INPUTS_PER_COLOUR + 2
+        """Seven inputs per group and two for the gripper."""
+        return len(self.groups) * INPUTS_PER_COLOUR + 2
 
     def __call__(self, world: World, robot: int) -> npt.NDArray[np.float64]:
         """The input of robot ``robot``."""
         in_wall, end = wall_state(world)
-        out = np.zeros(self.n_inputs)
+        out = np.zeros(len(WALL_GROUPS) * INPUTS_PER_COLOUR + 2)
         out[: 2 * INPUTS_PER_COLOUR] = module_input(
             world, robot, (Colour.WHITE, Colour.YELLOW), exclude=in_wall
         )[:-2]
         me = world.robots[robot]
         for j in in_wall:
             o = world.objects[j]
-            _point(out, 2 * INPUTS_PER_COLOUR, me, o.x, o.y, o.radius)
+            _point(out, _WALL * INPUTS_PER_COLOUR, me, o.x, o.y, o.radius)
         if end is not None:
-            _point(out, 3 * INPUTS_PER_COLOUR, me, end[0], end[1], 0.0)
+            _point(out, _WALL_END * INPUTS_PER_COLOUR, me, end[0], end[1], 0.0)
         _gripper(out, me)
-        return out
+        if len(self.groups) == len(WALL_GROUPS):
+            return out
+        return out[self._kept]
 
-    @staticmethod
-    def names() -> tuple[str, ...]:
+    @property
+    def _kept(self) -> npt.NDArray[np.intp]:
+        groups = [np.arange(INPUTS_PER_COLOUR) + g * INPUTS_PER_COLOUR for g in self.groups]
+        full = len(WALL_GROUPS) * INPUTS_PER_COLOUR
+        return np.concatenate([*groups, [full, full + 1]])
+
+    def focused(self, names: frozenset[str]) -> WallSensor:
+        """The groups of the objects that ``names`` are about.
+
+        White and yellow by colour, the wall's blocks for ``Near-Wall`` and the like,
+        its end for ``At-Wall-End``; ``At-Wall`` (near the line between the markers)
+        reads the markers and the wall's blocks.
+        """
+        wanted: set[int] = set()
+        for name in names:
+            colours = named_colours(name)
+            wanted |= {
+                g for g, c in ((_WHITE, Colour.WHITE), (_YELLOW, Colour.YELLOW)) if c in colours
+            }
+            if name == AT_WALL:
+                wanted |= {_YELLOW, _WALL}
+            elif name == AT_WALL_END:
+                wanted.add(_WALL_END)
+            elif name.endswith(f"-{WALL}"):
+                wanted.add(_WALL)
+        kept = tuple(g for g in self.groups if g in wanted)
+        return WallSensor(kept) if kept else self
+
+    def names(self) -> tuple[str, ...]:
         """Names of the input's components."""
-        groups = ("white", "yellow", "wall", "wall-end")
-        return (*(f"{g}-{p}" for g in groups for p in _PARTS), "barrier", "arm-up")
+        parts = (f"{WALL_GROUPS[g]}-{p}" for g in self.groups for p in _PARTS)
+        return (*parts, "barrier", "arm-up")

@@ -20,6 +20,7 @@ from vicarious.execution.modules import (
 )
 from vicarious.execution.replay import infer_primitives, replay_segment
 from vicarious.planning import Operator, OperatorLearner
+from vicarious.reactive import GAMMA
 from vicarious.world import Colour, World
 
 __all__ = [
@@ -109,6 +110,8 @@ def observe(
     effectors: str = "all",
     priming: str = "point",
     merge_every: int = 0,
+    focus: bool = False,
+    gamma: float = GAMMA,
 ) -> Observed:
     """Watch each demonstration; learn an operator and prime a module per segment.
 
@@ -143,6 +146,14 @@ def observe(
             refinement "through resolving multiple instances", CH §3.3), and one module
             primed (and replayed) on every instance. 0, the default, is CH's one
             operator per segment.
+        focus: Beyond the paper: each module reads only the objects its operator's
+            changed effects (``op.add - op.pre``) are about (``ModuleSensor.focused``):
+            "go to a block" sees blocks, "move to the end of the wall" the wall's end
+            and the markers. With every object in its input, a linear module learns
+            weights for objects that have nothing to do with its step, and they move
+            its choices where those objects stand elsewhere. False, the default, is
+            one input for every module.
+        gamma: The modules' discount per decision (CH §4.2: 0.8, the default).
 
     Raises:
         DataError: for a demonstration with no segments.
@@ -190,7 +201,12 @@ def observe(
             else tuple(sorted({p for t, sp in shown for p in observed_primitives(t, sp)}))
         )
         module = ReactiveModule.create(
-            op.name, sensor, int(s), shaping=shaping, primitives=primitives
+            op.name,
+            sensor.focused(op.add - op.pre) if focus else sensor,
+            int(s),
+            shaping=shaping,
+            primitives=primitives,
+            gamma=gamma,
         )
         for trace, span in shown:
             _learn_from_segment(module, trace, span, priming, replay)

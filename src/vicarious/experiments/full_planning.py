@@ -29,6 +29,7 @@ from vicarious.experiments.base import Experiment, ExperimentResult, register
 from vicarious.experiments.planning_ch import FIGURE7, GOAL, implied_aside, record_demonstration
 from vicarious.experiments.stats import summarise
 from vicarious.perception import HAND_EMPTY, conditions, conditions_with_hand
+from vicarious.reactive import GAMMA
 from vicarious.world import Colour, World, WorldConfig, ch_demo2_scene
 
 __all__ = [
@@ -89,6 +90,11 @@ class FullPlanningConfig:
     """How a demonstrator's signal primes a module (``execution.PRIMINGS``): ``point``,
     every primitive alike (CH, spec §6), or, beyond the paper, ``action``, only the
     primitive the demonstrator was seen taking."""
+    focus: bool = False
+    """Beyond the paper, as in ``wall-building``: each module reads only the colours its
+    operator's changed effects name (``observe(focus=…)``)."""
+    gamma: float = GAMMA
+    """The modules' discount per decision (CH §4.2: 0.8)."""
     hand_empty: bool = False
     """Beyond the paper: the imitator also perceives ``Hand-Empty``
     (``perception.conditions_with_hand``), so that its operators learn whether a step
@@ -197,8 +203,11 @@ def check_imitator_settings(experiment: str, config: ImitatorSettings) -> None:
             raise ConfigError(f"{experiment}: {what} (config {config})")
 
 
-def check_step_options(experiment: str, guard: str, effectors: str, priming: str = "point") -> None:
-    """ConfigError naming ``experiment`` for an unknown guard, effectors or priming option."""
+def check_step_options(
+    experiment: str, guard: str, effectors: str, priming: str = "point", gamma: float = GAMMA
+) -> None:
+    """ConfigError naming ``experiment`` for an unknown guard, effectors or priming option,
+    or a discount outside (0, 1]."""
     for what, value, choices in (
         ("guard", guard, tuple(GUARDS)),
         ("effectors", effectors, EFFECTORS),
@@ -206,11 +215,15 @@ def check_step_options(experiment: str, guard: str, effectors: str, priming: str
     ):
         if value not in choices:
             raise ConfigError(f"{experiment}: {what} must be one of {choices}, got {value!r}")
+    if not 0.0 < gamma <= 1.0:
+        raise ConfigError(f"{experiment}: gamma must be in (0, 1], got {gamma}")
 
 
 def _check(config: FullPlanningConfig) -> None:
     check_imitator_settings("full-planning", config)
-    check_step_options("full-planning", config.guard, config.effectors, config.priming)
+    check_step_options(
+        "full-planning", config.guard, config.effectors, config.priming, config.gamma
+    )
 
 
 def _perceive(config: FullPlanningConfig) -> Perceive:
@@ -226,6 +239,8 @@ def _observe(config: FullPlanningConfig, traces: list[Trace], seed: int) -> Obse
         effectors=config.effectors,
         perceive=conditions_with_hand if config.hand_empty else None,
         priming=config.priming,
+        focus=config.focus,
+        gamma=config.gamma,
     )
 
 

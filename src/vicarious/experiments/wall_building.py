@@ -53,6 +53,7 @@ from vicarious.perception import (
     wall_condition_vocabulary,
     wall_conditions,
 )
+from vicarious.reactive import GAMMA
 from vicarious.world import (
     WALL_LENGTH,
     Colour,
@@ -106,13 +107,17 @@ class WallOptions:
     priming: str = "point"
     """How a signal primes a module (``observe``): every primitive (``point``, CH) or the
     one the demonstrator was seen taking (``action``)."""
+    focus: bool = False
+    """Each module reads only the objects its step changes (``observe(focus=…)``)."""
+    gamma: float = GAMMA
+    """The modules' discount per decision (CH §4.2: 0.8)."""
     watched: int = 1
     """Cycles watched (CH §4.3: one). Beyond the paper, more: the same step seen in
     each cycle makes one operator of what all its instances share and one module
     primed on all of them (``observe(merge_every=…)``)."""
 
     def __post_init__(self) -> None:
-        check_step_options("wall-building", self.guard, self.effectors, self.priming)
+        check_step_options("wall-building", self.guard, self.effectors, self.priming, self.gamma)
         if self.success not in SUCCESS_TESTS:
             raise ConfigError(f"wall-building: success must be one of {SUCCESS_TESTS}")
         if self.replay < 0 or not self.shaping >= 0:
@@ -243,6 +248,8 @@ def learn_from(trace: Trace, options: WallOptions, seed: int) -> Observed:
         effectors=options.effectors,
         priming=options.priming,
         merge_every=steps if options.watched > 1 else 0,
+        focus=options.focus,
+        gamma=options.gamma,
     )
 
 

@@ -11,6 +11,7 @@ from vicarious.perception.conditions import (
     conditions,
     conditions_with_hand,
     is_clear,
+    named_colours,
     object_conditions,
 )
 from vicarious.perception.foraging import (
@@ -65,6 +66,7 @@ __all__ = [
     "foraging_state",
     "is_clear",
     "is_gripper_condition",
+    "named_colours",
     "next_free_slot",
     "object_conditions",
     "perceived_food",

@@ -25,6 +25,7 @@ __all__ = [
     "conditions",
     "conditions_with_hand",
     "is_clear",
+    "named_colours",
     "object_conditions",
 ]
 
@@ -46,6 +47,23 @@ def collection_name(a: Colour, b: Colour) -> str:
     """Collection condition name, colours in ``Colour`` order: ``Near-GreenBlue-Collection``."""
     first, second = sorted((a, b))
     return f"Near-{first.title}{second.title}-Collection"
+
+
+def named_colours(name: str) -> frozenset[Colour]:
+    """The colours of the objects that condition ``name`` is about.
+
+    ``Near-Green`` → green, ``Near-GreenBlue-Collection`` → green and blue; a condition
+    about no coloured object (``Hand-Empty``, the wall's) → none.
+    """
+    _, _, rest = name.partition("-")
+    rest = rest.removesuffix("-Collection")
+    titles = {c.title: c for c in Colour}
+    if rest in titles:
+        return frozenset({titles[rest]})
+    for a, b in combinations(Colour, 2):
+        if name == collection_name(a, b):
+            return frozenset({a, b})
+    return frozenset()
 
 
 def condition_vocabulary(colours: tuple[Colour, ...] = tuple(Colour)) -> tuple[str, ...]:
