@@ -108,7 +108,15 @@ def test_the_ablation_takes_out_one_part_at_a_time() -> None:
     for name, options in ABLATIONS.items():
         changed = {
             f
-            for f in ("replay", "shaping", "success", "guard", "safe_exploration", "priming")
+            for f in (
+                "replay",
+                "shaping",
+                "success",
+                "guard",
+                "safe_exploration",
+                "priming",
+                "focus",
+            )
             if getattr(options, f) != getattr(IMPROVED, f)
         }
         assert changed and (len(changed) == 1 or changed == {"guard", "safe_exploration"}), name

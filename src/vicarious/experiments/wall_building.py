@@ -12,9 +12,9 @@ demonstration (recorded in a scene of its own). Conditions:
 
 - ``faithful``: CH's imitator — priming at the demonstrator's signals only (spec §6);
 - ``improved``: beyond the paper, vicarious replay of the demonstrator's inferred
-  primitives, similarity shaping, guarding the conditions a step must keep, and
-  priming the primitive the demonstrator was seen taking (``IMPROVED``), compared
-  beside it.
+  primitives, similarity shaping, guarding the conditions a step must keep, priming
+  the primitive the demonstrator was seen taking, and modules that read only the
+  objects their step changes (``IMPROVED``), compared beside it.
 """
 
 from __future__ import annotations
@@ -131,8 +131,10 @@ class WallOptions:
 #: The improved imitator (our choice, measured beside the faithful one): 10 replay
 #: passes, shaping 1.0, steps waiting for the effects they change, the gripper's load
 #: guarded, no random grasp or release while carrying (chosen on runs of root seed
-#: 100), and each module primed for the primitive the demonstrator was seen taking
-#: (added later: as many walls over root seeds 0, 100 and 200, in about half the time).
+#: 100), each module primed for the primitive the demonstrator was seen taking (added
+#: later: as many walls over root seeds 0, 100 and 200, in about half the time), and
+#: each module focused on the objects its step changes (added last, chosen on root
+#: seeds 0-900 and checked on 1000-1400: as many walls, in about half the time).
 IMPROVED = WallOptions(
     replay=10,
     shaping=1.0,
@@ -140,6 +142,7 @@ IMPROVED = WallOptions(
     guard="gripper",
     safe_exploration=True,
     priming="action",
+    focus=True,
 )
 #: The conditions: who builds the wall, and how.
 CONDITIONS: dict[str, WallOptions | None] = {
@@ -156,6 +159,7 @@ ABLATIONS: dict[str, WallOptions] = {
     "improved-all-effects": dataclasses.replace(IMPROVED, success="effects"),
     "improved-no-safe-exploration": dataclasses.replace(IMPROVED, safe_exploration=False),
     "improved-no-guard": dataclasses.replace(IMPROVED, guard="off", safe_exploration=False),
+    "improved-no-focus": dataclasses.replace(IMPROVED, focus=False),
 }
 
 

@@ -151,8 +151,9 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "one adds vicarious replay of the demonstrator's primitives read off its motion, "
         "similarity shaping toward the primed input, steps that wait only for the effects "
         "they change, a guard that ends a step the moment it drops its block, and no random "
-        "grasp or release while carrying, and primes each module for the primitive the "
-        "demonstrator was seen taking. Each is an option, off in the faithful condition. "
+        "grasp or release while carrying, primes each module for the primitive the "
+        "demonstrator was seen taking, and lets each module read only the objects its step "
+        "changes. Each is an option, off in the faithful condition. "
         "Beside it, the same imitator watches two cycles instead of one and keeps, for each "
         "step, only the preconditions and effects both instances share.",
     ),
