@@ -23,6 +23,9 @@ def test_a_focused_wall_sensor_reads_its_groups_of_the_full_input() -> None:
     assert np.array_equal(x[seven : 2 * seven], full[3 * seven : 4 * seven])
     assert np.array_equal(x[-2:], full[-2:])  # the gripper is always read
     assert end.names()[:2] == ("yellow-left", "yellow-front")
+    backwards = WallSensor((3, 2, 1, 0))(world, 0)  # groups are read in the order given
+    assert np.array_equal(backwards[:seven], full[3 * seven : 4 * seven])
+    assert np.array_equal(backwards[-2:], full[-2:])
 
 
 @pytest.mark.parametrize(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Protocol
@@ -182,12 +183,13 @@ class WallSensor:
         if end is not None:
             _point(out, _WALL_END * INPUTS_PER_COLOUR, me, end[0], end[1], 0.0)
         _gripper(out, me)
-        if len(self.groups) == len(WALL_GROUPS):
+        if self.groups == _ALL_GROUPS:
             return out
         return out[self._kept]
 
-    @property
+    @functools.cached_property
     def _kept(self) -> npt.NDArray[np.intp]:
+        """Where the groups read, in their order, and the gripper lie in the full input."""
         groups = [np.arange(INPUTS_PER_COLOUR) + g * INPUTS_PER_COLOUR for g in self.groups]
         full = len(WALL_GROUPS) * INPUTS_PER_COLOUR
         return np.concatenate([*groups, [full, full + 1]])
