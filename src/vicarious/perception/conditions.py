@@ -56,7 +56,6 @@ def named_colours(name: str) -> frozenset[Colour]:
     about no coloured object (``Hand-Empty``, the wall's) → none.
     """
     _, _, rest = name.partition("-")
-    rest = rest.removesuffix("-Collection")
     titles = {c.title: c for c in Colour}
     if rest in titles:
         return frozenset({titles[rest]})
