@@ -104,5 +104,8 @@ def test_slow_gripper_holds_gripper_commands_and_drops_pauses() -> None:
     slow, truth = segmentation_ch.slow_gripper(x, np.array([3, 5]), 3)
     assert slow.tolist() == [w, w, grip, grip, grip, w, w]
     assert truth.tolist() == [2, 5]
+    kept, truth = segmentation_ch.slow_gripper(x, np.array([3, 5]), 3, keep_pauses=True)
+    assert kept.tolist() == [w, w, stop, grip, grip, grip, stop, w, w]
+    assert truth.tolist() == [3, 7]
     with pytest.raises(ConfigError, match="frames"):
         segmentation_ch.slow_gripper(x, np.array([3]), 0)

@@ -102,7 +102,13 @@ def khepera_stream(seed: int, max_steps: int | None = None) -> Stream:
     return trace.khepera_stream(), trace.boundaries()
 
 
-def slow_gripper(x: npt.NDArray[np.float64], truth: npt.NDArray[np.int64], frames: int) -> Stream:
+def slow_gripper(
+    x: npt.NDArray[np.float64],
+    truth: npt.NDArray[np.int64],
+    frames: int,
+    *,
+    keep_pauses: bool = False,
+) -> Stream:
     """A COUNTERFACTUAL Khepera stream: gripper moves last ``frames`` frames, no pauses.
 
     Two things set our demonstrator's stream apart from what CH's simulator recorded:
@@ -110,12 +116,14 @@ def slow_gripper(x: npt.NDArray[np.float64], truth: npt.NDArray[np.int64], frame
     impulse), and the demonstrator stands still for one frame at each +1 signal. This
     holds every frame with an arm or finger command ``frames`` times and drops the
     still frames (every speed exactly 0); each true boundary moves with its sample.
+    ``keep_pauses`` keeps the still frames, changing the gripper alone.
     """
     if frames < 1:
         raise ConfigError(f"slow_gripper: frames must be ≥ 1, got {frames}")
     gripping = np.abs(x[:, 2:]).sum(axis=1) > 0
     still = np.all(x == 0.0, axis=1)
-    repeats = np.where(gripping, frames, 1) * ~still
+    moving = np.ones_like(still) if keep_pauses else ~still
+    repeats = np.where(gripping, frames, 1) * moving
     starts = np.concatenate([[0], np.cumsum(repeats)[:-1]])
     return np.repeat(x, repeats, axis=0), np.unique(starts[truth]).astype(np.int64)
 
