@@ -204,9 +204,7 @@ class WallSensor:
         wanted: set[int] = set()
         for name in names:
             colours = named_colours(name)
-            wanted |= {
-                g for g, c in ((_WHITE, Colour.WHITE), (_YELLOW, Colour.YELLOW)) if c in colours
-            }
+            wanted |= {g for g, c in _COLOUR_GROUPS if c in colours}
             if name == AT_WALL:
                 wanted |= {_YELLOW, _WALL}
             elif name == AT_WALL_END:
