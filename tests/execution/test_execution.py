@@ -82,7 +82,7 @@ def test_merging_repeats_primes_one_module_on_every_instance(traces: list[Trace]
 
 def test_focused_modules_read_what_their_step_changes(traces: list[Trace]) -> None:
     plain = observe(traces, COLOURS, seed=0)
-    focused = observe(traces, COLOURS, seed=0, focus=True, gamma=0.95)
+    focused = observe(traces, COLOURS, seed=0, focus=True, gamma=0.95, alpha=0.05)
     assert focused.operators == plain.operators
     sensor = ColourSensor(COLOURS)
     narrower = 0
@@ -90,6 +90,7 @@ def test_focused_modules_read_what_their_step_changes(traces: list[Trace]) -> No
         module = focused.modules[op.name]
         assert module.sensor == sensor.focused(op.add - op.pre)
         assert module.learner.gamma == 0.95 and plain.modules[op.name].learner.gamma == 0.8
+        assert module.learner.alpha == 0.05 and plain.modules[op.name].learner.alpha == 0.15
         assert module.learner.weights_.shape[1] == module.sensor.n_inputs + 1
         narrower += module.sensor.n_inputs < sensor.n_inputs
     assert narrower >= 5  # most steps are about one or two of the three colours
@@ -221,6 +222,8 @@ def test_route_tells_green_carried_from_blue_brought() -> None:
         run(FullPlanningConfig(quick=True, guard="sometimes"))
     with pytest.raises(ConfigError, match=r"gamma must be in \(0, 1\], got 1.5"):
         run(FullPlanningConfig(quick=True, gamma=1.5))
+    with pytest.raises(ConfigError, match="alpha must be a positive number, got 0.0"):
+        run(FullPlanningConfig(quick=True, alpha=0.0))
 
 
 def test_the_imitator_hands_its_guard_to_every_step(monkeypatch: pytest.MonkeyPatch) -> None:

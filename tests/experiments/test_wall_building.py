@@ -80,6 +80,9 @@ def test_bad_settings_are_clear_errors() -> None:
         WallOptions(watched=0)
     with pytest.raises(ConfigError, match="gamma must be in"):
         WallOptions(gamma=0.0)
+    for alpha in (0.0, -0.1, float("nan"), float("inf")):
+        with pytest.raises(ConfigError, match="alpha must be a positive number"):
+            WallOptions(alpha=alpha)
     with pytest.raises(ConfigError, match="watched_beside"):
         tasks(WallBuildingConfig(watched_beside=9))
 
@@ -116,6 +119,8 @@ def test_the_ablation_takes_out_one_part_at_a_time() -> None:
                 "safe_exploration",
                 "priming",
                 "focus",
+                "reflex",
+                "alpha",
             )
             if getattr(options, f) != getattr(IMPROVED, f)
         }

@@ -17,7 +17,7 @@ class Event:
         frame: World step at which it happened.
         kind: ``plan``, ``no-plan``, ``step-started``, ``step-succeeded``, ``step-failed``,
             ``backtrack``, ``effect-deleted``, ``operator-deprecated``, ``retry``,
-            ``goal-reached``, ``gave-up``.
+            ``goal-reached``, ``gave-up``, ``reflex`` (the back-off reflex, ``execution.reflex``).
         detail: What it concerned (operator names, effects, the plan).
     """
 

@@ -89,6 +89,7 @@ class Imitator:
         perceive: Perceive = conditions,
         guard: Callable[[str], bool] | None = None,
         safe_exploration: bool = False,
+        reflex: bool = False,
     ) -> None:
         if not goal:
             raise ConfigError("imitator: the goal is empty")
@@ -109,6 +110,7 @@ class Imitator:
         self.perceive = perceive
         self.guard = guard
         self.safe_exploration = safe_exploration
+        self.reflex = reflex
         self.plan: Plan | None = None
         self.current: str = ""
 
@@ -154,6 +156,7 @@ class Imitator:
             watch=None if watch is None else (lambda w: watch(w, self)),
             guard=self.guard,
             safe_exploration=self.safe_exploration,
+            reflex=self.reflex,
         )
 
     def _repair_operator(self, op: Operator, suspects: frozenset[str], world: World) -> None:

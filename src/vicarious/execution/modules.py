@@ -10,7 +10,7 @@ import numpy.typing as npt
 
 from vicarious.errors import ConfigError
 from vicarious.execution.inputs import ColourSensor, ModuleSensor
-from vicarious.reactive import GAMMA, WatkinsQLambda
+from vicarious.reactive import ALPHA, GAMMA, WatkinsQLambda
 from vicarious.world import Action, Colour, World
 from vicarious.world import constants as WC
 
@@ -108,12 +108,14 @@ class ReactiveModule:
         shaping: float = 0.0,
         primitives: tuple[int, ...] = ALL_PRIMITIVES,
         gamma: float = GAMMA,
+        alpha: float = ALPHA,
     ) -> ReactiveModule:
         """A fresh module for operator ``name`` reading ``sensor`` (or those colours).
 
         ``shaping`` is the learner's similarity shaping (``WatkinsQLambda``), off by default;
         ``primitives`` the motor primitives it may choose among (indices into ``PRIMITIVES``);
-        ``gamma`` the learner's discount per decision (CH §4.2: 0.8).
+        ``gamma`` the learner's discount per decision (CH §4.2: 0.8) and ``alpha`` its
+        step size (CH §4.2: 0.15).
 
         Raises:
             ConfigError: for an empty, repeated or unknown primitive.
@@ -130,7 +132,7 @@ class ReactiveModule:
         if isinstance(sensor, tuple):
             sensor = ColourSensor(sensor)
         learner = WatkinsQLambda(
-            sensor.n_inputs, len(primitives), gamma=gamma, shaping=shaping, seed=seed
+            sensor.n_inputs, len(primitives), alpha=alpha, gamma=gamma, shaping=shaping, seed=seed
         )
         return cls(name, sensor, learner, primitives=tuple(primitives))
 

@@ -20,7 +20,7 @@ from vicarious.execution.modules import (
 )
 from vicarious.execution.replay import infer_primitives, replay_segment
 from vicarious.planning import Operator, OperatorLearner
-from vicarious.reactive import GAMMA
+from vicarious.reactive import ALPHA, GAMMA
 from vicarious.world import Colour, World
 
 __all__ = [
@@ -112,6 +112,7 @@ def observe(
     merge_every: int = 0,
     focus: bool = False,
     gamma: float = GAMMA,
+    alpha: float = ALPHA,
 ) -> Observed:
     """Watch each demonstration; learn an operator and prime a module per segment.
 
@@ -154,6 +155,8 @@ def observe(
             its choices where those objects stand elsewhere. False, the default, is
             one input for every module.
         gamma: The modules' discount per decision (CH §4.2: 0.8, the default).
+        alpha: The modules' step size, in priming, replay and execution alike (CH §4.2:
+            0.15, the default).
 
     Raises:
         DataError: for a demonstration with no segments.
@@ -207,6 +210,7 @@ def observe(
             shaping=shaping,
             primitives=primitives,
             gamma=gamma,
+            alpha=alpha,
         )
         for trace, span in shown:
             _learn_from_segment(module, trace, span, priming, replay)

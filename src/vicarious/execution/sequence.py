@@ -77,6 +77,7 @@ class SequenceImitator:
         success: Which effects a step waits for (``success_test``; CH: ``effects``).
         guard: Which kept conditions end an attempt when lost (``execute_step``).
         safe_exploration: No random grasp or release while a guarded condition is kept.
+        reflex: The back-off reflex after a stalled forward primitive (``execution.reflex``).
         watch: Called after every motor primitive with the world and the imitator.
 
     Raises:
@@ -97,6 +98,7 @@ class SequenceImitator:
         stop_early: bool = True,
         success: str = "effects",
         safe_exploration: bool = False,
+        reflex: bool = False,
         guard: Callable[[str], bool] | None = None,
         watch: Callable[[World, SequenceImitator], None] | None = None,
     ) -> None:
@@ -117,6 +119,7 @@ class SequenceImitator:
         self.stop_early = stop_early
         self.guard = guard
         self.safe_exploration = safe_exploration
+        self.reflex = reflex
         self.watch = watch
         self.log = EventLog()
         self.current = ""
@@ -151,6 +154,7 @@ class SequenceImitator:
                 stop_early=self.stop_early,
                 guard=self.guard,
                 safe_exploration=self.safe_exploration,
+                reflex=self.reflex,
             )
             state = self.perceive(world, self.robot)
             if op.add <= state:

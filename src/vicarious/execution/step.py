@@ -2,12 +2,19 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 from vicarious.execution.events import EventLog
-from vicarious.execution.modules import DRIVE_PRIMITIVES, ReactiveModule, execute_primitive
+from vicarious.execution.modules import (
+    DECISION_STEPS,
+    DRIVE_PRIMITIVES,
+    ReactiveModule,
+    execute_primitive,
+)
 from vicarious.execution.monitor import StepMonitor
 from vicarious.execution.observe import Perceive
+from vicarious.execution.reflex import STALL_DISTANCE, back_off
 from vicarious.perception import is_gripper_condition
 from vicarious.planning import Operator
 from vicarious.world import World
@@ -38,6 +45,7 @@ def execute_step(
     stop_early: bool = False,
     guard: Callable[[str], bool] | None = None,
     safe_exploration: bool = False,
+    reflex: bool = False,
 ) -> StepMonitor:
     """Run ``op``'s module until its effects hold, its timeout runs out, or ``deadline``.
 
@@ -57,6 +65,8 @@ def execute_step(
         safe_exploration: Beyond the paper: while a guarded condition is kept, the
             module's random exploration draws only drive primitives (no grasp or
             release that would lose it); its greedy choices still range over all.
+        reflex: Beyond the paper: a forward primitive that stalls is followed by the
+            back-off reflex (``execution.reflex``), logged as a ``reflex`` event.
     """
     monitor = StepMonitor(op, world.time, t0, rho)
     log.add(world.time, world.t, "step-started", operator=op.name)
@@ -74,7 +84,18 @@ def execute_step(
     try:
         primitive = module.begin(world, robot)
         while True:
-            execute_primitive(world, robot, primitive, until)
+            me = world.robots[robot]
+            x, y = me.x, me.y
+            steps = execute_primitive(world, robot, primitive, until)
+            if (
+                reflex
+                and primitive == 0
+                and steps == DECISION_STEPS
+                and math.hypot(me.x - x, me.y - y) < STALL_DISTANCE
+                and not effects_hold(world)
+            ):
+                log.add(world.time, world.t, "reflex", operator=op.name)
+                back_off(world, robot, until)
             if watch is not None:
                 watch(world)
             state = perceive(world, robot)

@@ -29,7 +29,7 @@ from vicarious.experiments.base import Experiment, ExperimentResult, register
 from vicarious.experiments.planning_ch import FIGURE7, GOAL, implied_aside, record_demonstration
 from vicarious.experiments.stats import summarise
 from vicarious.perception import HAND_EMPTY, conditions, conditions_with_hand
-from vicarious.reactive import GAMMA
+from vicarious.reactive import ALPHA, GAMMA
 from vicarious.world import Colour, World, WorldConfig, ch_demo2_scene
 
 __all__ = [
@@ -95,6 +95,11 @@ class FullPlanningConfig:
     operator's changed effects name (``observe(focus=…)``)."""
     gamma: float = GAMMA
     """The modules' discount per decision (CH §4.2: 0.8)."""
+    alpha: float = ALPHA
+    """The modules' step size (CH §4.2: 0.15)."""
+    reflex: bool = False
+    """Beyond the paper, as in ``wall-building``: the back-off reflex after a stalled
+    forward primitive (``execution.reflex``)."""
     hand_empty: bool = False
     """Beyond the paper: the imitator also perceives ``Hand-Empty``
     (``perception.conditions_with_hand``), so that its operators learn whether a step
@@ -204,10 +209,15 @@ def check_imitator_settings(experiment: str, config: ImitatorSettings) -> None:
 
 
 def check_step_options(
-    experiment: str, guard: str, effectors: str, priming: str = "point", gamma: float = GAMMA
+    experiment: str,
+    guard: str,
+    effectors: str,
+    priming: str = "point",
+    gamma: float = GAMMA,
+    alpha: float = ALPHA,
 ) -> None:
     """ConfigError naming ``experiment`` for an unknown guard, effectors or priming option,
-    or a discount outside (0, 1]."""
+    a discount outside (0, 1] or a step size that is not positive."""
     for what, value, choices in (
         ("guard", guard, tuple(GUARDS)),
         ("effectors", effectors, EFFECTORS),
@@ -217,12 +227,19 @@ def check_step_options(
             raise ConfigError(f"{experiment}: {what} must be one of {choices}, got {value!r}")
     if not 0.0 < gamma <= 1.0:
         raise ConfigError(f"{experiment}: gamma must be in (0, 1], got {gamma}")
+    if not (alpha > 0.0 and math.isfinite(alpha)):
+        raise ConfigError(f"{experiment}: alpha must be a positive number, got {alpha}")
 
 
 def _check(config: FullPlanningConfig) -> None:
     check_imitator_settings("full-planning", config)
     check_step_options(
-        "full-planning", config.guard, config.effectors, config.priming, config.gamma
+        "full-planning",
+        config.guard,
+        config.effectors,
+        config.priming,
+        config.gamma,
+        config.alpha,
     )
 
 
@@ -241,6 +258,7 @@ def _observe(config: FullPlanningConfig, traces: list[Trace], seed: int) -> Obse
         priming=config.priming,
         focus=config.focus,
         gamma=config.gamma,
+        alpha=config.alpha,
     )
 
 
@@ -266,6 +284,7 @@ def _imitator_and_scene(
         perceive=_perceive(config),
         guard=GUARDS[config.guard],
         safe_exploration=config.safe_exploration,
+        reflex=config.reflex,
     )
     return imitator, scene, world_seed
 

@@ -53,7 +53,7 @@ from vicarious.perception import (
     wall_condition_vocabulary,
     wall_conditions,
 )
-from vicarious.reactive import GAMMA
+from vicarious.reactive import ALPHA, GAMMA
 from vicarious.world import (
     WALL_LENGTH,
     Colour,
@@ -111,13 +111,19 @@ class WallOptions:
     """Each module reads only the objects its step changes (``observe(focus=…)``)."""
     gamma: float = GAMMA
     """The modules' discount per decision (CH §4.2: 0.8)."""
+    alpha: float = ALPHA
+    """The modules' step size (CH §4.2: 0.15)."""
+    reflex: bool = False
+    """The back-off reflex after a stalled forward primitive (``execution.reflex``)."""
     watched: int = 1
     """Cycles watched (CH §4.3: one). Beyond the paper, more: the same step seen in
     each cycle makes one operator of what all its instances share and one module
     primed on all of them (``observe(merge_every=…)``)."""
 
     def __post_init__(self) -> None:
-        check_step_options("wall-building", self.guard, self.effectors, self.priming, self.gamma)
+        check_step_options(
+            "wall-building", self.guard, self.effectors, self.priming, self.gamma, self.alpha
+        )
         if self.success not in SUCCESS_TESTS:
             raise ConfigError(f"wall-building: success must be one of {SUCCESS_TESTS}")
         if self.replay < 0 or not self.shaping >= 0:
@@ -133,8 +139,10 @@ class WallOptions:
 #: guarded, no random grasp or release while carrying (chosen on runs of root seed
 #: 100), each module primed for the primitive the demonstrator was seen taking (added
 #: later: as many walls over root seeds 0, 100 and 200, in about half the time), and
-#: each module focused on the objects its step changes (added last, chosen on root
-#: seeds 0-900 and checked on 1000-1400: as many walls, in about half the time).
+#: each module focused on the objects its step changes (chosen on root seeds 0-900 and
+#: checked on 1000-1400: as many walls, in about half the time), and last the back-off
+#: reflex with half CH's step size (chosen on root seeds 0-400 and checked on 500-1400:
+#: as many walls or more, in about half the time again).
 IMPROVED = WallOptions(
     replay=10,
     shaping=1.0,
@@ -143,6 +151,8 @@ IMPROVED = WallOptions(
     safe_exploration=True,
     priming="action",
     focus=True,
+    reflex=True,
+    alpha=ALPHA / 2,
 )
 #: The conditions: who builds the wall, and how.
 CONDITIONS: dict[str, WallOptions | None] = {
@@ -160,6 +170,8 @@ ABLATIONS: dict[str, WallOptions] = {
     "improved-no-safe-exploration": dataclasses.replace(IMPROVED, safe_exploration=False),
     "improved-no-guard": dataclasses.replace(IMPROVED, guard="off", safe_exploration=False),
     "improved-no-focus": dataclasses.replace(IMPROVED, focus=False),
+    "improved-no-reflex": dataclasses.replace(IMPROVED, reflex=False),
+    "improved-ch-alpha": dataclasses.replace(IMPROVED, alpha=ALPHA),
 }
 
 
@@ -254,6 +266,7 @@ def learn_from(trace: Trace, options: WallOptions, seed: int) -> Observed:
         merge_every=steps if options.watched > 1 else 0,
         focus=options.focus,
         gamma=options.gamma,
+        alpha=options.alpha,
     )
 
 
@@ -276,6 +289,7 @@ def imitator_for(
         success=options.success,
         guard=GUARDS[options.guard],
         safe_exploration=options.safe_exploration,
+        reflex=options.reflex,
         watch=watch,
     )
 
