@@ -222,7 +222,7 @@ def test_route_tells_green_carried_from_blue_brought() -> None:
         run(FullPlanningConfig(quick=True, guard="sometimes"))
     with pytest.raises(ConfigError, match=r"gamma must be in \(0, 1\], got 1.5"):
         run(FullPlanningConfig(quick=True, gamma=1.5))
-    with pytest.raises(ConfigError, match="alpha must be a positive number, got 0.0"):
+    with pytest.raises(ConfigError, match=r"alpha must be a positive number, got 0\.0"):
         run(FullPlanningConfig(quick=True, alpha=0.0))
 
 

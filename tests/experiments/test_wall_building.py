@@ -121,6 +121,7 @@ def test_the_ablation_takes_out_one_part_at_a_time() -> None:
                 "focus",
                 "reflex",
                 "alpha",
+                "gripper_final",
             )
             if getattr(options, f) != getattr(IMPROVED, f)
         }

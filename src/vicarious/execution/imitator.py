@@ -70,6 +70,10 @@ class Imitator:
             are lost (``execute_step``); None, the default, guards nothing (CH).
         safe_exploration: Beyond the paper: no random grasp or release while a
             guarded condition is kept (``execute_step``).
+        reflex: Beyond the paper: the back-off reflex after a stalled forward primitive
+            (``execution.reflex``); False, the default, is CH's modules alone.
+        gripper_final: Beyond the paper: a step's gripper change ends it
+            (``execute_step``).
 
     Raises:
         ConfigError: for an empty goal or one naming conditions no operator mentions.
@@ -90,6 +94,7 @@ class Imitator:
         guard: Callable[[str], bool] | None = None,
         safe_exploration: bool = False,
         reflex: bool = False,
+        gripper_final: bool = False,
     ) -> None:
         if not goal:
             raise ConfigError("imitator: the goal is empty")
@@ -111,6 +116,7 @@ class Imitator:
         self.guard = guard
         self.safe_exploration = safe_exploration
         self.reflex = reflex
+        self.gripper_final = gripper_final
         self.plan: Plan | None = None
         self.current: str = ""
 
@@ -157,6 +163,7 @@ class Imitator:
             guard=self.guard,
             safe_exploration=self.safe_exploration,
             reflex=self.reflex,
+            gripper_final=self.gripper_final,
         )
 
     def _repair_operator(self, op: Operator, suspects: frozenset[str], world: World) -> None:

@@ -78,6 +78,7 @@ class SequenceImitator:
         guard: Which kept conditions end an attempt when lost (``execute_step``).
         safe_exploration: No random grasp or release while a guarded condition is kept.
         reflex: The back-off reflex after a stalled forward primitive (``execution.reflex``).
+        gripper_final: A step's gripper change ends it (``execute_step``).
         watch: Called after every motor primitive with the world and the imitator.
 
     Raises:
@@ -99,6 +100,7 @@ class SequenceImitator:
         success: str = "effects",
         safe_exploration: bool = False,
         reflex: bool = False,
+        gripper_final: bool = False,
         guard: Callable[[str], bool] | None = None,
         watch: Callable[[World, SequenceImitator], None] | None = None,
     ) -> None:
@@ -120,6 +122,7 @@ class SequenceImitator:
         self.guard = guard
         self.safe_exploration = safe_exploration
         self.reflex = reflex
+        self.gripper_final = gripper_final
         self.watch = watch
         self.log = EventLog()
         self.current = ""
@@ -155,6 +158,7 @@ class SequenceImitator:
                 guard=self.guard,
                 safe_exploration=self.safe_exploration,
                 reflex=self.reflex,
+                gripper_final=self.gripper_final,
             )
             state = self.perceive(world, self.robot)
             if op.add <= state:

@@ -46,6 +46,7 @@ def execute_step(
     guard: Callable[[str], bool] | None = None,
     safe_exploration: bool = False,
     reflex: bool = False,
+    gripper_final: bool = False,
 ) -> StepMonitor:
     """Run ``op``'s module until its effects hold, its timeout runs out, or ``deadline``.
 
@@ -67,6 +68,12 @@ def execute_step(
             release that would lose it); its greedy choices still range over all.
         reflex: Beyond the paper: a forward primitive that stalls is followed by the
             back-off reflex (``execution.reflex``), logged as a ``reflex`` event.
+        gripper_final: Beyond the paper: the step's gripper change is final. Once a
+            gripper condition the step makes true (a ``Hand-Empty`` or ``Holding-X``
+            among ``op.add - op.pre``) holds while its other effects do not, the attempt
+            ends at once as a failure with reward −1: a block released beside the slot
+            stays there whatever the module does next, so waiting out the timeout
+            teaches it nothing.
     """
     monitor = StepMonitor(op, world.time, t0, rho)
     log.add(world.time, world.t, "step-started", operator=op.name)
@@ -75,6 +82,11 @@ def execute_step(
         return op.add <= perceive(w, robot)
 
     until = effects_hold if stop_early else None
+    gripper_changes = (
+        frozenset(c for c in op.add - op.pre if is_gripper_condition(c))
+        if gripper_final
+        else frozenset()
+    )
     kept = frozenset(
         c for c in op.pre & op.add & perceive(world, robot) if guard is not None and guard(c)
     )
@@ -105,6 +117,17 @@ def execute_step(
                 module.learn(world, robot, -1.0, True)
                 log.add(
                     world.time, world.t, "step-failed", operator=op.name, lost=sorted(kept - state)
+                )
+                return monitor
+            if not done and gripper_changes & state:
+                module.learn(world, robot, -1.0, True)
+                log.add(
+                    world.time,
+                    world.t,
+                    "step-failed",
+                    operator=op.name,
+                    settled=sorted(gripper_changes & state),
+                    suspects=sorted(op.add - state),
                 )
                 return monitor
             if status == "failed" or world.time >= deadline:

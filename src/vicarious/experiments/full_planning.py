@@ -100,6 +100,9 @@ class FullPlanningConfig:
     reflex: bool = False
     """Beyond the paper, as in ``wall-building``: the back-off reflex after a stalled
     forward primitive (``execution.reflex``)."""
+    gripper_final: bool = False
+    """Beyond the paper, as in ``wall-building``: a step's gripper change ends it, as a
+    failure unless its effects hold (``execute_step``)."""
     hand_empty: bool = False
     """Beyond the paper: the imitator also perceives ``Hand-Empty``
     (``perception.conditions_with_hand``), so that its operators learn whether a step
@@ -285,6 +288,7 @@ def _imitator_and_scene(
         guard=GUARDS[config.guard],
         safe_exploration=config.safe_exploration,
         reflex=config.reflex,
+        gripper_final=config.gripper_final,
     )
     return imitator, scene, world_seed
 

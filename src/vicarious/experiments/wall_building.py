@@ -115,6 +115,8 @@ class WallOptions:
     """The modules' step size (CH §4.2: 0.15)."""
     reflex: bool = False
     """The back-off reflex after a stalled forward primitive (``execution.reflex``)."""
+    gripper_final: bool = False
+    """A step's gripper change ends it, as a failure unless its effects hold (``execute_step``)."""
     watched: int = 1
     """Cycles watched (CH §4.3: one). Beyond the paper, more: the same step seen in
     each cycle makes one operator of what all its instances share and one module
@@ -142,7 +144,8 @@ class WallOptions:
 #: each module focused on the objects its step changes (chosen on root seeds 0-900 and
 #: checked on 1000-1400: as many walls, in about half the time), and last the back-off
 #: reflex with half CH's step size (chosen on root seeds 0-400 and checked on 500-1400:
-#: as many walls or more, in about half the time again).
+#: as many walls or more, in about half the time again) and the gripper's change final
+#: (the same walls, the median time a few per cent lower on every set of seeds).
 IMPROVED = WallOptions(
     replay=10,
     shaping=1.0,
@@ -153,6 +156,7 @@ IMPROVED = WallOptions(
     focus=True,
     reflex=True,
     alpha=ALPHA / 2,
+    gripper_final=True,
 )
 #: The conditions: who builds the wall, and how.
 CONDITIONS: dict[str, WallOptions | None] = {
@@ -172,6 +176,7 @@ ABLATIONS: dict[str, WallOptions] = {
     "improved-no-focus": dataclasses.replace(IMPROVED, focus=False),
     "improved-no-reflex": dataclasses.replace(IMPROVED, reflex=False),
     "improved-ch-alpha": dataclasses.replace(IMPROVED, alpha=ALPHA),
+    "improved-gripper-not-final": dataclasses.replace(IMPROVED, gripper_final=False),
 }
 
 
@@ -290,6 +295,7 @@ def imitator_for(
         guard=GUARDS[options.guard],
         safe_exploration=options.safe_exploration,
         reflex=options.reflex,
+        gripper_final=options.gripper_final,
         watch=watch,
     )
 

@@ -152,8 +152,10 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "similarity shaping toward the primed input, steps that wait only for the effects "
         "they change, a guard that ends a step the moment it drops its block, and no random "
         "grasp or release while carrying, primes each module for the primitive the "
-        "demonstrator was seen taking, and lets each module read only the objects its step "
-        "changes. Each is an option, off in the faithful condition. "
+        "demonstrator was seen taking, lets each module read only the objects its step "
+        "changes, backs the robot off and turns it away when a forward move stalls against "
+        "something it cannot push, and halves CH's step size (0.075 for 0.15). Each is an "
+        "option, off in the faithful condition. "
         "Beside it, the same imitator watches two cycles instead of one and keeps, for each "
         "step, only the preconditions and effects both instances share.",
     ),

@@ -1,0 +1,60 @@
+"""One attempt at one operator: how it ends when its gripper change is final."""
+
+from __future__ import annotations
+
+import pytest
+
+from vicarious.execution import EventLog, ReactiveModule, execute_step
+from vicarious.execution.modules import execute_primitive
+from vicarious.perception import conditions_with_hand
+from vicarious.planning import Operator
+from vicarious.world import Arena, Colour, ObjectSpec, RobotSpec, Room, World, WorldConfig
+from vicarious.world import constants as WC
+
+#: A drop that needs green beside the claw too; there is no green, so releasing fails.
+DROP = Operator("Op0", frozenset({"Holding-White"}), frozenset({"Hand-Empty", "Near-Green"}))
+
+
+def holding_white() -> World:
+    block = ObjectSpec(Colour.WHITE, 0.2 + WC.GRASP_DISTANCE, 0.25)
+    arena = Arena("test", (Room(0.0, 0.0, 0.5, 0.5),))
+    world = World(WorldConfig(arena, (RobotSpec(0.2, 0.25, 0.0),), (block,), motor_noise=0.0), 0)
+    execute_primitive(world, 0, 3)  # grasp: close, then raise
+    assert "Holding-White" in conditions_with_hand(world, 0)
+    return world
+
+
+def drop(gripper_final: bool) -> tuple[World, EventLog, float]:
+    world = holding_white()
+    module = ReactiveModule.create("Op0", (Colour.WHITE, Colour.GREEN), seed=0, primitives=(4,))
+    log = EventLog()
+    start = world.time
+    execute_step(
+        DROP,
+        module,
+        world,
+        0,
+        t0=30.0,
+        rho=0.5,
+        perceive=conditions_with_hand,
+        log=log,
+        deadline=1e9,
+        gripper_final=gripper_final,
+    )
+    return world, log, world.time - start
+
+
+def test_a_release_that_does_not_finish_the_step_ends_it_when_the_change_is_final() -> None:
+    world, log, took = drop(gripper_final=True)
+    (failed,) = log.of("step-failed")
+    assert failed.detail["settled"] == ["Hand-Empty"]
+    assert failed.detail["suspects"] == ["Near-Green"]
+    assert took == pytest.approx(0.2)  # the one release primitive
+    assert world.robots[0].held == -1
+
+
+def test_without_it_the_timeout_ends_the_attempt() -> None:
+    _, log, took = drop(gripper_final=False)
+    (failed,) = log.of("step-failed")
+    assert "settled" not in failed.detail
+    assert took >= 15.0  # t0 = 30 s, halved once Hand-Empty came true
