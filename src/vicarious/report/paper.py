@@ -154,7 +154,9 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "grasp or release while carrying, primes each module for the primitive the "
         "demonstrator was seen taking, lets each module read only the objects its step "
         "changes, backs the robot off and turns it away when a forward move stalls against "
-        "something it cannot push, and halves CH's step size (0.075 for 0.15). Each is an "
+        "something it cannot push, ends a step whose gripper change leaves its other effects "
+        "untrue (a block released beside the slot), and halves CH's step size (0.075 for "
+        "0.15). Each is an "
         "option, off in the faithful condition. "
         "Beside it, the same imitator watches two cycles instead of one and keeps, for each "
         "step, only the preconditions and effects both instances share.",
