@@ -1,12 +1,12 @@
-"""One attempt at one operator: how it ends when its gripper change is final."""
+"""One attempt at one operator: the back-off reflex in it, and a final gripper change."""
 
 from __future__ import annotations
 
 import pytest
 
-from vicarious.execution import EventLog, ReactiveModule, execute_step
+from vicarious.execution import EventLog, Perceive, ReactiveModule, execute_step
 from vicarious.execution.modules import execute_primitive
-from vicarious.perception import conditions_with_hand
+from vicarious.perception import conditions, conditions_with_hand
 from vicarious.planning import Operator
 from vicarious.world import Arena, Colour, ObjectSpec, RobotSpec, Room, World, WorldConfig
 from vicarious.world import constants as WC
@@ -24,23 +24,42 @@ def holding_white() -> World:
     return world
 
 
+def attempt(
+    op: Operator, module: ReactiveModule, world: World, perceive: Perceive, **options: bool
+) -> EventLog:
+    """One attempt at ``op`` with a 30 s initial timeout; its event log."""
+    log = EventLog()
+    execute_step(
+        op, module, world, 0, t0=30.0, rho=0.5, perceive=perceive, log=log, deadline=1e9, **options
+    )
+    return log
+
+
+def stuck_step(reflex: bool) -> tuple[World, EventLog]:
+    """A forward-only module facing the arena wall, with an effect that never comes."""
+    arena = Arena("test", (Room(0.0, 0.0, 0.5, 0.5),))
+    robot = RobotSpec(0.5 - WC.ROBOT_RADIUS - 0.001, 0.25, 0.0)
+    world = World(WorldConfig(arena, (robot,), motor_noise=0.0, ir=False), 0)
+    op = Operator("Op0", frozenset(), frozenset({"Near-Green"}))
+    module = ReactiveModule.create("Op0", (Colour.GREEN,), seed=0, primitives=(0,))
+    return world, attempt(op, module, world, conditions, reflex=reflex)
+
+
+def test_a_stalled_forward_primitive_triggers_the_reflex_only_when_asked() -> None:
+    world, log = stuck_step(reflex=False)
+    assert not log.of("reflex")
+    assert world.robots[0].x == pytest.approx(0.5 - WC.ROBOT_RADIUS)  # pressed into the wall
+    world, log = stuck_step(reflex=True)
+    reflexes = log.of("reflex")
+    assert reflexes and reflexes[0].detail == {"operator": "Op0"}
+    assert world.robots[0].x < 0.5 - WC.ROBOT_RADIUS - 0.01  # it got away from the wall
+
+
 def drop(gripper_final: bool) -> tuple[World, EventLog, float]:
     world = holding_white()
     module = ReactiveModule.create("Op0", (Colour.WHITE, Colour.GREEN), seed=0, primitives=(4,))
-    log = EventLog()
     start = world.time
-    execute_step(
-        DROP,
-        module,
-        world,
-        0,
-        t0=30.0,
-        rho=0.5,
-        perceive=conditions_with_hand,
-        log=log,
-        deadline=1e9,
-        gripper_final=gripper_final,
-    )
+    log = attempt(DROP, module, world, conditions_with_hand, gripper_final=gripper_final)
     return world, log, world.time - start
 
 
