@@ -122,6 +122,7 @@ def test_the_ablation_takes_out_one_part_at_a_time() -> None:
                 "reflex",
                 "alpha",
                 "gripper_final",
+                "gamma",
             )
             if getattr(options, f) != getattr(IMPROVED, f)
         }

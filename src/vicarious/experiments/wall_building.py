@@ -144,8 +144,10 @@ class WallOptions:
 #: each module focused on the objects its step changes (chosen on root seeds 0-900 and
 #: checked on 1000-1400: as many walls, in about half the time), and last the back-off
 #: reflex with half CH's step size (chosen on root seeds 0-400 and checked on 500-1400:
-#: as many walls or more, in about half the time again) and the gripper's change final
-#: (the same walls, the median time a few per cent lower on every set of seeds).
+#: as many walls or more, in about half the time again), the gripper's change final
+#: (the same walls, the median time a few per cent lower on every set of seeds), and
+#: last a discount of 0.95 instead of CH's 0.8 (chosen on root seeds 0-400 and checked
+#: on 500-1400: one wall more of 300, the median time lower on every set of seeds).
 IMPROVED = WallOptions(
     replay=10,
     shaping=1.0,
@@ -157,6 +159,7 @@ IMPROVED = WallOptions(
     reflex=True,
     alpha=ALPHA / 2,
     gripper_final=True,
+    gamma=0.95,
 )
 #: The conditions: who builds the wall, and how.
 CONDITIONS: dict[str, WallOptions | None] = {
@@ -177,6 +180,7 @@ ABLATIONS: dict[str, WallOptions] = {
     "improved-no-reflex": dataclasses.replace(IMPROVED, reflex=False),
     "improved-ch-alpha": dataclasses.replace(IMPROVED, alpha=ALPHA),
     "improved-gripper-not-final": dataclasses.replace(IMPROVED, gripper_final=False),
+    "improved-ch-gamma": dataclasses.replace(IMPROVED, gamma=GAMMA),
 }
 
 
