@@ -155,8 +155,8 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "demonstrator was seen taking, lets each module read only the objects its step "
         "changes, backs the robot off and turns it away when a forward move stalls against "
         "something it cannot push, ends a step whose gripper change leaves its other effects "
-        "untrue (a block released beside the slot), and halves CH's step size (0.075 for "
-        "0.15). Each is an "
+        "untrue (a block released beside the slot), halves CH's step size (0.075 for "
+        "0.15) and discounts by 0.95 per decision instead of 0.8. Each is an "
         "option, off in the faithful condition. "
         "Beside it, the same imitator watches two cycles instead of one and keeps, for each "
         "step, only the preconditions and effects both instances share.",
