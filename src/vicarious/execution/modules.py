@@ -17,6 +17,7 @@ from vicarious.world import constants as WC
 __all__ = [
     "ALL_PRIMITIVES",
     "DECISION_STEPS",
+    "DRIVE_ACTIONS",
     "DRIVE_PRIMITIVES",
     "PRIMITIVES",
     "ReactiveModule",
@@ -36,7 +37,8 @@ PRIMITIVES = ("forward", "turn-left", "turn-right", "grasp", "release")
 DRIVE_PRIMITIVES = (0, 1, 2)
 #: Every primitive, the action set of a module by default.
 ALL_PRIMITIVES = tuple(range(len(PRIMITIVES)))
-_DRIVE = {
+#: The wheel commands of the drive primitives, by primitive index.
+DRIVE_ACTIONS = {
     0: Action(WC.FAST_SPEED, WC.FAST_SPEED),
     1: Action(-_TURN, _TURN),
     2: Action(_TURN, -_TURN),
@@ -57,8 +59,8 @@ def execute_primitive(
         The world steps it took.
     """
     idle = [Action()] * len(world.robots)
-    if primitive in _DRIVE:
-        idle[robot] = _DRIVE[primitive]
+    if primitive in DRIVE_ACTIONS:
+        idle[robot] = DRIVE_ACTIONS[primitive]
         steps = DECISION_STEPS if primitive == 0 else TURN_STEPS
         for k in range(steps):
             world.step(idle)

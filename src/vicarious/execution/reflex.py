@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
+from vicarious.execution.modules import DRIVE_ACTIONS, PRIMITIVES
 from vicarious.world import Action, World
 from vicarious.world import constants as WC
 
@@ -36,7 +37,8 @@ STALL_DISTANCE = 0.01
 BACK_STEPS = 5
 #: Then turn this many world steps away from the contact (90°; our choice).
 TURN_AWAY_STEPS = 15
-_TURN = WC.MAX_TURN_RATE * WC.AXLE_LENGTH / 2.0
+_TURN_LEFT = DRIVE_ACTIONS[PRIMITIVES.index("turn-left")]
+_TURN_RIGHT = DRIVE_ACTIONS[PRIMITIVES.index("turn-right")]
 
 
 def contact_side(world: World, robot: int) -> float:
@@ -76,7 +78,7 @@ def back_off(world: World, robot: int, until: Callable[[World], bool] | None = N
         The world steps it took.
     """
     side = contact_side(world, robot)
-    turn = Action(_TURN, -_TURN) if side > 0.0 else Action(-_TURN, _TURN)
+    turn = _TURN_RIGHT if side > 0.0 else _TURN_LEFT
     actions = [Action()] * len(world.robots)
     steps = 0
     for action, count in (
