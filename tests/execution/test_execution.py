@@ -17,6 +17,7 @@ from vicarious.execution import (
     Imitator,
     Observed,
     StepMonitor,
+    StepRules,
     observe,
 )
 from vicarious.execution.modules import (
@@ -226,7 +227,7 @@ def test_route_tells_green_carried_from_blue_brought() -> None:
         run(FullPlanningConfig(quick=True, alpha=0.0))
 
 
-def test_the_imitator_hands_its_guard_to_every_step(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_the_imitator_hands_its_rules_to_every_step(monkeypatch: pytest.MonkeyPatch) -> None:
     seen: list[dict[str, object]] = []
     real = imitator_module.execute_step
 
@@ -243,7 +244,6 @@ def test_the_imitator_hands_its_guard_to_every_step(monkeypatch: pytest.MonkeyPa
         frozenset({"Holding-Blue"}),
         t0=5.0,
         max_time=5.0,
-        guard=guard,
-        safe_exploration=True,
+        rules=StepRules(guard=guard, safe_exploration=True),
     ).run(world)
-    assert seen and all(k["guard"] is guard and k["safe_exploration"] for k in seen)
+    assert seen and all(k["rules"] == StepRules(guard=guard, safe_exploration=True) for k in seen)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from vicarious.execution import EventLog, Perceive, ReactiveModule, execute_step
+from vicarious.execution import EventLog, Perceive, ReactiveModule, StepRules, execute_step
 from vicarious.execution.modules import execute_primitive
 from vicarious.perception import conditions, conditions_with_hand
 from vicarious.planning import Operator
@@ -25,12 +25,21 @@ def holding_white() -> World:
 
 
 def attempt(
-    op: Operator, module: ReactiveModule, world: World, perceive: Perceive, **options: bool
+    op: Operator, module: ReactiveModule, world: World, perceive: Perceive, rules: StepRules
 ) -> EventLog:
-    """One attempt at ``op`` with a 30 s initial timeout; its event log."""
+    """One attempt at ``op`` under ``rules`` with a 30 s initial timeout; its event log."""
     log = EventLog()
     execute_step(
-        op, module, world, 0, t0=30.0, rho=0.5, perceive=perceive, log=log, deadline=1e9, **options
+        op,
+        module,
+        world,
+        0,
+        t0=30.0,
+        rho=0.5,
+        perceive=perceive,
+        log=log,
+        deadline=1e9,
+        rules=rules,
     )
     return log
 
@@ -42,7 +51,7 @@ def stuck_step(reflex: bool) -> tuple[World, EventLog]:
     world = World(WorldConfig(arena, (robot,), motor_noise=0.0, ir=False), 0)
     op = Operator("Op0", frozenset(), frozenset({"Near-Green"}))
     module = ReactiveModule.create("Op0", (Colour.GREEN,), seed=0, primitives=(0,))
-    return world, attempt(op, module, world, conditions, reflex=reflex)
+    return world, attempt(op, module, world, conditions, StepRules(reflex=reflex))
 
 
 def test_a_stalled_forward_primitive_triggers_the_reflex_only_when_asked() -> None:
@@ -59,7 +68,7 @@ def drop(gripper_final: bool) -> tuple[World, EventLog, float]:
     world = holding_white()
     module = ReactiveModule.create("Op0", (Colour.WHITE, Colour.GREEN), seed=0, primitives=(4,))
     start = world.time
-    log = attempt(DROP, module, world, conditions_with_hand, gripper_final=gripper_final)
+    log = attempt(DROP, module, world, conditions_with_hand, StepRules(gripper_final=gripper_final))
     return world, log, world.time - start
 
 

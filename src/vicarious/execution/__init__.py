@@ -34,13 +34,15 @@ from vicarious.execution.recording import (
 )
 from vicarious.execution.sequence import (
     SUCCESS_TESTS,
+    WALL_RULES,
     SequenceImitator,
     resume_step,
     success_test,
 )
-from vicarious.execution.step import GUARDS, execute_step
+from vicarious.execution.step import CH_RULES, GUARDS, StepRules, execute_step
 
 __all__ = [
+    "CH_RULES",
     "DECISION_STEPS",
     "EFFECTORS",
     "EVENTS_PATH",
@@ -53,6 +55,7 @@ __all__ = [
     "SUCCESS_TESTS",
     "T0",
     "WALL_GROUPS",
+    "WALL_RULES",
     "ColourSensor",
     "Event",
     "EventLog",
@@ -64,6 +67,7 @@ __all__ = [
     "ReactiveModule",
     "SequenceImitator",
     "StepMonitor",
+    "StepRules",
     "WallSensor",
     "event_panel",
     "execute_step",

@@ -11,7 +11,7 @@ from vicarious.execution.events import EventLog
 from vicarious.execution.modules import ReactiveModule
 from vicarious.execution.monitor import RHO, T0, StepMonitor
 from vicarious.execution.observe import Observed, Perceive
-from vicarious.execution.step import execute_step
+from vicarious.execution.step import CH_RULES, StepRules, execute_step
 from vicarious.perception import conditions
 from vicarious.planning import D_MAX, Operator, Plan, Task, backtrack, dfid
 from vicarious.world import World
@@ -66,14 +66,9 @@ class Imitator:
             (to draw an animation; ``current`` and ``plan`` say where it is).
         perceive: The conditions of a robot in a world (default: Figure 6's,
             ``perception.conditions``).
-        guard: Beyond the paper: which kept conditions end an attempt the moment they
-            are lost (``execute_step``); None, the default, guards nothing (CH).
-        safe_exploration: Beyond the paper: no random grasp or release while a
-            guarded condition is kept (``execute_step``).
-        reflex: Beyond the paper: the back-off reflex after a stalled forward primitive
-            (``execution.reflex``); False, the default, is CH's modules alone.
-        gripper_final: Beyond the paper: a step's gripper change ends it
-            (``execute_step``).
+        rules: What runs around each step's module (``StepRules``: the guard, safe
+            exploration, the reflex, a final gripper change, all beyond the paper);
+            the default is CH's modules alone.
 
     Raises:
         ConfigError: for an empty goal or one naming conditions no operator mentions.
@@ -91,10 +86,7 @@ class Imitator:
         max_time: float = MAX_TIME,
         watch: Callable[[World, Imitator], None] | None = None,
         perceive: Perceive = conditions,
-        guard: Callable[[str], bool] | None = None,
-        safe_exploration: bool = False,
-        reflex: bool = False,
-        gripper_final: bool = False,
+        rules: StepRules = CH_RULES,
     ) -> None:
         if not goal:
             raise ConfigError("imitator: the goal is empty")
@@ -113,10 +105,7 @@ class Imitator:
         self.log = EventLog()
         self.watch = watch
         self.perceive = perceive
-        self.guard = guard
-        self.safe_exploration = safe_exploration
-        self.reflex = reflex
-        self.gripper_final = gripper_final
+        self.rules = rules
         self.plan: Plan | None = None
         self.current: str = ""
 
@@ -160,10 +149,7 @@ class Imitator:
             log=self.log,
             deadline=start + self.max_time,
             watch=None if watch is None else (lambda w: watch(w, self)),
-            guard=self.guard,
-            safe_exploration=self.safe_exploration,
-            reflex=self.reflex,
-            gripper_final=self.gripper_final,
+            rules=self.rules,
         )
 
     def _repair_operator(self, op: Operator, suspects: frozenset[str], world: World) -> None:

@@ -17,14 +17,17 @@ from vicarious.execution.events import EventLog
 from vicarious.execution.imitator import MAX_TIME, ImitatorOutcome
 from vicarious.execution.monitor import RHO, T0
 from vicarious.execution.observe import Observed, Perceive
-from vicarious.execution.step import execute_step
+from vicarious.execution.step import StepRules, execute_step
 from vicarious.planning import Operator
 from vicarious.world import World
 
-__all__ = ["SUCCESS_TESTS", "SequenceImitator", "resume_step", "success_test"]
+__all__ = ["SUCCESS_TESTS", "WALL_RULES", "SequenceImitator", "resume_step", "success_test"]
 
 #: When a step has succeeded: all its effects hold (CH §3.6), or the ones it changes.
 SUCCESS_TESTS = ("effects", "changes")
+#: The sequence imitator's default rules: CH's, with drive primitives stopped on the
+#: world step at which the effects come true (``stop_early``).
+WALL_RULES = StepRules(stop_early=True)
 
 
 def success_test(op: Operator, test: str, keep: Callable[[str], bool] | None = None) -> Operator:
@@ -73,12 +76,11 @@ class SequenceImitator:
         perceive: The domain's conditions (what the monitor checks effects against).
         t0, rho: Timeout and its shrink factor (spec §7).
         max_time: Give up after this many simulated seconds.
-        stop_early: Stop a drive primitive as soon as the step's effects hold.
         success: Which effects a step waits for (``success_test``; CH: ``effects``).
-        guard: Which kept conditions end an attempt when lost (``execute_step``).
-        safe_exploration: No random grasp or release while a guarded condition is kept.
-        reflex: The back-off reflex after a stalled forward primitive (``execution.reflex``).
-        gripper_final: A step's gripper change ends it (``execute_step``).
+            The effects that ``rules.guard`` guards are kept under ``changes``.
+        rules: What runs around each step's module (``StepRules``). The default stops
+            a drive primitive as soon as the step's effects hold (``stop_early``): a
+            forward move of 4 cm would otherwise overshoot a wall slot of 1.5 cm.
         watch: Called after every motor primitive with the world and the imitator.
 
     Raises:
@@ -96,12 +98,8 @@ class SequenceImitator:
         t0: float = T0,
         rho: float = RHO,
         max_time: float = MAX_TIME,
-        stop_early: bool = True,
         success: str = "effects",
-        safe_exploration: bool = False,
-        reflex: bool = False,
-        gripper_final: bool = False,
-        guard: Callable[[str], bool] | None = None,
+        rules: StepRules = WALL_RULES,
         watch: Callable[[World, SequenceImitator], None] | None = None,
     ) -> None:
         by_name = {op.name: op for op in observed.operators}
@@ -112,17 +110,13 @@ class SequenceImitator:
         if unknown:
             raise ConfigError(f"sequence imitator: steps {unknown} were not observed")
         self.cycle = tuple(by_name[n] for n in names)
-        self.targets = tuple(success_test(op, success, guard) for op in self.cycle)
+        self.targets = tuple(success_test(op, success, rules.guard) for op in self.cycle)
         self.modules = observed.modules
         self.done = done
         self.robot = robot
         self.perceive = perceive
         self.t0, self.rho, self.max_time = t0, rho, max_time
-        self.stop_early = stop_early
-        self.guard = guard
-        self.safe_exploration = safe_exploration
-        self.reflex = reflex
-        self.gripper_final = gripper_final
+        self.rules = rules
         self.watch = watch
         self.log = EventLog()
         self.current = ""
@@ -154,11 +148,7 @@ class SequenceImitator:
                 log=self.log,
                 deadline=deadline,
                 watch=None if watch is None else (lambda w: watch(w, self)),
-                stop_early=self.stop_early,
-                guard=self.guard,
-                safe_exploration=self.safe_exploration,
-                reflex=self.reflex,
-                gripper_final=self.gripper_final,
+                rules=self.rules,
             )
             state = self.perceive(world, self.robot)
             if op.add <= state:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import dataclass
 
 from vicarious.execution.events import EventLog
 from vicarious.execution.modules import (
@@ -19,15 +20,55 @@ from vicarious.perception import is_gripper_condition
 from vicarious.planning import Operator
 from vicarious.world import World
 
-__all__ = ["GUARDS", "execute_step"]
+__all__ = ["CH_RULES", "GUARDS", "StepRules", "execute_step"]
 
-#: Named guards for ``execute_step(guard=…)``: nothing (CH), what the gripper holds
+#: Named guards for ``StepRules(guard=…)``: nothing (CH), what the gripper holds
 #: (Holding-X, Hand-Empty), or every condition a step must keep.
 GUARDS: dict[str, Callable[[str], bool] | None] = {
     "off": None,
     "gripper": is_gripper_condition,
     "all": lambda name: True,
 }
+
+
+@dataclass(frozen=True)
+class StepRules:
+    """How an attempt is run around its module's choices; every rule off is CH (§3.5).
+
+    One value serves every step of a run: ``Imitator`` and ``SequenceImitator`` pass
+    it on to ``execute_step`` whole.
+
+    Attributes:
+        stop_early: Stop a drive primitive on the world step at which the effects come
+            true rather than at its end.
+        guard: Beyond the paper: which conditions to guard. An effect that is also a
+            precondition, held when the attempt began and is guarded (a condition the
+            step must keep, such as holding the block it carries) ends the attempt as a
+            failure the moment it is lost, with reward −1 to the module, instead of
+            leaving the timeout to find out. None guards nothing (CH); ``GUARDS`` names
+            the usual ones.
+        safe_exploration: Beyond the paper: while a guarded condition is kept, the
+            module's random exploration draws only drive primitives (no grasp or
+            release that would lose it); its greedy choices still range over all.
+        reflex: Beyond the paper: a forward primitive that stalls is followed by the
+            back-off reflex (``execution.reflex``), logged as a ``reflex`` event.
+        gripper_final: Beyond the paper: the step's gripper change is final. Once a
+            gripper condition the step makes true (a ``Hand-Empty`` or ``Holding-X``
+            among ``op.add - op.pre``) holds while its other effects do not, the attempt
+            ends at once as a failure with reward −1: a block released beside the slot
+            stays there whatever the module does next, so waiting out the timeout
+            teaches it nothing.
+    """
+
+    stop_early: bool = False
+    guard: Callable[[str], bool] | None = None
+    safe_exploration: bool = False
+    reflex: bool = False
+    gripper_final: bool = False
+
+
+#: CH's attempt: the module alone until success or timeout.
+CH_RULES = StepRules()
 
 
 def execute_step(
@@ -42,11 +83,7 @@ def execute_step(
     log: EventLog,
     deadline: float,
     watch: Callable[[World], None] | None = None,
-    stop_early: bool = False,
-    guard: Callable[[str], bool] | None = None,
-    safe_exploration: bool = False,
-    reflex: bool = False,
-    gripper_final: bool = False,
+    rules: StepRules = CH_RULES,
 ) -> StepMonitor:
     """Run ``op``'s module until its effects hold, its timeout runs out, or ``deadline``.
 
@@ -56,24 +93,7 @@ def execute_step(
     Args:
         deadline: Simulated time at which the whole run gives up.
         watch: Called after every motor primitive.
-        stop_early: Stop a drive primitive on the world step at which the effects come
-            true rather than at its end.
-        guard: Beyond the paper: which conditions to guard. An effect that is also a
-            precondition, held when the attempt began and is guarded (a condition the
-            step must keep, such as holding the block it carries) ends the attempt as a
-            failure the moment it is lost, with reward −1 to the module, instead of
-            leaving the timeout to find out. None guards nothing (CH).
-        safe_exploration: Beyond the paper: while a guarded condition is kept, the
-            module's random exploration draws only drive primitives (no grasp or
-            release that would lose it); its greedy choices still range over all.
-        reflex: Beyond the paper: a forward primitive that stalls is followed by the
-            back-off reflex (``execution.reflex``), logged as a ``reflex`` event.
-        gripper_final: Beyond the paper: the step's gripper change is final. Once a
-            gripper condition the step makes true (a ``Hand-Empty`` or ``Holding-X``
-            among ``op.add - op.pre``) holds while its other effects do not, the attempt
-            ends at once as a failure with reward −1: a block released beside the slot
-            stays there whatever the module does next, so waiting out the timeout
-            teaches it nothing.
+        rules: What runs around the module (``StepRules``; default: CH's, none).
     """
     monitor = StepMonitor(op, world.time, t0, rho)
     log.add(world.time, world.t, "step-started", operator=op.name)
@@ -81,16 +101,17 @@ def execute_step(
     def effects_hold(w: World) -> bool:
         return op.add <= perceive(w, robot)
 
-    until = effects_hold if stop_early else None
+    until = effects_hold if rules.stop_early else None
     gripper_changes = (
         frozenset(c for c in op.add - op.pre if is_gripper_condition(c))
-        if gripper_final
+        if rules.gripper_final
         else frozenset()
     )
+    guard = rules.guard
     kept = frozenset(
         c for c in op.pre & op.add & perceive(world, robot) if guard is not None and guard(c)
     )
-    if kept and safe_exploration:
+    if kept and rules.safe_exploration:
         drive = tuple(a for p in DRIVE_PRIMITIVES if (a := module.action_of(p)) is not None)
         module.learner.exploring = drive or None
     try:
@@ -100,7 +121,7 @@ def execute_step(
             x, y = me.x, me.y
             steps = execute_primitive(world, robot, primitive, until)
             if (
-                reflex
+                rules.reflex
                 and primitive == 0
                 and steps == DECISION_STEPS
                 and math.hypot(me.x - x, me.y - y) < STALL_DISTANCE

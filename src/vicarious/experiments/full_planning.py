@@ -22,6 +22,7 @@ from vicarious.execution import (
     ImitatorOutcome,
     Observed,
     Perceive,
+    StepRules,
     observe,
     record_run,
 )
@@ -285,10 +286,12 @@ def _imitator_and_scene(
         rho=config.rho,
         max_time=cap,
         perceive=_perceive(config),
-        guard=GUARDS[config.guard],
-        safe_exploration=config.safe_exploration,
-        reflex=config.reflex,
-        gripper_final=config.gripper_final,
+        rules=StepRules(
+            guard=GUARDS[config.guard],
+            safe_exploration=config.safe_exploration,
+            reflex=config.reflex,
+            gripper_final=config.gripper_final,
+        ),
     )
     return imitator, scene, world_seed
 

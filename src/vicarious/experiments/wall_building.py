@@ -39,6 +39,7 @@ from vicarious.execution import (
     ImitatorOutcome,
     Observed,
     SequenceImitator,
+    StepRules,
     WallSensor,
     observe,
     record_run,
@@ -296,10 +297,13 @@ def imitator_for(
         rho=config.rho,
         max_time=config.cap,
         success=options.success,
-        guard=GUARDS[options.guard],
-        safe_exploration=options.safe_exploration,
-        reflex=options.reflex,
-        gripper_final=options.gripper_final,
+        rules=StepRules(
+            stop_early=True,
+            guard=GUARDS[options.guard],
+            safe_exploration=options.safe_exploration,
+            reflex=options.reflex,
+            gripper_final=options.gripper_final,
+        ),
         watch=watch,
     )
 
