@@ -17,6 +17,7 @@ from vicarious.foraging import (
     load_experience_dir,
     save_experience,
     train_episode,
+    training,
     training_pool,
 )
 from vicarious.perception import StateVariant
@@ -46,6 +47,18 @@ def test_setup_r_runs_to_the_end_from_places_drawn_from_its_seed() -> None:
     again = train_episode("R", 1).experience()
     np.testing.assert_array_equal(again.vectors, episodes[1].experience().vectors)
     assert again.setup == "R" and again.complete
+
+
+def test_the_correction_toward_the_teacher_can_be_left_out(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    calls: list[int] = []
+    real = training._correct
+    monkeypatch.setattr(training, "_correct", lambda world: calls.append(world.t) or real(world))
+    corrected = train_episode("B", 3)
+    assert calls and len(calls) == corrected.steps
+    calls.clear()
+    alone = train_episode("B", 3, correct=False)
+    assert not calls
+    assert alone.experience().vectors.tobytes() != corrected.experience().vectors.tobytes()
 
 
 def test_a_pool_of_complete_episodes_from_setup_b_is_refused() -> None:

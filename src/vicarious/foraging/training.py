@@ -91,6 +91,14 @@ def train_episode(
     places the robot and the food at random, drawn from ``seed``, and runs to the end
     as A does: complete episodes with the "spatial variety" GMMH §7-§8 credit.
 
+    Args:
+        setup: ``"A"``, ``"B"`` or ``"R"``.
+        seed: The world seed (and, for setup R, the places).
+        max_steps: Steps before the episode is cut off.
+        correct: The learner's small correction toward the teacher's pose after each
+            step (GMMH §5, spec §8); False leaves it to its own execution of what it
+            hears.
+
     Raises:
         ConfigError: for an unknown setup or a step cap below 1.
     """
@@ -118,7 +126,8 @@ def train_episode(
         states.append(learner.state(world))
         heard.append(shout)
         world.step([teacher.act(world, shout), learner.act(world, shout)])
-        _correct(world)
+        if correct:
+            _correct(world)
     # Setup B's episodes are incomplete by design: they stop after PICK_UP_FOOD.
     return TrainingEpisode(
         tuple(states), tuple(heard), setup, complete and setup in COMPLETE_SETUPS, seed, world.t
