@@ -2,13 +2,24 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
 from vicarious.errors import ConfigError
-from vicarious.execution import WALL_GROUPS, ColourSensor, WallSensor
-from vicarious.execution.inputs import INPUTS_PER_COLOUR
-from vicarious.world import Colour, World, ch_wall_scene
+from vicarious.execution import WALL_GROUPS, ColourSensor, WallSensor, input_names, module_input
+from vicarious.execution.inputs import INPUTS_PER_COLOUR, SIDE_PARTS, inputs_per_group
+from vicarious.world import (
+    Arena,
+    Colour,
+    ObjectSpec,
+    RobotSpec,
+    Room,
+    World,
+    WorldConfig,
+    ch_wall_scene,
+)
 
 
 def test_a_focused_wall_sensor_reads_its_groups_of_the_full_input() -> None:
@@ -56,3 +67,43 @@ def test_a_colour_sensor_keeps_the_named_colours_in_its_order() -> None:
 def test_bad_groups_are_a_clear_error(groups: tuple[int, ...]) -> None:
     with pytest.raises(ConfigError, match="groups must be distinct"):
         WallSensor(groups)
+
+
+def _one_block_at(bearing_deg: float) -> World:
+    """A robot at the room's centre facing +x, a white block 20 cm away at ``bearing_deg``."""
+    arena = Arena("test", (Room(0.0, 0.0, 1.0, 1.0),))
+    b = math.radians(bearing_deg)
+    block = ObjectSpec(Colour.WHITE, 0.5 + 0.2 * math.cos(b), 0.5 + 0.2 * math.sin(b))
+    return World(WorldConfig(arena, (RobotSpec(0.5, 0.5, 0.0),), (block,), motor_noise=0.0), 0)
+
+
+@pytest.mark.parametrize(
+    ("bearing", "left", "right"),
+    [(20.0, 1.0, 0.0), (-20.0, 0.0, 1.0), (5.0, 0.0, 0.0), (-5.0, 0.0, 0.0), (45.0, 0.0, 0.0)],
+)
+def test_the_front_sides_tell_which_way_an_object_in_front_lies(
+    bearing: float, left: float, right: float
+) -> None:
+    world = _one_block_at(bearing)
+    plain = module_input(world, 0, (Colour.WHITE,))
+    x = module_input(world, 0, (Colour.WHITE,), sides=True)
+    assert x.shape == (inputs_per_group(True) + 2,) == (INPUTS_PER_COLOUR + len(SIDE_PARTS) + 2,)
+    assert np.array_equal(x[:INPUTS_PER_COLOUR], plain[:INPUTS_PER_COLOUR])
+    assert (x[INPUTS_PER_COLOUR], x[INPUTS_PER_COLOUR + 1]) == (left, right)
+    # Without the sides, 20° left and 20° right are the same input.
+    if abs(bearing) == 20.0:
+        mirrored = module_input(_one_block_at(-bearing), 0, (Colour.WHITE,))
+        assert np.array_equal(plain, mirrored)
+
+
+def test_sensors_with_the_front_sides_keep_them_when_focused() -> None:
+    world = World(ch_wall_scene(np.random.default_rng(3)), seed=3)
+    wall = WallSensor(sides=True)
+    assert wall.n_inputs == len(WALL_GROUPS) * inputs_per_group(True) + 2 == wall(world, 0).size
+    end = wall.focused(frozenset({"At-Wall-End"}))
+    assert end.sides and end(world, 0).size == end.n_inputs == inputs_per_group(True) + 2
+    assert "wall-end-front-left" in end.names()
+    assert np.array_equal(end(world, 0)[:-2], wall(world, 0)[27:36])
+    colours = ColourSensor((Colour.GREEN, Colour.RED), sides=True).focused(frozenset({"Near-Red"}))
+    assert colours == ColourSensor((Colour.RED,), sides=True)
+    assert input_names((Colour.RED,), sides=True)[-4:-2] == ("red-front-left", "red-front-right")

@@ -18,11 +18,13 @@ from vicarious.world.physics import wrap_angle
 
 __all__ = [
     "INPUTS_PER_COLOUR",
+    "SIDE_PARTS",
     "WALL_GROUPS",
     "ColourSensor",
     "ModuleSensor",
     "WallSensor",
     "input_names",
+    "inputs_per_group",
     "module_input",
 ]
 
@@ -34,6 +36,22 @@ INPUTS_PER_COLOUR = 7
 _CLAW = 0.015
 _AHEAD = math.radians(10.0)
 _PARTS = ("left", "front", "right", "ahead", "near", "claw", "held")
+#: Beyond the paper (``sides=True``): the front sector's two sides outside "dead ahead",
+#: front-left (10°, 30°] and front-right [−30°, −10°). With "front" and "ahead" alone, an
+#: object 12° to the left and one 12° to the right give the same input, so a linear
+#: module cannot learn which way to turn to line up: it turns the wrong way half the
+#: time and then turns back and forth between the two bearings (docs/execution.md).
+SIDE_PARTS = ("front-left", "front-right")
+_FRONT_LO, _FRONT_HI = SECTORS[1]
+
+
+def inputs_per_group(sides: bool = False) -> int:
+    """Inputs per colour or group: ``INPUTS_PER_COLOUR``, and the front's sides if ``sides``."""
+    return INPUTS_PER_COLOUR + (len(SIDE_PARTS) if sides else 0)
+
+
+def _parts(sides: bool) -> tuple[str, ...]:
+    return _PARTS + SIDE_PARTS if sides else _PARTS
 
 
 class ModuleSensor(Protocol):
@@ -54,16 +72,23 @@ class ModuleSensor(Protocol):
         ...
 
 
-def input_names(colours: tuple[Colour, ...]) -> tuple[str, ...]:
-    """Names of the input's components for ``colours``."""
-    names = [f"{c.name.lower()}-{p}" for c in colours for p in _PARTS]
+def input_names(colours: tuple[Colour, ...], sides: bool = False) -> tuple[str, ...]:
+    """Names of the input's components for ``colours`` (with the front's sides if ``sides``)."""
+    names = [f"{c.name.lower()}-{p}" for c in colours for p in _parts(sides)]
     return (*names, "barrier", "arm-up")
 
 
 def _point(
-    out: npt.NDArray[np.float64], base: int, me: Robot, x: float, y: float, radius: float
+    out: npt.NDArray[np.float64],
+    base: int,
+    me: Robot,
+    x: float,
+    y: float,
+    radius: float,
+    sides: bool = False,
 ) -> None:
-    """Set group ``base``'s left/front/right, ahead, near and claw inputs for a point."""
+    """Set group ``base``'s left/front/right, ahead, near and claw inputs for a point
+    (and its front-left or front-right input if ``sides``)."""
     bearing = wrap_angle(math.atan2(y - me.y, x - me.x) - me.theta)
     for s, (lo, hi) in enumerate(SECTORS):
         if lo <= bearing <= hi:
@@ -75,6 +100,11 @@ def _point(
     gx, gy = me.grasp_point
     if math.hypot(x - gx, y - gy) <= _CLAW:
         out[base + 5] = 1.0
+    if sides:
+        if _AHEAD < bearing <= _FRONT_HI:
+            out[base + INPUTS_PER_COLOUR] = 1.0
+        elif _FRONT_LO <= bearing < -_AHEAD:
+            out[base + INPUTS_PER_COLOUR + 1] = 1.0
 
 
 def _gripper(out: npt.NDArray[np.float64], me: Robot) -> None:
@@ -88,26 +118,29 @@ def module_input(
     colours: tuple[Colour, ...],
     *,
     exclude: frozenset[int] = frozenset(),
+    sides: bool = False,
 ) -> npt.NDArray[np.float64]:
     """The input of robot ``robot``'s modules, read with the map sensor (CH §4).
 
     Applied to the demonstrator's index it is the imitator's own sensor model placed at
     the demonstrator's pose, which is what vicarious priming feeds (CH §3.2). Objects in
-    ``exclude`` are not seen.
+    ``exclude`` are not seen. ``sides`` adds the front's two sides (``SIDE_PARTS``,
+    beyond the paper) to every colour.
     """
     me = world.robots[robot]
-    out = np.zeros(len(colours) * INPUTS_PER_COLOUR + 2)
+    stride = inputs_per_group(sides)
+    out = np.zeros(len(colours) * stride + 2)
     index = {c: k for k, c in enumerate(colours)}
     for j in world.objects_in_room(me.room):
         o = world.objects[j]
         k = index.get(o.colour)
         if k is None or j in exclude:
             continue
-        base = k * INPUTS_PER_COLOUR
+        base = k * stride
         if o.held_by == robot:
             out[base + 6] = 1.0
         elif o.active:
-            _point(out, base, me, o.x, o.y, o.radius)
+            _point(out, base, me, o.x, o.y, o.radius, sides)
     _gripper(out, me)
     return out
 
@@ -117,24 +150,27 @@ class ColourSensor:
     """``module_input`` for a fixed tuple of colours (the full-planning modules)."""
 
     colours: tuple[Colour, ...]
+    sides: bool = False
+    """Also read the front's two sides (``SIDE_PARTS``, beyond the paper)."""
 
     @property
     def n_inputs(self) -> int:
-        """Seven inputs per colour and two for the gripper."""
-        return len(self.colours) * INPUTS_PER_COLOUR + 2
+        """Seven inputs per colour (nine with ``sides``) and two for the gripper."""
+        return len(self.colours) * inputs_per_group(self.sides) + 2
 
     def __call__(self, world: World, robot: int) -> npt.NDArray[np.float64]:
         """The input of robot ``robot``."""
-        return module_input(world, robot, self.colours)
+        return module_input(world, robot, self.colours, sides=self.sides)
 
     def focused(self, names: frozenset[str]) -> ColourSensor:
         """The colours that ``names`` are about, in this sensor's order."""
         named = frozenset().union(*(named_colours(n) for n in names))
         kept = tuple(c for c in self.colours if c in named)
-        return ColourSensor(kept) if kept else self
+        return ColourSensor(kept, self.sides) if kept else self
 
 
-#: The groups of ``WallSensor``'s input, seven inputs each, in order.
+#: The groups of ``WallSensor``'s input, seven inputs each (nine with the front's sides),
+#: in order.
 WALL_GROUPS = ("white", "yellow", "wall", "wall-end")
 _ALL_GROUPS = tuple(range(len(WALL_GROUPS)))
 _WHITE, _YELLOW, _WALL, _WALL_END = _ALL_GROUPS
@@ -152,9 +188,12 @@ class WallSensor:
 
     Attributes:
         groups: The groups it reads, as indices into ``WALL_GROUPS`` (default: all).
+        sides: Also read the front's two sides of every group (``SIDE_PARTS``, beyond
+            the paper).
     """
 
     groups: tuple[int, ...] = _ALL_GROUPS
+    sides: bool = False
 
     def __post_init__(self) -> None:
         groups = set(self.groups)
@@ -166,22 +205,23 @@ class WallSensor:
 
     @property
     def n_inputs(self) -> int:
-        """Seven inputs per group and two for the gripper."""
-        return len(self.groups) * INPUTS_PER_COLOUR + 2
+        """Seven inputs per group (nine with ``sides``) and two for the gripper."""
+        return len(self.groups) * inputs_per_group(self.sides) + 2
 
     def __call__(self, world: World, robot: int) -> npt.NDArray[np.float64]:
         """The input of robot ``robot``."""
         in_wall, end = wall_state(world)
-        out = np.zeros(len(WALL_GROUPS) * INPUTS_PER_COLOUR + 2)
-        out[: 2 * INPUTS_PER_COLOUR] = module_input(
-            world, robot, (Colour.WHITE, Colour.YELLOW), exclude=in_wall
+        stride = inputs_per_group(self.sides)
+        out = np.zeros(len(WALL_GROUPS) * stride + 2)
+        out[: 2 * stride] = module_input(
+            world, robot, (Colour.WHITE, Colour.YELLOW), exclude=in_wall, sides=self.sides
         )[:-2]
         me = world.robots[robot]
         for j in in_wall:
             o = world.objects[j]
-            _point(out, _WALL * INPUTS_PER_COLOUR, me, o.x, o.y, o.radius)
+            _point(out, _WALL * stride, me, o.x, o.y, o.radius, self.sides)
         if end is not None:
-            _point(out, _WALL_END * INPUTS_PER_COLOUR, me, end[0], end[1], 0.0)
+            _point(out, _WALL_END * stride, me, end[0], end[1], 0.0, self.sides)
         _gripper(out, me)
         if self.groups == _ALL_GROUPS:
             return out
@@ -190,8 +230,9 @@ class WallSensor:
     @functools.cached_property
     def _kept(self) -> npt.NDArray[np.intp]:
         """Where the groups read, in their order, and the gripper lie in the full input."""
-        groups = [np.arange(INPUTS_PER_COLOUR) + g * INPUTS_PER_COLOUR for g in self.groups]
-        full = len(WALL_GROUPS) * INPUTS_PER_COLOUR
+        stride = inputs_per_group(self.sides)
+        groups = [np.arange(stride) + g * stride for g in self.groups]
+        full = len(WALL_GROUPS) * stride
         return np.concatenate([*groups, [full, full + 1]])
 
     def focused(self, names: frozenset[str]) -> WallSensor:
@@ -212,9 +253,9 @@ class WallSensor:
             elif name.endswith(f"-{WALL}"):
                 wanted.add(_WALL)
         kept = tuple(g for g in self.groups if g in wanted)
-        return WallSensor(kept) if kept else self
+        return WallSensor(kept, self.sides) if kept else self
 
     def names(self) -> tuple[str, ...]:
         """Names of the input's components."""
-        parts = (f"{WALL_GROUPS[g]}-{p}" for g in self.groups for p in _PARTS)
+        parts = (f"{WALL_GROUPS[g]}-{p}" for g in self.groups for p in _parts(self.sides))
         return (*parts, "barrier", "arm-up")

@@ -18,6 +18,7 @@ from vicarious.execution import (
     PRIMINGS,
     RHO,
     T0,
+    ColourSensor,
     Imitator,
     ImitatorOutcome,
     Observed,
@@ -104,6 +105,9 @@ class FullPlanningConfig:
     gripper_final: bool = False
     """Beyond the paper, as in ``wall-building``: a step's gripper change ends it, as a
     failure unless its effects hold (``execute_step``)."""
+    front_sides: bool = False
+    """Beyond the paper, as in ``wall-building``: the modules also read on which side of
+    "dead ahead" an object in front lies (``ColourSensor(sides=True)``)."""
     hand_empty: bool = False
     """Beyond the paper: the imitator also perceives ``Hand-Empty``
     (``perception.conditions_with_hand``), so that its operators learn whether a step
@@ -255,7 +259,7 @@ def _observe(config: FullPlanningConfig, traces: list[Trace], seed: int) -> Obse
     """The operators and primed modules from both demonstrations under ``config``."""
     return observe(
         traces,
-        COLOURS,
+        ColourSensor(COLOURS, sides=config.front_sides),
         seed=seed,
         effectors=config.effectors,
         perceive=conditions_with_hand if config.hand_empty else None,

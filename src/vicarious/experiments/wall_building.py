@@ -118,6 +118,9 @@ class WallOptions:
     """The back-off reflex after a stalled forward primitive (``execution.reflex``)."""
     gripper_final: bool = False
     """A step's gripper change ends it, as a failure unless its effects hold (``execute_step``)."""
+    front_sides: bool = False
+    """The modules also read on which side of "dead ahead" an object in front lies
+    (``WallSensor(sides=True)``, ``execution.inputs.SIDE_PARTS``)."""
     watched: int = 1
     """Cycles watched (CH §4.3: one). Beyond the paper, more: the same step seen in
     each cycle makes one operator of what all its instances share and one module
@@ -266,7 +269,7 @@ def learn_from(trace: Trace, options: WallOptions, seed: int) -> Observed:
         )
     return observe(
         [trace],
-        WallSensor(),
+        WallSensor(sides=options.front_sides),
         seed,
         perceive=wall_conditions,
         replay=options.replay,
