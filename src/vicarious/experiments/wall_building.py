@@ -150,8 +150,11 @@ class WallOptions:
 #: reflex with half CH's step size (chosen on root seeds 0-400 and checked on 500-1400:
 #: as many walls or more, in about half the time again), the gripper's change final
 #: (the same walls, the median time a few per cent lower on every set of seeds), and
-#: last a discount of 0.95 instead of CH's 0.8 (chosen on root seeds 0-400 and checked
-#: on 500-1400: one wall more of 300, the median time lower on every set of seeds).
+#: a discount of 0.95 instead of CH's 0.8 (chosen on root seeds 0-400 and checked
+#: on 500-1400: one wall more of 300, the median time lower on every set of seeds), and
+#: last the front's sides as inputs (chosen on root seeds 0-1400 and checked on
+#: 1500-1900: the median time lower in 7 of 8 sets of seeds and watched cycles, three
+#: walls fewer of 400).
 IMPROVED = WallOptions(
     replay=10,
     shaping=1.0,
@@ -164,6 +167,7 @@ IMPROVED = WallOptions(
     alpha=ALPHA / 2,
     gripper_final=True,
     gamma=0.95,
+    front_sides=True,
 )
 #: The conditions: who builds the wall, and how.
 CONDITIONS: dict[str, WallOptions | None] = {
@@ -185,6 +189,7 @@ ABLATIONS: dict[str, WallOptions] = {
     "improved-ch-alpha": dataclasses.replace(IMPROVED, alpha=ALPHA),
     "improved-gripper-not-final": dataclasses.replace(IMPROVED, gripper_final=False),
     "improved-ch-gamma": dataclasses.replace(IMPROVED, gamma=GAMMA),
+    "improved-no-front-sides": dataclasses.replace(IMPROVED, front_sides=False),
 }
 
 
