@@ -110,21 +110,9 @@ def test_the_ablation_takes_out_one_part_at_a_time() -> None:
     assert names == [*CONDITIONS, "improved-watched-2", *ABLATIONS]
     for name, options in ABLATIONS.items():
         changed = {
-            f
-            for f in (
-                "replay",
-                "shaping",
-                "success",
-                "guard",
-                "safe_exploration",
-                "priming",
-                "focus",
-                "reflex",
-                "alpha",
-                "gripper_final",
-                "gamma",
-            )
-            if getattr(options, f) != getattr(IMPROVED, f)
+            f.name
+            for f in dataclasses.fields(IMPROVED)
+            if getattr(options, f.name) != getattr(IMPROVED, f.name)
         }
         assert changed and (len(changed) == 1 or changed == {"guard", "safe_exploration"}), name
     records = [run_task(config, key) for key in tasks(config)]
