@@ -156,7 +156,8 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "changes, backs the robot off and turns it away when a forward move stalls against "
         "something it cannot push, ends a step whose gripper change leaves its other effects "
         "untrue (a block released beside the slot), halves CH's step size (0.075 for "
-        "0.15) and discounts by 0.95 per decision instead of 0.8. Each is an "
+        "0.15), discounts by 0.95 per decision instead of 0.8, and tells its modules on "
+        "which side of dead ahead an object in front lies. Each is an "
         "option, off in the faithful condition. "
         "Beside it, the same imitator watches two cycles instead of one and keeps, for each "
         "step, only the preconditions and effects both instances share.",
