@@ -69,6 +69,10 @@ def test_bad_groups_are_a_clear_error(groups: tuple[int, ...]) -> None:
         WallSensor(groups)
 
 
+#: Where each part of the first group lies in an input.
+_PART_INDEX = {n.removeprefix("white-"): k for k, n in enumerate(input_names((Colour.WHITE,)))}
+
+
 def _one_block_at(bearing_deg: float) -> World:
     """A robot at the room's centre facing +x, a white block 20 cm away at ``bearing_deg``."""
     arena = Arena("test", (Room(0.0, 0.0, 1.0, 1.0),))
@@ -107,3 +111,19 @@ def test_sensors_with_the_front_sides_keep_them_when_focused() -> None:
     colours = ColourSensor((Colour.GREEN, Colour.RED), sides=True).focused(frozenset({"Near-Red"}))
     assert colours == ColourSensor((Colour.RED,), sides=True)
     assert input_names((Colour.RED,), sides=True)[-4:-2] == ("red-front-left", "red-front-right")
+
+
+def test_the_wall_sensor_can_read_the_nearest_loose_block_alone() -> None:
+    arena = Arena("test", (Room(0.0, 0.0, 1.0, 1.0),))
+    near_left = ObjectSpec(Colour.WHITE, 0.5 + 0.1, 0.5 + 0.1)  # 45° left, 14 cm
+    far_right = ObjectSpec(Colour.WHITE, 0.5 + 0.3, 0.5 - 0.3)  # 45° right, 42 cm
+    robots = (RobotSpec(0.5, 0.5, 0.0),)
+    world = World(WorldConfig(arena, robots, (near_left, far_right), motor_noise=0.0), 0)
+    left, right = _PART_INDEX["left"], _PART_INDEX["right"]
+    every = WallSensor()(world, 0)
+    assert (every[left], every[right]) == (1.0, 1.0)
+    nearest = WallSensor(nearest=True)
+    x = nearest(world, 0)
+    assert (x[left], x[right]) == (1.0, 0.0)
+    focused = nearest.focused(frozenset({"Nextto-White"}))
+    assert focused.nearest and focused(world, 0)[right] == 0.0

@@ -169,6 +169,25 @@ class ColourSensor:
         return ColourSensor(kept, self.sides) if kept else self
 
 
+def _all_but_nearest_loose(world: World, robot: int, in_wall: frozenset[int]) -> frozenset[int]:
+    """The loose white blocks (on the floor, not in the wall) other than the nearest one."""
+    me = world.robots[robot]
+    loose = [
+        j
+        for j in world.objects_in_room(me.room)
+        if world.objects[j].colour is Colour.WHITE
+        and world.objects[j].active
+        and world.objects[j].held_by != robot
+        and j not in in_wall
+    ]
+    if len(loose) < 2:
+        return frozenset()
+    nearest = min(
+        loose, key=lambda j: math.hypot(world.objects[j].x - me.x, world.objects[j].y - me.y)
+    )
+    return frozenset(j for j in loose if j != nearest)
+
+
 #: The groups of ``WallSensor``'s input, seven inputs each (nine with the front's sides),
 #: in order.
 WALL_GROUPS = ("white", "yellow", "wall", "wall-end")
@@ -190,10 +209,15 @@ class WallSensor:
         groups: The groups it reads, as indices into ``WALL_GROUPS`` (default: all).
         sides: Also read the front's two sides of every group (``SIDE_PARTS``, beyond
             the paper).
+        nearest: The loose blocks' group reads the nearest loose block alone (beyond
+            the paper). Every loose block sets the group's inputs otherwise, so that
+            with one block to the left and one to the right a module is told both,
+            and which way to turn depends on weights it learnt for other scenes.
     """
 
     groups: tuple[int, ...] = _ALL_GROUPS
     sides: bool = False
+    nearest: bool = False
 
     def __post_init__(self) -> None:
         groups = set(self.groups)
@@ -213,8 +237,11 @@ class WallSensor:
         in_wall, end = wall_state(world)
         stride = inputs_per_group(self.sides)
         out = np.zeros(len(WALL_GROUPS) * stride + 2)
+        hidden = frozenset(in_wall)
+        if self.nearest:
+            hidden |= _all_but_nearest_loose(world, robot, hidden)
         out[: 2 * stride] = module_input(
-            world, robot, (Colour.WHITE, Colour.YELLOW), exclude=in_wall, sides=self.sides
+            world, robot, (Colour.WHITE, Colour.YELLOW), exclude=hidden, sides=self.sides
         )[:-2]
         me = world.robots[robot]
         for j in in_wall:
@@ -253,7 +280,7 @@ class WallSensor:
             elif name.endswith(f"-{WALL}"):
                 wanted.add(_WALL)
         kept = tuple(g for g in self.groups if g in wanted)
-        return WallSensor(kept, self.sides) if kept else self
+        return WallSensor(kept, self.sides, self.nearest) if kept else self
 
     def names(self) -> tuple[str, ...]:
         """Names of the input's components."""

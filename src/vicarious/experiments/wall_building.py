@@ -121,6 +121,10 @@ class WallOptions:
     front_sides: bool = False
     """The modules also read on which side of "dead ahead" an object in front lies
     (``WallSensor(sides=True)``, ``execution.inputs.SIDE_PARTS``)."""
+    nearest_block: bool = False
+    """The modules read the nearest loose block alone instead of every loose block
+    (``WallSensor(nearest=True)``): far faster walls, but fewer finished after one
+    watched cycle (docs/execution.md), so not part of ``IMPROVED``."""
     watched: int = 1
     """Cycles watched (CH §4.3: one). Beyond the paper, more: the same step seen in
     each cycle makes one operator of what all its instances share and one module
@@ -274,7 +278,7 @@ def learn_from(trace: Trace, options: WallOptions, seed: int) -> Observed:
         )
     return observe(
         [trace],
-        WallSensor(sides=options.front_sides),
+        WallSensor(sides=options.front_sides, nearest=options.nearest_block),
         seed,
         perceive=wall_conditions,
         replay=options.replay,
