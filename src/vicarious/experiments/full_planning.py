@@ -118,6 +118,15 @@ class FullPlanningConfig:
         """Runs after the quick flag."""
         return min(self.runs, 2) if self.quick else self.runs
 
+    def rules(self) -> StepRules:
+        """What runs around each step's module under these settings (all off: CH)."""
+        return StepRules(
+            guard=GUARDS[self.guard],
+            safe_exploration=self.safe_exploration,
+            reflex=self.reflex,
+            gripper_final=self.gripper_final,
+        )
+
 
 def improved(config: FullPlanningConfig) -> FullPlanningConfig:
     """``config`` with the improved imitator (measured beside CH's, docs/execution.md).
@@ -290,12 +299,7 @@ def _imitator_and_scene(
         rho=config.rho,
         max_time=cap,
         perceive=_perceive(config),
-        rules=StepRules(
-            guard=GUARDS[config.guard],
-            safe_exploration=config.safe_exploration,
-            reflex=config.reflex,
-            gripper_final=config.gripper_final,
-        ),
+        rules=config.rules(),
     )
     return imitator, scene, world_seed
 

@@ -130,6 +130,17 @@ class WallOptions:
     each cycle makes one operator of what all its instances share and one module
     primed on all of them (``observe(merge_every=…)``)."""
 
+    def rules(self) -> StepRules:
+        """What runs around each step's module: these options, and drive primitives
+        stopped as soon as the step's effects hold (a 4 cm move overshoots a slot)."""
+        return StepRules(
+            stop_early=True,
+            guard=GUARDS[self.guard],
+            safe_exploration=self.safe_exploration,
+            reflex=self.reflex,
+            gripper_final=self.gripper_final,
+        )
+
     def __post_init__(self) -> None:
         check_step_options(
             "wall-building", self.guard, self.effectors, self.priming, self.gamma, self.alpha
@@ -309,13 +320,7 @@ def imitator_for(
         rho=config.rho,
         max_time=config.cap,
         success=options.success,
-        rules=StepRules(
-            stop_early=True,
-            guard=GUARDS[options.guard],
-            safe_exploration=options.safe_exploration,
-            reflex=options.reflex,
-            gripper_final=options.gripper_final,
-        ),
+        rules=options.rules(),
         watch=watch,
     )
 
