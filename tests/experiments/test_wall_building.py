@@ -57,10 +57,12 @@ def test_a_task_is_the_same_each_time() -> None:
     config = WallBuildingConfig(quick=True, max_time=300.0)
     key = TaskKey("improved", 0)
     assert run_task(config, key) == run_task(config, key)
-    names = [*CONDITIONS, "improved-watched-2"]
+    names = [*CONDITIONS, "improved-watched-2", "improved-watched-2-nearest"]
     assert tasks(config) == [TaskKey(name, 0) for name in names]
     alone = WallBuildingConfig(quick=True, watched_beside=0)
     assert [key.condition for key in tasks(alone)] == list(CONDITIONS)
+    no_nearest = WallBuildingConfig(quick=True, nearest_beside=False)
+    assert [key.condition for key in tasks(no_nearest)] == [*CONDITIONS, "improved-watched-2"]
 
 
 def test_bad_settings_are_clear_errors() -> None:
@@ -107,7 +109,7 @@ def test_two_watched_cycles_make_one_operator_per_step_of_what_both_share() -> N
 def test_the_ablation_takes_out_one_part_at_a_time() -> None:
     config = WallBuildingConfig(quick=True, max_time=200.0, ablation=True)
     names = [key.condition for key in tasks(config)]
-    assert names == [*CONDITIONS, "improved-watched-2", *ABLATIONS]
+    assert names == [*CONDITIONS, "improved-watched-2", "improved-watched-2-nearest", *ABLATIONS]
     for name, options in ABLATIONS.items():
         changed = {
             f.name

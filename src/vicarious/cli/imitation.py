@@ -48,6 +48,12 @@ def add_commands(sub: Any) -> None:
         help="wall-building, improved imitator: cycles watched before building (default 1, "
         "CH §4.3; more merge each step's instances, beyond the paper)",
     )
+    cmd.add_argument(
+        "--nearest",
+        action="store_true",
+        help="wall-building, improved imitator with --watched 2 or more: its modules read "
+        "the nearest loose block alone (WallOptions.nearest_block, beyond the paper)",
+    )
     cmd.add_argument("--out", type=Path, required=True, help="run directory to write")
     cmd.add_argument("--seed", type=seed, default=0, help="the experiment's root seed (default 0)")
     cmd.add_argument(
@@ -69,6 +75,8 @@ def _imitate(args: argparse.Namespace) -> None:
         raise ConfigError(f"imitate: --every must be ≥ 1, got {args.every}")
     if args.watched != 1 and (args.task, args.imitator) != ("wall-building", "improved"):
         raise ConfigError("imitate: --watched is for --task wall-building --imitator improved")
+    if args.nearest and args.watched < 2:
+        raise ConfigError("imitate: --nearest needs --watched 2 or more (a wall-building option)")
     if args.task == "wall-building":
         wall = WallBuildingConfig(seed=args.seed, max_time=args.max_time)
         condition = args.imitator
@@ -76,7 +84,7 @@ def _imitate(args: argparse.Namespace) -> None:
             if not 1 <= args.watched <= WALL_LENGTH:
                 raise ConfigError(f"imitate: --watched must be 1-{WALL_LENGTH}, got {args.watched}")
             wall = dataclasses.replace(wall, watched_beside=args.watched)
-            condition = f"improved-watched-{args.watched}"
+            condition = f"improved-watched-{args.watched}" + ("-nearest" if args.nearest else "")
         outcome, trace = record_wall_run(wall, args.run, condition)
         what = f"{condition} imitator"
         done = "built the wall"

@@ -229,6 +229,9 @@ class WallBuildingConfig:
     watched_beside: int = 2
     """Also run the improved imitator after watching this many cycles instead of one
     (``WallOptions.watched``), as condition ``improved-watched-N``; 1 or 0: not."""
+    nearest_beside: bool = True
+    """With ``watched_beside``, also run that imitator reading the nearest loose block
+    alone (``WallOptions.nearest_block``), as ``improved-watched-N-nearest``."""
 
     @property
     def conditions(self) -> dict[str, WallOptions | None]:
@@ -237,6 +240,9 @@ class WallBuildingConfig:
         if self.watched_beside > 1:
             watched = dataclasses.replace(IMPROVED, watched=self.watched_beside)
             out[f"improved-watched-{self.watched_beside}"] = watched
+            if self.nearest_beside:
+                nearest = dataclasses.replace(watched, nearest_block=True)
+                out[f"improved-watched-{self.watched_beside}-nearest"] = nearest
         return {**out, **ABLATIONS} if self.ablation else out
 
     @property
