@@ -535,11 +535,14 @@ def _wall_rows(doc: Doc) -> list[Row]:
     for name, c in m.items():
         if name.startswith("improved-"):
             kind = "beside" if name.startswith("improved-watched-") else "ablation"
+            ratio = c.get("ratio_to_demonstrator")
+            times = "—" if ratio is None else f"{ratio:.2f}×"
             rows.append(
                 Row(
-                    f"{kind} {name}: walls completed; median s (unfinished at the cap)",
+                    f"{kind} {name}: walls completed; median s (unfinished at the cap); "
+                    "mean time / demonstrator's",
                     None,
-                    f"{c['succeeded']}/{c['runs']}; {c['median_s_failures_at_cap']:.0f}",
+                    f"{c['succeeded']}/{c['runs']}; {c['median_s_failures_at_cap']:.0f}; {times}",
                 )
             )
     return rows
