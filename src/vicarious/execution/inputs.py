@@ -237,7 +237,7 @@ class WallSensor:
         in_wall, end = wall_state(world)
         stride = inputs_per_group(self.sides)
         out = np.zeros(len(WALL_GROUPS) * stride + 2)
-        hidden = frozenset(in_wall)
+        hidden = in_wall
         if self.nearest:
             hidden |= _all_but_nearest_loose(world, robot, hidden)
         out[: 2 * stride] = module_input(

@@ -10,6 +10,7 @@ from vicarious.execution.events import EventLog
 from vicarious.execution.modules import (
     DECISION_STEPS,
     DRIVE_PRIMITIVES,
+    PRIMITIVES,
     ReactiveModule,
     execute_primitive,
 )
@@ -22,6 +23,8 @@ from vicarious.world import World
 
 __all__ = ["CH_RULES", "GUARDS", "StepRules", "execute_step"]
 
+#: The primitive whose stall sets off the reflex.
+_FORWARD = PRIMITIVES.index("forward")
 #: Named guards for ``StepRules(guard=…)``: nothing (CH), what the gripper holds
 #: (Holding-X, Hand-Empty), or every condition a step must keep.
 GUARDS: dict[str, Callable[[str], bool] | None] = {
@@ -122,7 +125,7 @@ def execute_step(
             steps = execute_primitive(world, robot, primitive, until)
             if (
                 rules.reflex
-                and primitive == 0
+                and primitive == _FORWARD
                 and steps == DECISION_STEPS
                 and math.hypot(me.x - x, me.y - y) < STALL_DISTANCE
                 and not effects_hold(world)
