@@ -15,6 +15,7 @@ from vicarious.experiments.wall_building import (
     ABLATIONS,
     CONDITIONS,
     IMPROVED,
+    PRIMITIVES_CONDITION,
     WallBuildingConfig,
     WallOptions,
     collect,
@@ -51,17 +52,20 @@ def test_quick_run_times_every_builder_and_draws_figure_5(
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     rows = COMPARE["wall-building"][0](result)
     assert any("1015" in str(r.paper) or r.paper == 1015.2 for r in rows)
+    held = metrics[PRIMITIVES_CONDITION]
+    assert held["runs"] == 1 and "cycles_mean" not in held
+    assert any(r.label.startswith(f"beside {PRIMITIVES_CONDITION}") for r in rows)
 
 
 def test_a_task_is_the_same_each_time() -> None:
     config = WallBuildingConfig(quick=True, max_time=300.0)
     key = TaskKey("improved", 0)
     assert run_task(config, key) == run_task(config, key)
-    names = [*CONDITIONS, "improved-watched-2", "improved-watched-2-nearest"]
+    names = [*CONDITIONS, "improved-watched-2", "improved-watched-2-nearest", PRIMITIVES_CONDITION]
     assert tasks(config) == [TaskKey(name, 0) for name in names]
-    alone = WallBuildingConfig(quick=True, watched_beside=0)
+    alone = WallBuildingConfig(quick=True, watched_beside=0, primitives_beside=False)
     assert [key.condition for key in tasks(alone)] == list(CONDITIONS)
-    no_nearest = WallBuildingConfig(quick=True, nearest_beside=False)
+    no_nearest = WallBuildingConfig(quick=True, nearest_beside=False, primitives_beside=False)
     assert [key.condition for key in tasks(no_nearest)] == [*CONDITIONS, "improved-watched-2"]
 
 
@@ -109,7 +113,8 @@ def test_two_watched_cycles_make_one_operator_per_step_of_what_both_share() -> N
 def test_the_ablation_takes_out_one_part_at_a_time() -> None:
     config = WallBuildingConfig(quick=True, max_time=200.0, ablation=True)
     names = [key.condition for key in tasks(config)]
-    assert names == [*CONDITIONS, "improved-watched-2", "improved-watched-2-nearest", *ABLATIONS]
+    beside = ["improved-watched-2", "improved-watched-2-nearest", PRIMITIVES_CONDITION]
+    assert names == [*CONDITIONS, *beside, *ABLATIONS]
     for name, options in ABLATIONS.items():
         changed = {
             f.name

@@ -14,7 +14,10 @@ demonstration (recorded in a scene of its own). Conditions:
 - ``improved``: beyond the paper, vicarious replay of the demonstrator's inferred
   primitives, similarity shaping, guarding the conditions a step must keep, priming
   the primitive the demonstrator was seen taking, and modules that read only the
-  objects their step changes (``IMPROVED``), compared beside it.
+  objects their step changes (``IMPROVED``), compared beside it;
+- ``demonstrator-primitives`` (beside, diagnostic): the demonstrator's own policy held
+  to the imitator's motor primitives (``primitive_bound``), which tells the time the
+  primitives cost from the time the imitator's learning costs.
 """
 
 from __future__ import annotations
@@ -48,6 +51,7 @@ from vicarious.execution import (
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.experiments.demonstrators import run_demonstration
 from vicarious.experiments.full_planning import check_imitator_settings, check_step_options
+from vicarious.experiments.primitive_bound import PrimitiveDemonstrator
 from vicarious.experiments.stats import summarise
 from vicarious.perception import (
     wall_complete,
@@ -69,6 +73,7 @@ __all__ = [
     "ABLATIONS",
     "CONDITIONS",
     "IMPROVED",
+    "PRIMITIVES_CONDITION",
     "WallBuildingConfig",
     "WallOptions",
     "build_scene",
@@ -184,7 +189,9 @@ IMPROVED = WallOptions(
     gamma=0.95,
     front_sides=True,
 )
-#: The conditions: who builds the wall, and how.
+#: The demonstrator held to the imitator's primitives (``WallBuildingConfig.primitives_beside``).
+PRIMITIVES_CONDITION = "demonstrator-primitives"
+#: The conditions: who builds the wall, and how (None: a demonstrator).
 CONDITIONS: dict[str, WallOptions | None] = {
     "demonstrator": None,
     "faithful": WallOptions(),
@@ -232,6 +239,9 @@ class WallBuildingConfig:
     nearest_beside: bool = True
     """With ``watched_beside``, also run that imitator reading the nearest loose block
     alone (``WallOptions.nearest_block``), as ``improved-watched-N-nearest``."""
+    primitives_beside: bool = True
+    """Also run the demonstrator held to the imitator's motor primitives
+    (``PrimitiveDemonstrator``), as ``demonstrator-primitives``."""
 
     @property
     def conditions(self) -> dict[str, WallOptions | None]:
@@ -243,6 +253,8 @@ class WallBuildingConfig:
             if self.nearest_beside:
                 nearest = dataclasses.replace(watched, nearest_block=True)
                 out[f"improved-watched-{self.watched_beside}-nearest"] = nearest
+        if self.primitives_beside:
+            out[PRIMITIVES_CONDITION] = None
         return {**out, **ABLATIONS} if self.ablation else out
 
     @property
@@ -394,7 +406,11 @@ def run_task(config: WallBuildingConfig, key: TaskKey) -> dict[str, Any]:
     options = config.conditions[key.condition]
     scene, world_seed = build_scene(config, key.seed)
     if options is None:
-        world, steps = run_demonstration(scene, wall_builder(), world_seed, DEMO_MAX_STEPS)
+        builder = wall_builder()
+        demonstrator = (
+            PrimitiveDemonstrator(builder) if key.condition == PRIMITIVES_CONDITION else builder
+        )
+        world, steps = run_demonstration(scene, demonstrator, world_seed, DEMO_MAX_STEPS)
         rec: dict[str, Any] = {"success": wall_complete(world), "time_s": steps * WC.DT}
     else:
         imitator = imitator_for(config, key.seed, options)
@@ -429,6 +445,17 @@ def _walls_figure(
     return write
 
 
+def _ratio_same_runs(recs: list[dict[str, Any]], demo: list[dict[str, Any]]) -> float | None:
+    """Mean time over the demonstrator's on the runs both finished (the same scenes)."""
+    finished = {r["seed"]: r["time_s"] for r in demo if r["success"]}
+    pairs = [
+        (r["time_s"], finished[r["seed"]]) for r in recs if r["success"] and r["seed"] in finished
+    ]
+    if not pairs:
+        return None
+    return float(np.mean([a for a, _ in pairs]) / np.mean([b for _, b in pairs]))
+
+
 def collect(config: WallBuildingConfig, task_records: list[dict[str, Any]]) -> ExperimentResult:
     """Times, success and ratios per condition, the operators, and Figure 5's walls."""
     keys = tasks(config)
@@ -456,7 +483,9 @@ def collect(config: WallBuildingConfig, task_records: list[dict[str, Any]]) -> E
         mean = metrics[name]["time_s"]["mean"]
         ok = metrics[name]["succeeded"] > 0 and demo_mean > 0
         metrics[name]["ratio_to_demonstrator"] = mean / demo_mean if ok else None
-        metrics[name]["cycles_mean"] = float(np.mean([r["cycles"] for r in by[name]]))
+        metrics[name]["ratio_same_runs"] = _ratio_same_runs(by[name], by["demonstrator"])
+        if config.conditions[name] is not None:
+            metrics[name]["cycles_mean"] = float(np.mean([r["cycles"] for r in by[name]]))
     metrics["operators"] = by["faithful"][0]["operators"] if by["faithful"] else []
     metrics["max_time_s"] = config.cap
     paper = {

@@ -545,6 +545,17 @@ def _wall_rows(doc: Doc) -> list[Row]:
                     f"{c['succeeded']}/{c['runs']}; {c['median_s_failures_at_cap']:.0f}; {times}",
                 )
             )
+    held = m.get("demonstrator-primitives")
+    if held is not None:
+        same = held.get("ratio_same_runs")
+        rows.append(
+            Row(
+                "beside demonstrator-primitives (its own policy held to the imitator's motor "
+                "primitives): walls completed; time / demonstrator's on the runs both finished",
+                None,
+                f"{held['succeeded']}/{held['runs']}; " + ("—" if same is None else f"{same:.2f}×"),
+            )
+        )
     return rows
 
 
