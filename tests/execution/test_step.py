@@ -1,9 +1,10 @@
-"""One attempt at one operator: the back-off reflex in it, and a final gripper change."""
+"""One attempt at one operator: the reflex in it, a final gripper change, greedy seconds."""
 
 from __future__ import annotations
 
 import pytest
 
+from vicarious.errors import ConfigError
 from vicarious.execution import EventLog, Perceive, ReactiveModule, StepRules, execute_step
 from vicarious.execution.modules import execute_primitive
 from vicarious.perception import conditions, conditions_with_hand
@@ -86,3 +87,45 @@ def test_without_it_the_timeout_ends_the_attempt() -> None:
     (failed,) = log.of("step-failed")
     assert "settled" not in failed.detail
     assert took >= 15.0  # t0 = 30 s, halved once Hand-Empty came true
+
+
+def wander(greedy_for: float) -> list[tuple[float, float, float]]:
+    """A module that would always explore, whose greedy choice is to turn on the spot.
+
+    Returns (time, x, y) after every primitive of one 30 s attempt.
+    """
+    arena = Arena("test", (Room(0.0, 0.0, 0.5, 0.5),))
+    world = World(WorldConfig(arena, (RobotSpec(0.25, 0.25, 0.0),), motor_noise=0.0, ir=False), 0)
+    op = Operator("Op0", frozenset(), frozenset({"Near-Green"}))
+    module = ReactiveModule.create("Op0", (Colour.GREEN,), seed=0, primitives=(0, 1))
+    module.learner.epsilon = 1.0
+    module.learner.initialize()
+    module.learner.weights_[1, 0] = 1.0  # turn-left is the greedy choice
+    seen: list[tuple[float, float, float]] = []
+    execute_step(
+        op,
+        module,
+        world,
+        0,
+        t0=30.0,
+        rho=0.5,
+        perceive=conditions,
+        log=EventLog(),
+        deadline=1e9,
+        watch=lambda w: seen.append((w.time, w.robots[0].x, w.robots[0].y)),
+        rules=StepRules(greedy_for=greedy_for),
+    )
+    assert not module.learner.greedy  # the attempt leaves the learner as it found it
+    return seen
+
+
+def test_greedy_for_keeps_exploration_out_of_an_attempts_first_seconds() -> None:
+    greedy = wander(greedy_for=10.0)
+    assert all((x, y) == (0.25, 0.25) for t, x, y in greedy if t <= 10.0)
+    assert any((x, y) != (0.25, 0.25) for _, x, y in greedy)  # then it explores
+    exploring = wander(greedy_for=0.0)
+    assert any((x, y) != (0.25, 0.25) for t, x, y in exploring if t <= 10.0)
+    with pytest.raises(ConfigError, match="greedy_for"):
+        StepRules(greedy_for=-1.0)
+    with pytest.raises(ConfigError, match="greedy_for"):
+        StepRules(greedy_for=float("nan"))

@@ -116,6 +116,17 @@ def test_exploration_can_be_kept_to_some_actions() -> None:
     assert {agent.start(x) for _ in range(200)} == {0, 1, 2}
 
 
+def test_a_greedy_learner_does_not_explore() -> None:
+    agent = WatkinsQLambda(6, 5, epsilon=1.0, seed=0)
+    x = np.zeros(6)
+    agent.initialize()
+    agent.weights_[3, 0] = 1.0
+    agent.greedy = True
+    assert {agent.start(x) for _ in range(200)} == {3}
+    agent.greedy = False
+    assert len({agent.start(x) for _ in range(200)}) == 5
+
+
 def test_quadratic_and_onehot_features() -> None:
     phi = FeatureMap("quadratic", 3)(np.array([1.0, 2.0, 3.0]))
     np.testing.assert_allclose(phi, [1, 1, 2, 3, 1, 2, 3, 4, 6, 9])

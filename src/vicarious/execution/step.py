@@ -6,6 +6,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from vicarious.errors import ConfigError
 from vicarious.execution.events import EventLog
 from vicarious.execution.modules import (
     DECISION_STEPS,
@@ -61,6 +62,12 @@ class StepRules:
             ends at once as a failure with reward −1: a block released beside the slot
             stays there whatever the module does next, so waiting out the timeout
             teaches it nothing.
+        greedy_for: Beyond the paper: for this many simulated seconds from the start
+            of an attempt the module chooses greedily, without ε-exploration; after
+            that it explores as CH's does. A primed module's greedy choices are what
+            it was shown, and a random move near a block or a slot is one more move to
+            undo; exploring only once the attempt has gone on longer keeps it for
+            where the greedy choices are not working. 0 (CH) explores throughout.
     """
 
     stop_early: bool = False
@@ -68,6 +75,11 @@ class StepRules:
     safe_exploration: bool = False
     reflex: bool = False
     gripper_final: bool = False
+    greedy_for: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.greedy_for < math.inf:
+            raise ConfigError(f"greedy_for must be a finite number ≥ 0, got {self.greedy_for!r}")
 
 
 #: CH's attempt: the module alone until success or timeout.
@@ -117,6 +129,8 @@ def execute_step(
     if kept and rules.safe_exploration:
         drive = tuple(a for p in DRIVE_PRIMITIVES if (a := module.action_of(p)) is not None)
         module.learner.exploring = drive or None
+    greedy_until = world.time + rules.greedy_for
+    module.learner.greedy = rules.greedy_for > 0.0
     try:
         primitive = module.begin(world, robot)
         while True:
@@ -164,6 +178,8 @@ def execute_step(
                     suspects=sorted(monitor.suspects),
                 )
                 return monitor
+            if world.time >= greedy_until:
+                module.learner.greedy = False
             nxt = module.learn(world, robot, 1.0 if done else 0.0, done)
             if done or nxt is None:
                 log.add(world.time, world.t, "step-succeeded", operator=op.name)
@@ -171,3 +187,4 @@ def execute_step(
             primitive = nxt
     finally:
         module.learner.exploring = None
+        module.learner.greedy = False

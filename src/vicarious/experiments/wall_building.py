@@ -23,6 +23,7 @@ demonstration (recorded in a scene of its own). Conditions:
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -130,6 +131,9 @@ class WallOptions:
     """The modules read the nearest loose block alone instead of every loose block
     (``WallSensor(nearest=True)``): far faster walls, but fewer finished after one
     watched cycle (docs/execution.md), so not part of ``IMPROVED``."""
+    greedy_for: float = 0.0
+    """Seconds of each attempt in which the module chooses greedily before it explores
+    (``StepRules.greedy_for``; 0: CH, exploring throughout)."""
     watched: int = 1
     """Cycles watched (CH §4.3: one). Beyond the paper, more: the same step seen in
     each cycle makes one operator of what all its instances share and one module
@@ -144,6 +148,7 @@ class WallOptions:
             safe_exploration=self.safe_exploration,
             reflex=self.reflex,
             gripper_final=self.gripper_final,
+            greedy_for=self.greedy_for,
         )
 
     def __post_init__(self) -> None:
@@ -154,6 +159,10 @@ class WallOptions:
             raise ConfigError(f"wall-building: success must be one of {SUCCESS_TESTS}")
         if self.replay < 0 or not self.shaping >= 0:
             raise ConfigError(f"wall-building: replay and shaping must be ≥ 0, got {self}")
+        if not 0.0 <= self.greedy_for < math.inf:
+            raise ConfigError(
+                f"wall-building: greedy_for must be a finite number ≥ 0, got {self.greedy_for!r}"
+            )
         if not 1 <= self.watched <= WALL_LENGTH:
             raise ConfigError(
                 f"wall-building: watched must be 1-{WALL_LENGTH} cycles, got {self.watched}"

@@ -104,6 +104,10 @@ class WatkinsQLambda:
         #: sets it for a while, e.g. to keep random grasps and releases out of a step
         #: that must keep holding what it carries; greedy choices still range over all.
         self.exploring: tuple[int, ...] | None = None
+        #: Beyond the paper: while True every choice is greedy (no ε-exploration). A
+        #: caller sets it for a while, e.g. for the first seconds of an attempt at a
+        #: step whose module was primed, before exploring as usual.
+        self.greedy = False
         self.seed = seed
 
     # -- set-up -------------------------------------------------------------
@@ -186,7 +190,7 @@ class WatkinsQLambda:
         self._next_u = k + 2
         if forced is not None:
             a = self._check_action(forced)
-        elif u1 < self._eps:
+        elif u1 < self._eps and not self.greedy:
             pool = self.exploring
             a = int(u2 * len(q)) if pool is None else pool[int(u2 * len(pool))]
         else:
