@@ -181,9 +181,11 @@ class WallOptions:
 #: (the same walls, the median time a few per cent lower on every set of seeds), and
 #: a discount of 0.95 instead of CH's 0.8 (chosen on root seeds 0-400 and checked
 #: on 500-1400: one wall more of 300, the median time lower on every set of seeds), and
-#: last the front's sides as inputs (chosen on root seeds 0-1400 and checked on
+#: the front's sides as inputs (chosen on root seeds 0-1400 and checked on
 #: 1500-1900: the median time lower in 7 of 8 sets of seeds and watched cycles, three
-#: walls fewer of 400).
+#: walls fewer of 400), and last the first 10 s of each attempt greedy (chosen on
+#: root seeds 0-4900 in steps of 100 with one and two watched cycles and the nearest
+#: block alone: more or as many walls, the mean 8-23 % lower; checked on 5000-9900).
 IMPROVED = WallOptions(
     replay=10,
     shaping=1.0,
@@ -197,6 +199,7 @@ IMPROVED = WallOptions(
     gripper_final=True,
     gamma=0.95,
     front_sides=True,
+    greedy_for=10.0,
 )
 #: The demonstrator held to the imitator's primitives (``WallBuildingConfig.primitives_beside``).
 PRIMITIVES_CONDITION = "demonstrator-primitives"
@@ -221,6 +224,7 @@ ABLATIONS: dict[str, WallOptions] = {
     "improved-gripper-not-final": dataclasses.replace(IMPROVED, gripper_final=False),
     "improved-ch-gamma": dataclasses.replace(IMPROVED, gamma=GAMMA),
     "improved-no-front-sides": dataclasses.replace(IMPROVED, front_sides=False),
+    "improved-explore-throughout": dataclasses.replace(IMPROVED, greedy_for=0.0),
 }
 
 

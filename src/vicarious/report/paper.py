@@ -157,10 +157,13 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "something it cannot push, ends a step whose gripper change leaves its other effects "
         "untrue (a block released beside the slot), halves CH's step size (0.075 for "
         "0.15), discounts by 0.95 per decision instead of 0.8, and tells its modules on "
-        "which side of dead ahead an object in front lies. Each is an "
+        "which side of dead ahead an object in front lies, and chooses greedily for the "
+        "first 10 s of each attempt before it explores. Each is an "
         "option, off in the faithful condition. "
         "Beside it, the same imitator watches two cycles instead of one and keeps, for each "
-        "step, only the preconditions and effects both instances share.",
+        "step, only the preconditions and effects both instances share; and the "
+        "demonstrator's own policy is run through the imitator's motor primitives, to tell "
+        "the time the primitives cost from the time the learning costs.",
     ),
     (
         "More repetitions than the papers",
