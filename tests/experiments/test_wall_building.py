@@ -11,6 +11,7 @@ from vicarious.behaviours import wall_builder
 from vicarious.errors import ConfigError
 from vicarious.experiments import EXPERIMENTS, run_experiment
 from vicarious.experiments.base import TaskKey
+from vicarious.experiments.full_planning import FullPlanningConfig
 from vicarious.experiments.wall_building import (
     ABLATIONS,
     CONDITIONS,
@@ -127,3 +128,11 @@ def test_the_ablation_takes_out_one_part_at_a_time() -> None:
     assert set(ABLATIONS) <= set(result.metrics)
     rows = COMPARE["wall-building"][0]({"metrics": result.metrics})
     assert sum(r.label.startswith("ablation") for r in rows) == len(ABLATIONS)
+
+
+def test_the_greedy_seconds_reach_the_steps_of_both_imitators() -> None:
+    assert IMPROVED.rules().greedy_for == 10.0
+    assert WallOptions().rules().greedy_for == 0.0
+    assert FullPlanningConfig(greedy_for=5.0).rules().greedy_for == 5.0
+    with pytest.raises(ConfigError, match="greedy_for"):
+        WallOptions(greedy_for=-1.0)

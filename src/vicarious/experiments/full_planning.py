@@ -105,6 +105,9 @@ class FullPlanningConfig:
     gripper_final: bool = False
     """Beyond the paper, as in ``wall-building``: a step's gripper change ends it, as a
     failure unless its effects hold (``execute_step``)."""
+    greedy_for: float = 0.0
+    """Beyond the paper, as in ``wall-building``: seconds of each attempt in which the
+    module chooses greedily before it explores (``StepRules.greedy_for``)."""
     front_sides: bool = False
     """Beyond the paper, as in ``wall-building``: the modules also read on which side of
     "dead ahead" an object in front lies (``ColourSensor(sides=True)``)."""
@@ -125,6 +128,7 @@ class FullPlanningConfig:
             safe_exploration=self.safe_exploration,
             reflex=self.reflex,
             gripper_final=self.gripper_final,
+            greedy_for=self.greedy_for,
         )
 
 
