@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import pytest
 
 from vicarious.errors import ConfigError
@@ -26,7 +28,12 @@ def holding_white() -> World:
 
 
 def attempt(
-    op: Operator, module: ReactiveModule, world: World, perceive: Perceive, rules: StepRules
+    op: Operator,
+    module: ReactiveModule,
+    world: World,
+    perceive: Perceive,
+    rules: StepRules,
+    watch: Callable[[World], None] | None = None,
 ) -> EventLog:
     """One attempt at ``op`` under ``rules`` with a 30 s initial timeout; its event log."""
     log = EventLog()
@@ -40,6 +47,7 @@ def attempt(
         perceive=perceive,
         log=log,
         deadline=1e9,
+        watch=watch,
         rules=rules,
     )
     return log
@@ -102,19 +110,11 @@ def wander(greedy_for: float) -> list[tuple[float, float, float]]:
     module.learner.initialize()
     module.learner.weights_[1, 0] = 1.0  # turn-left is the greedy choice
     seen: list[tuple[float, float, float]] = []
-    execute_step(
-        op,
-        module,
-        world,
-        0,
-        t0=30.0,
-        rho=0.5,
-        perceive=conditions,
-        log=EventLog(),
-        deadline=1e9,
-        watch=lambda w: seen.append((w.time, w.robots[0].x, w.robots[0].y)),
-        rules=StepRules(greedy_for=greedy_for),
-    )
+
+    def watch(w: World) -> None:
+        seen.append((w.time, w.robots[0].x, w.robots[0].y))
+
+    attempt(op, module, world, conditions, StepRules(greedy_for=greedy_for), watch)
     assert not module.learner.greedy  # the attempt leaves the learner as it found it
     return seen
 
