@@ -56,9 +56,12 @@ class _Script:
 
 
 def _played(script: _Script) -> list[Action]:
+    """Robot 0's actions as held to the primitives (the script does not look at the world)."""
+    scene, seed = build_scene(WallBuildingConfig(), 0)
+    world = World(scene, seed=seed)
     held = PrimitiveDemonstrator(script)
     out = []
-    while not (d := held.decide(World.__new__(World))).done:
+    while not (d := held.decide(world)).done:
         out.append(d.actions[0])
     return out
 
