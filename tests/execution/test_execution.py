@@ -26,6 +26,7 @@ from vicarious.execution.modules import (
     PRIMITIVES,
     ReactiveModule,
 )
+from vicarious.execution.observe import goal_conditions
 from vicarious.experiments.full_planning import (
     COLOURS,
     FullPlanningConfig,
@@ -95,6 +96,30 @@ def test_focused_modules_read_what_their_step_changes(traces: list[Trace]) -> No
         assert module.learner.weights_.shape[1] == module.sensor.n_inputs + 1
         narrower += module.sensor.n_inputs < sensor.n_inputs
     assert narrower >= 5  # most steps are about one or two of the three colours
+    with pytest.raises(ConfigError, match="focus_goal narrows the focus"):
+        observe(traces, COLOURS, seed=0, focus_goal=True)
+
+
+def test_a_steps_goal_is_what_came_true_last() -> None:
+    # Instance "one", frames 0-59: A comes true at frame 12, B at 50, C at 45, and D
+    # at 20, is lost at 30 and comes back at 58. Instance "two", frames 0-29: B at 5,
+    # A at 25.
+    start = {"one": {"A": 12, "B": 50, "C": 45}, "two": {"A": 25, "B": 5}}
+
+    def conditions_at(trace: str, t: int) -> frozenset[str]:
+        out = {n for n, t0 in start[trace].items() if t >= t0}
+        if trace == "one" and (20 <= t < 30 or t >= 58):
+            out.add("D")
+        return frozenset(out)
+
+    one = [("one", range(0, 60))]
+    assert goal_conditions(frozenset("ABC"), one, conditions_at) == {"B", "C"}
+    assert goal_conditions(frozenset("AB"), one, conditions_at) == {"B"}
+    assert goal_conditions(frozenset("ABD"), one, conditions_at) == {"B", "D"}
+    assert goal_conditions(frozenset(), one, conditions_at) == frozenset()
+    # Over two instances of a step the goal is what came true last in either.
+    both = [*one, ("two", range(0, 30))]
+    assert goal_conditions(frozenset("AB"), both, conditions_at) == {"A", "B"}
 
 
 def test_a_demonstration_without_step_signals_has_no_segments(traces: list[Trace]) -> None:
@@ -225,6 +250,8 @@ def test_route_tells_green_carried_from_blue_brought() -> None:
         run(FullPlanningConfig(quick=True, gamma=1.5))
     with pytest.raises(ConfigError, match=r"alpha must be a positive number, got 0\.0"):
         run(FullPlanningConfig(quick=True, alpha=0.0))
+    with pytest.raises(ConfigError, match="full-planning: focus_goal narrows the focus"):
+        run(FullPlanningConfig(quick=True, focus_goal=True))
 
 
 def test_the_imitator_hands_its_rules_to_every_step(monkeypatch: pytest.MonkeyPatch) -> None:

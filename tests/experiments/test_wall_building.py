@@ -92,6 +92,8 @@ def test_bad_settings_are_clear_errors() -> None:
             WallOptions(alpha=alpha)
     with pytest.raises(ConfigError, match="watched_beside"):
         tasks(WallBuildingConfig(watched_beside=9))
+    with pytest.raises(ConfigError, match="focus_goal narrows the focus"):
+        WallOptions(focus_goal=True)
 
 
 def test_two_watched_cycles_make_one_operator_per_step_of_what_both_share() -> None:
@@ -109,6 +111,22 @@ def test_two_watched_cycles_make_one_operator_per_step_of_what_both_share() -> N
         assert op.delete == op.pre - op.add
     with pytest.raises(ConfigError, match="whole cycles"):
         learn_from(watch_cycles(config, 0), dataclasses.replace(IMPROVED, watched=2), 0)
+
+
+def test_a_goal_focus_reads_the_walls_end_alone_to_move_there() -> None:
+    # "Move to the end of the wall" also comes near a marker on its way: with the
+    # focus on its changes its module reads the markers, with the goal focus not.
+    trace = watch_cycles(WallBuildingConfig(quick=True), 0)
+    changes = learn_from(trace, IMPROVED, 0)
+    goal = learn_from(trace, dataclasses.replace(IMPROVED, focus_goal=True), 0)
+    assert goal.operators == changes.operators
+    move = next(op.name for op in changes.operators if "At-Wall-End" in op.add - op.pre)
+    assert {"Near-Yellow", "At-Wall-End"} <= changes.operators[int(move[2:])].add
+    assert changes.modules[move].sensor.groups == (1, 3)  # markers and the wall's end
+    assert goal.modules[move].sensor.groups == (3,)
+    for name, module in goal.modules.items():
+        if name != move:
+            assert module.sensor == changes.modules[name].sensor, name
 
 
 def test_the_ablation_takes_out_one_part_at_a_time() -> None:

@@ -14,6 +14,7 @@ from vicarious.errors import ConfigError, DataError, check_seed
 from vicarious.execution.inputs import ColourSensor, ModuleSensor
 from vicarious.execution.modules import (
     ALL_PRIMITIVES,
+    DECISION_STEPS,
     DRIVE_PRIMITIVES,
     PRIMITIVES,
     ReactiveModule,
@@ -25,9 +26,11 @@ from vicarious.world import Colour, World
 
 __all__ = [
     "EFFECTORS",
+    "GOAL_FRAMES",
     "PRIMINGS",
     "Observed",
     "Perceive",
+    "goal_conditions",
     "observe",
     "observed_primitives",
     "segments_of",
@@ -111,6 +114,7 @@ def observe(
     priming: str = "point",
     merge_every: int = 0,
     focus: bool = False,
+    focus_goal: bool = False,
     gamma: float = GAMMA,
     alpha: float = ALPHA,
 ) -> Observed:
@@ -154,6 +158,13 @@ def observe(
             weights for objects that have nothing to do with its step, and they move
             its choices where those objects stand elsewhere. False, the default, is
             one input for every module.
+        focus_goal: Beyond the paper, with ``focus``: a module reads only the objects
+            of its step's goal, the changed effects that came true last
+            (``goal_conditions``), rather than of every changed effect. "Move to the
+            end of the wall" also comes near a marker on its way there; read, the two
+            markers teach its linear module turns that depend on where the wall's end
+            lies between them. When the goal names none of the sensor's objects, the
+            changed effects are read as with ``focus``.
         gamma: The modules' discount per decision (CH §4.2: 0.8, the default).
         alpha: The modules' step size, in priming, replay and execution alike (CH §4.2:
             0.15, the default).
@@ -161,7 +172,8 @@ def observe(
     Raises:
         DataError: for a demonstration with no segments.
         ConfigError: for a negative ``replay``, an unknown ``effectors`` or ``priming``,
-            or a ``merge_every`` that does not divide the segments into whole repeats.
+            ``focus_goal`` without ``focus``, or a ``merge_every`` that does not divide
+            the segments into whole repeats.
     """
     if priming not in PRIMINGS:
         raise ConfigError(f"observe: priming must be one of {PRIMINGS}, got {priming!r}")
@@ -169,12 +181,21 @@ def observe(
         raise ConfigError(f"observe: replay must be ≥ 0 passes, got {replay}")
     if effectors not in EFFECTORS:
         raise ConfigError(f"observe: effectors must be one of {EFFECTORS}, got {effectors!r}")
+    if focus_goal and not focus:
+        raise ConfigError("observe: focus_goal narrows the focus; it needs focus=True")
     sensor = ColourSensor(colours) if isinstance(colours, tuple) else colours
+
+    worlds: dict[int, World] = {}
 
     def conditions_at(trace: Trace, t: int) -> frozenset[str]:
         if perceive is None:
             return trace.conditions_at(t)
-        return perceive(trace.world_at(t), trace.demonstrator_robot)
+        # One world per trace, put into each frame in turn (``goal_conditions`` reads
+        # every frame of a segment).
+        world = worlds.get(id(trace))
+        world = trace.world_at(t, world)
+        worlds[id(trace)] = world
+        return perceive(world, trace.demonstrator_robot)
 
     segs: list[tuple[frozenset[str], frozenset[str]]] = []
     spans: list[tuple[Trace, range]] = []
@@ -203,9 +224,15 @@ def observe(
             if effectors == "all"
             else tuple(sorted({p for t, sp in shown for p in observed_primitives(t, sp)}))
         )
+        read = sensor
+        if focus:
+            read = sensor.focused(op.add - op.pre)
+            if focus_goal:
+                goal = goal_conditions(op.add - op.pre, shown, conditions_at)
+                read = sensor.focused(goal) if sensor.focused(goal) is not sensor else read
         module = ReactiveModule.create(
             op.name,
-            sensor.focused(op.add - op.pre) if focus else sensor,
+            read,
             int(s),
             shaping=shaping,
             primitives=primitives,
@@ -218,6 +245,37 @@ def observe(
         sources[op.name] = (trace.scenario, trace.label_at(span[-1]))
         modules[op.name] = module
     return Observed(tuple(operators), modules, sources)
+
+
+#: How close to the last effect's coming true another must come true to share the
+#: goal (``goal_conditions``), in frames: one drive primitive.
+GOAL_FRAMES = DECISION_STEPS
+
+
+def goal_conditions(
+    changed: frozenset[str],
+    shown: Sequence[tuple[Trace, range]],
+    conditions_at: Callable[[Trace, int], frozenset[str]],
+) -> frozenset[str]:
+    """The goal of a step: which of its changed effects came true last [B].
+
+    CH §3.1: the demonstrator signals when it has completed a step, so what came true
+    as it finished is what the step was for; an effect that came true earlier on the
+    way (coming near a marker on the way to the wall's end) came along with it. In
+    each instance ``(trace, span)`` an effect comes true at the frame after the last
+    one at which it did not hold; the goal is every effect that came true within
+    ``GOAL_FRAMES`` of the latest, over all the instances.
+    """
+    goal: set[str] = set()
+    for trace, span in shown:
+        onset = dict.fromkeys(changed, span[0])
+        for t in span:
+            for name in changed - conditions_at(trace, t):
+                onset[name] = t + 1
+        if onset:
+            latest = max(onset.values())
+            goal |= {name for name, t in onset.items() if t >= latest - GOAL_FRAMES}
+    return frozenset(goal)
 
 
 def _merged(name: str, instances: list[Operator]) -> Operator:

@@ -95,6 +95,9 @@ class FullPlanningConfig:
     focus: bool = False
     """Beyond the paper, as in ``wall-building``: each module reads only the colours its
     operator's changed effects name (``observe(focus=…)``)."""
+    focus_goal: bool = False
+    """Beyond the paper, with ``focus``: each module reads only the colours of its
+    step's goal, the changed effects that came true last (``observe(focus_goal=…)``)."""
     gamma: float = GAMMA
     """The modules' discount per decision (CH §4.2: 0.8)."""
     alpha: float = ALPHA
@@ -262,6 +265,8 @@ def _check(config: FullPlanningConfig) -> None:
         config.gamma,
         config.alpha,
     )
+    if config.focus_goal and not config.focus:
+        raise ConfigError("full-planning: focus_goal narrows the focus; it needs focus=true")
 
 
 def _perceive(config: FullPlanningConfig) -> Perceive:
@@ -278,6 +283,7 @@ def _observe(config: FullPlanningConfig, traces: list[Trace], seed: int) -> Obse
         perceive=conditions_with_hand if config.hand_empty else None,
         priming=config.priming,
         focus=config.focus,
+        focus_goal=config.focus_goal,
         gamma=config.gamma,
         alpha=config.alpha,
     )

@@ -116,6 +116,9 @@ class WallOptions:
     one the demonstrator was seen taking (``action``)."""
     focus: bool = False
     """Each module reads only the objects its step changes (``observe(focus=…)``)."""
+    focus_goal: bool = False
+    """With ``focus``, each module reads only the objects of its step's goal, the
+    changed effects that came true last (``observe(focus_goal=…)``)."""
     gamma: float = GAMMA
     """The modules' discount per decision (CH §4.2: 0.8)."""
     alpha: float = ALPHA
@@ -157,6 +160,8 @@ class WallOptions:
         )
         if self.success not in SUCCESS_TESTS:
             raise ConfigError(f"wall-building: success must be one of {SUCCESS_TESTS}")
+        if self.focus_goal and not self.focus:
+            raise ConfigError("wall-building: focus_goal narrows the focus; it needs focus=true")
         if self.replay < 0 or not self.shaping >= 0:
             raise ConfigError(f"wall-building: replay and shaping must be ≥ 0, got {self}")
         if not 0.0 <= self.greedy_for < math.inf:
@@ -329,6 +334,7 @@ def learn_from(trace: Trace, options: WallOptions, seed: int) -> Observed:
         priming=options.priming,
         merge_every=steps if options.watched > 1 else 0,
         focus=options.focus,
+        focus_goal=options.focus_goal,
         gamma=options.gamma,
         alpha=options.alpha,
     )
