@@ -98,3 +98,30 @@ def test_the_changes_test_waits_for_what_the_step_brought_about() -> None:
         success_test(pickup, "vibes")
     with pytest.raises(ConfigError, match="guard"):
         WallOptions(guard="sometimes")
+
+
+def test_the_goal_test_waits_for_what_came_true_last() -> None:
+    bring = Operator(
+        "Op2",
+        frozenset({"Holding-White"}),
+        frozenset({"Holding-White", "At-Wall", "Near-White", "Clear-White"}),
+    )
+    goal = frozenset({"At-Wall"})
+    assert success_test(bring, "goal", goal=goal).add == {"At-Wall"}
+    assert success_test(bring, "goal", is_gripper_condition, goal).add == {
+        "At-Wall",
+        "Holding-White",
+    }
+    for bad in (None, frozenset({"Holding-White"}), frozenset({"Near-Yellow"})):
+        with pytest.raises(ConfigError, match="Op2's goal"):
+            success_test(bring, "goal", goal=bad)
+
+
+def test_the_goal_test_reads_each_steps_goal_from_the_demonstration(cycle: Trace) -> None:
+    observed = learn_from(cycle, WallOptions(), seed=0)
+    assert set(observed.goals) == {op.name for op in observed.operators}
+    imitator = SequenceImitator(observed, wall_complete, perceive=wall_conditions, success="goal")
+    for op, target in zip(imitator.cycle, imitator.targets, strict=True):
+        assert target.add - op.pre == observed.goals[op.name] or op.add == op.pre
+    move = next(t for t in imitator.targets if "At-Wall-End" in t.add)
+    assert move.add == {"At-Wall-End"}  # the marker it passed on the way is not waited for

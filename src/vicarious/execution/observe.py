@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import numpy.typing as npt
@@ -69,11 +69,14 @@ class Observed:
         operators: One operator per segment, Op0, Op1, … in observation order.
         modules: The primed reactive module of each operator, by name.
         sources: For each operator, (scenario, the demonstrator's step label).
+        goals: For each operator, its step's goal: the changed effects that came true
+            last in the demonstrations (``goal_conditions``).
     """
 
     operators: tuple[Operator, ...]
     modules: dict[str, ReactiveModule]
     sources: dict[str, tuple[str, str]]
+    goals: dict[str, frozenset[str]] = field(default_factory=dict)
 
 
 def segments_of(trace: Trace, boundaries: npt.NDArray[np.int64] | None = None) -> list[range]:
@@ -216,6 +219,7 @@ def observe(
         operators = [_merged(f"Op{k}", [operators[i] for i in g]) for k, g in enumerate(groups)]
     modules: dict[str, ReactiveModule] = {}
     sources: dict[str, tuple[str, str]] = {}
+    goals: dict[str, frozenset[str]] = {}
     seeds = np.random.SeedSequence([check_seed(seed, "observe"), 11]).generate_state(len(operators))
     for op, group, s in zip(operators, groups, seeds, strict=True):
         shown = [spans[i] for i in group]
@@ -224,12 +228,12 @@ def observe(
             if effectors == "all"
             else tuple(sorted({p for t, sp in shown for p in observed_primitives(t, sp)}))
         )
+        goals[op.name] = goal = goal_conditions(op.add - op.pre, shown, conditions_at)
         read = sensor
         if focus:
             read = sensor.focused(op.add - op.pre)
-            if focus_goal:
-                goal = goal_conditions(op.add - op.pre, shown, conditions_at)
-                read = sensor.focused(goal) if sensor.focused(goal) is not sensor else read
+            if focus_goal and sensor.focused(goal) is not sensor:
+                read = sensor.focused(goal)
         module = ReactiveModule.create(
             op.name,
             read,
@@ -244,7 +248,7 @@ def observe(
         trace, span = shown[0]
         sources[op.name] = (trace.scenario, trace.label_at(span[-1]))
         modules[op.name] = module
-    return Observed(tuple(operators), modules, sources)
+    return Observed(tuple(operators), modules, sources, goals)
 
 
 #: How close to the last effect's coming true another must come true to share the

@@ -23,30 +23,46 @@ from vicarious.world import World
 
 __all__ = ["SUCCESS_TESTS", "WALL_RULES", "SequenceImitator", "resume_step", "success_test"]
 
-#: When a step has succeeded: all its effects hold (CH §3.6), or the ones it changes.
-SUCCESS_TESTS = ("effects", "changes")
+#: When a step has succeeded: all its effects hold (CH §3.6), the ones it changes, or
+#: its goal, the changed ones that came true last (``goal_conditions``).
+SUCCESS_TESTS = ("effects", "changes", "goal")
 #: The sequence imitator's default rules: CH's, with drive primitives stopped on the
 #: world step at which the effects come true (``stop_early``).
 WALL_RULES = StepRules(stop_early=True)
 
 
-def success_test(op: Operator, test: str, keep: Callable[[str], bool] | None = None) -> Operator:
+def success_test(
+    op: Operator,
+    test: str,
+    keep: Callable[[str], bool] | None = None,
+    goal: frozenset[str] | None = None,
+) -> Operator:
     """``op`` with the effects its monitor waits for under ``test`` [B].
 
     ``effects`` (CH): every effect. ``changes``: the effects that were not already
     preconditions — the conditions the step brought about — and those that were but
     ``keep`` says the step must keep (holding the block it carries); what merely
     stayed true at the demonstrator's step (another block still near after a pick-up)
-    is not waited for. A step that changed nothing keeps all its effects.
+    is not waited for. ``goal``: of the changed effects only ``goal``, the ones that
+    came true last in the demonstrations (``goal_conditions``), and the kept ones; a
+    block the demonstrator happened to pass as it reached the wall is not waited for.
+    A step that changed nothing keeps all its effects.
 
     Raises:
-        ConfigError: for an unknown test.
+        ConfigError: for an unknown test, or ``goal`` without the step's goal.
     """
     if test not in SUCCESS_TESTS:
         raise ConfigError(f"sequence imitator: success test must be one of {SUCCESS_TESTS}")
     changed = op.add - op.pre
     if test == "effects" or not changed:
         return op
+    if test == "goal":
+        if goal is None or not goal <= changed:
+            raise ConfigError(
+                f"sequence imitator: the goal test needs {op.name}'s goal among the effects it "
+                f"changes, got {goal!r}"
+            )
+        changed = goal
     kept = frozenset(c for c in op.add & op.pre if keep is not None and keep(c))
     return dataclasses.replace(op, add=changed | kept)
 
@@ -77,7 +93,8 @@ class SequenceImitator:
         t0, rho: Timeout and its shrink factor (spec §7).
         max_time: Give up after this many simulated seconds.
         success: Which effects a step waits for (``success_test``; CH: ``effects``).
-            The effects that ``rules.guard`` guards are kept under ``changes``.
+            The effects that ``rules.guard`` guards are kept under ``changes`` and
+            ``goal``; ``goal`` reads ``observed.goals``.
         rules: What runs around each step's module (``StepRules``). The default stops
             a drive primitive as soon as the step's effects hold (``stop_early``): a
             forward move of 4 cm would otherwise overshoot a wall slot of 1.5 cm.
@@ -110,7 +127,9 @@ class SequenceImitator:
         if unknown:
             raise ConfigError(f"sequence imitator: steps {unknown} were not observed")
         self.cycle = tuple(by_name[n] for n in names)
-        self.targets = tuple(success_test(op, success, rules.guard) for op in self.cycle)
+        self.targets = tuple(
+            success_test(op, success, rules.guard, observed.goals.get(op.name)) for op in self.cycle
+        )
         self.modules = observed.modules
         self.done = done
         self.robot = robot

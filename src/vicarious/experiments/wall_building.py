@@ -104,7 +104,8 @@ class WallOptions:
     shaping: float = 0.0
     """Similarity shaping toward the demonstrator's input at its +1 (``WatkinsQLambda``)."""
     success: str = "effects"
-    """What a step waits for (``success_test``): all its ``effects`` or its ``changes``."""
+    """What a step waits for (``success_test``): all its ``effects``, its ``changes`` or
+    its ``goal`` (the changes that came true last)."""
     safe_exploration: bool = False
     """No random grasp or release while carrying (``execute_step``)."""
     guard: str = "off"
