@@ -114,8 +114,8 @@ def test_imitate_a_wall_builder_that_watched_two_cycles(
         assert main(["imitate", *bad, "--out", str(tmp_path / "bad")]) == 2
         err = capsys.readouterr().err
         assert "--watched" in err and err.count("\n") == 1
-    assert main(["imitate", *args[1:5], "--nearest", "--out", str(tmp_path / "bad")]) == 2
-    assert "--nearest needs --watched" in capsys.readouterr().err
+    assert main(["imitate", "--nearest", "--out", str(tmp_path / "bad")]) == 2
+    assert "--nearest is for --task wall-building" in capsys.readouterr().err
     assert not (tmp_path / "bad").exists()
     nearest = tmp_path / "wall2-nearest"
     assert main([*args, "--nearest", "--max-time", "200", "--out", str(nearest)]) == 0

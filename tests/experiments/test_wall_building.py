@@ -16,6 +16,7 @@ from vicarious.experiments.wall_building import (
     ABLATIONS,
     CONDITIONS,
     IMPROVED,
+    NEAREST_CONDITION,
     PRIMITIVES_CONDITION,
     WallBuildingConfig,
     WallOptions,
@@ -62,10 +63,16 @@ def test_a_task_is_the_same_each_time() -> None:
     config = WallBuildingConfig(quick=True, max_time=300.0)
     key = TaskKey("improved", 0)
     assert run_task(config, key) == run_task(config, key)
-    names = [*CONDITIONS, "improved-watched-2", "improved-watched-2-nearest", PRIMITIVES_CONDITION]
+    names = [
+        *CONDITIONS,
+        NEAREST_CONDITION,
+        "improved-watched-2",
+        "improved-watched-2-nearest",
+        PRIMITIVES_CONDITION,
+    ]
     assert tasks(config) == [TaskKey(name, 0) for name in names]
     alone = WallBuildingConfig(quick=True, watched_beside=0, primitives_beside=False)
-    assert [key.condition for key in tasks(alone)] == list(CONDITIONS)
+    assert [key.condition for key in tasks(alone)] == [*CONDITIONS, NEAREST_CONDITION]
     no_nearest = WallBuildingConfig(quick=True, nearest_beside=False, primitives_beside=False)
     assert [key.condition for key in tasks(no_nearest)] == [*CONDITIONS, "improved-watched-2"]
 
@@ -117,8 +124,9 @@ def test_a_goal_focus_reads_the_walls_end_alone_to_move_there() -> None:
     # "Move to the end of the wall" also comes near a marker on its way: with the
     # focus on its changes its module reads the markers, with the goal focus not.
     trace = watch_cycles(WallBuildingConfig(quick=True), 0)
-    changes = learn_from(trace, IMPROVED, 0)
-    goal = learn_from(trace, dataclasses.replace(IMPROVED, focus_goal=True), 0)
+    assert IMPROVED.focus_goal
+    changes = learn_from(trace, dataclasses.replace(IMPROVED, focus_goal=False), 0)
+    goal = learn_from(trace, IMPROVED, 0)
     assert goal.operators == changes.operators
     move = next(op.name for op in changes.operators if "At-Wall-End" in op.add - op.pre)
     assert {"Near-Yellow", "At-Wall-End"} <= changes.operators[int(move[2:])].add
@@ -132,7 +140,12 @@ def test_a_goal_focus_reads_the_walls_end_alone_to_move_there() -> None:
 def test_the_ablation_takes_out_one_part_at_a_time() -> None:
     config = WallBuildingConfig(quick=True, max_time=200.0, ablation=True)
     names = [key.condition for key in tasks(config)]
-    beside = ["improved-watched-2", "improved-watched-2-nearest", PRIMITIVES_CONDITION]
+    beside = [
+        NEAREST_CONDITION,
+        "improved-watched-2",
+        "improved-watched-2-nearest",
+        PRIMITIVES_CONDITION,
+    ]
     assert names == [*CONDITIONS, *beside, *ABLATIONS]
     for name, options in ABLATIONS.items():
         changed = {
@@ -140,7 +153,8 @@ def test_the_ablation_takes_out_one_part_at_a_time() -> None:
             for f in dataclasses.fields(IMPROVED)
             if getattr(options, f.name) != getattr(IMPROVED, f.name)
         }
-        assert changed and (len(changed) == 1 or changed == {"guard", "safe_exploration"}), name
+        pairs = ({"guard", "safe_exploration"}, {"focus", "focus_goal"})
+        assert changed and (len(changed) == 1 or changed in pairs), name
     records = [run_task(config, key) for key in tasks(config)]
     result = collect(config, records)
     assert set(ABLATIONS) <= set(result.metrics)

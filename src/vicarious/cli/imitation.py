@@ -17,7 +17,11 @@ from vicarious.experiments.full_planning import (
     improved,
     record_imitator_run,
 )
-from vicarious.experiments.wall_building import WallBuildingConfig, record_wall_run
+from vicarious.experiments.wall_building import (
+    NEAREST_CONDITION,
+    WallBuildingConfig,
+    record_wall_run,
+)
 from vicarious.world import WALL_LENGTH
 
 __all__ = ["add_commands"]
@@ -51,7 +55,7 @@ def add_commands(sub: Any) -> None:
     cmd.add_argument(
         "--nearest",
         action="store_true",
-        help="wall-building, improved imitator with --watched 2 or more: its modules read "
+        help="wall-building, improved imitator: its modules read "
         "the nearest loose block alone (WallOptions.nearest_block, beyond the paper)",
     )
     cmd.add_argument("--out", type=Path, required=True, help="run directory to write")
@@ -75,8 +79,8 @@ def _imitate(args: argparse.Namespace) -> None:
         raise ConfigError(f"imitate: --every must be ≥ 1, got {args.every}")
     if args.watched != 1 and (args.task, args.imitator) != ("wall-building", "improved"):
         raise ConfigError("imitate: --watched is for --task wall-building --imitator improved")
-    if args.nearest and args.watched < 2:
-        raise ConfigError("imitate: --nearest needs --watched 2 or more (a wall-building option)")
+    if args.nearest and (args.task, args.imitator) != ("wall-building", "improved"):
+        raise ConfigError("imitate: --nearest is for --task wall-building --imitator improved")
     if args.task == "wall-building":
         wall = WallBuildingConfig(seed=args.seed, max_time=args.max_time)
         condition = args.imitator
@@ -85,6 +89,8 @@ def _imitate(args: argparse.Namespace) -> None:
                 raise ConfigError(f"imitate: --watched must be 1-{WALL_LENGTH}, got {args.watched}")
             wall = dataclasses.replace(wall, watched_beside=args.watched)
             condition = f"improved-watched-{args.watched}" + ("-nearest" if args.nearest else "")
+        elif args.nearest:
+            condition = NEAREST_CONDITION
         outcome, trace = record_wall_run(wall, args.run, condition)
         what = f"{condition} imitator"
         done = "built the wall"

@@ -74,6 +74,7 @@ __all__ = [
     "ABLATIONS",
     "CONDITIONS",
     "IMPROVED",
+    "NEAREST_CONDITION",
     "PRIMITIVES_CONDITION",
     "WallBuildingConfig",
     "WallOptions",
@@ -189,13 +190,16 @@ class WallOptions:
 #: on 500-1400: one wall more of 300, the median time lower on every set of seeds), and
 #: the front's sides as inputs (chosen on root seeds 0-1400 and checked on
 #: 1500-1900: the median time lower in 7 of 8 sets of seeds and watched cycles, three
-#: walls fewer of 400), and last the first 10 s of each attempt greedy (chosen on
+#: walls fewer of 400), then the first 10 s of each attempt greedy (chosen on
 #: root seeds 0-4900 in steps of 100 with one and two watched cycles and the nearest
-#: block alone: more or as many walls, the mean 8-23 % lower; checked on 5000-9900).
+#: block alone: more or as many walls, the mean 8-23 % lower; checked on 5000-9900),
+#: and last each step's goal, waited for and read instead of all its changes (chosen
+#: on root seeds 0-4900 in steps of 100 with one and two watched cycles: after one,
+#: 498 walls of 500 against 449 in half the time; checked on 5000-9900).
 IMPROVED = WallOptions(
     replay=10,
     shaping=1.0,
-    success="changes",
+    success="goal",
     guard="gripper",
     safe_exploration=True,
     priming="action",
@@ -206,7 +210,11 @@ IMPROVED = WallOptions(
     gamma=0.95,
     front_sides=True,
     greedy_for=10.0,
+    focus_goal=True,
 )
+#: The improved imitator reading the nearest loose block alone after one watched cycle
+#: (``WallBuildingConfig.nearest_beside``).
+NEAREST_CONDITION = "improved-nearest"
 #: The demonstrator held to the imitator's primitives (``WallBuildingConfig.primitives_beside``).
 PRIMITIVES_CONDITION = "demonstrator-primitives"
 #: The conditions: who builds the wall, and how (None: a demonstrator).
@@ -216,15 +224,18 @@ CONDITIONS: dict[str, WallOptions | None] = {
     "improved": IMPROVED,
 }
 #: With ``ablation``: the improved imitator with one part taken out at a time (the
-#: guard goes with safe exploration, which works through it).
+#: guard goes with safe exploration, which works through it, and the goal focus with
+#: the focus it narrows).
 ABLATIONS: dict[str, WallOptions] = {
     "improved-point-priming": dataclasses.replace(IMPROVED, priming="point"),
     "improved-no-replay": dataclasses.replace(IMPROVED, replay=0),
     "improved-no-shaping": dataclasses.replace(IMPROVED, shaping=0.0),
     "improved-all-effects": dataclasses.replace(IMPROVED, success="effects"),
+    "improved-changes-test": dataclasses.replace(IMPROVED, success="changes"),
+    "improved-changes-focus": dataclasses.replace(IMPROVED, focus_goal=False),
     "improved-no-safe-exploration": dataclasses.replace(IMPROVED, safe_exploration=False),
     "improved-no-guard": dataclasses.replace(IMPROVED, guard="off", safe_exploration=False),
-    "improved-no-focus": dataclasses.replace(IMPROVED, focus=False),
+    "improved-no-focus": dataclasses.replace(IMPROVED, focus=False, focus_goal=False),
     "improved-no-reflex": dataclasses.replace(IMPROVED, reflex=False),
     "improved-ch-alpha": dataclasses.replace(IMPROVED, alpha=ALPHA),
     "improved-gripper-not-final": dataclasses.replace(IMPROVED, gripper_final=False),
@@ -256,8 +267,9 @@ class WallBuildingConfig:
     """Also run the improved imitator after watching this many cycles instead of one
     (``WallOptions.watched``), as condition ``improved-watched-N``; 1 or 0: not."""
     nearest_beside: bool = True
-    """With ``watched_beside``, also run that imitator reading the nearest loose block
-    alone (``WallOptions.nearest_block``), as ``improved-watched-N-nearest``."""
+    """Also run the improved imitator reading the nearest loose block alone
+    (``WallOptions.nearest_block``), as ``improved-nearest``, and with
+    ``watched_beside`` the same after N watched cycles, as ``improved-watched-N-nearest``."""
     primitives_beside: bool = True
     """Also run the demonstrator held to the imitator's motor primitives
     (``PrimitiveDemonstrator``), as ``demonstrator-primitives``."""
@@ -266,6 +278,8 @@ class WallBuildingConfig:
     def conditions(self) -> dict[str, WallOptions | None]:
         """The conditions this config runs, in order."""
         out: dict[str, WallOptions | None] = dict(CONDITIONS)
+        if self.nearest_beside:
+            out[NEAREST_CONDITION] = dataclasses.replace(IMPROVED, nearest_block=True)
         if self.watched_beside > 1:
             watched = dataclasses.replace(IMPROVED, watched=self.watched_beside)
             out[f"improved-watched-{self.watched_beside}"] = watched

@@ -534,7 +534,8 @@ def _wall_rows(doc: Doc) -> list[Row]:
         ]
     for name, c in m.items():
         if name.startswith("improved-"):
-            kind = "beside" if name.startswith("improved-watched-") else "ablation"
+            beside = name.startswith("improved-watched-") or name == "improved-nearest"
+            kind = "beside" if beside else "ablation"
             ratio = c.get("ratio_to_demonstrator")
             times = "—" if ratio is None else f"{ratio:.2f}×"
             rows.append(
