@@ -231,9 +231,8 @@ def observe(
         goals[op.name] = goal = goal_conditions(op.add - op.pre, shown, conditions_at)
         read = sensor
         if focus:
-            read = sensor.focused(op.add - op.pre)
-            if focus_goal and sensor.focused(goal) is not sensor:
-                read = sensor.focused(goal)
+            narrowed = sensor.focused(goal) if focus_goal else sensor
+            read = narrowed if narrowed is not sensor else sensor.focused(op.add - op.pre)
         module = ReactiveModule.create(
             op.name,
             read,
