@@ -98,6 +98,10 @@ def test_focused_modules_read_what_their_step_changes(traces: list[Trace]) -> No
     assert narrower >= 5  # most steps are about one or two of the three colours
     with pytest.raises(ConfigError, match="focus_goal narrows the focus"):
         observe(traces, COLOURS, seed=0, focus_goal=True)
+    with pytest.raises(ConfigError, match="cross_replay reads each step's target"):
+        observe(traces, COLOURS, seed=0, cross_replay=1)
+    with pytest.raises(ConfigError, match="cross_replay must be ≥ 0"):
+        observe(traces, COLOURS, seed=0, focus=True, cross_replay=-1)
 
 
 def test_a_steps_goal_is_what_came_true_last() -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from vicarious.behaviours import wall_builder
@@ -137,6 +138,37 @@ def test_a_goal_focus_reads_the_walls_end_alone_to_move_there() -> None:
             assert module.sensor == changes.modules[name].sensor, name
 
 
+def test_sibling_replay_teaches_each_approach_the_others_approach() -> None:
+    # "Go to a block" and "move to the end of the wall" drive alone and read one
+    # target each; with cross_replay each module also learns from the other's segment.
+    # The pick-up and the drop work the gripper, "bring it to the wall" reads two
+    # groups: their modules learn only from their own segments.
+    trace = watch_cycles(WallBuildingConfig(quick=True), 0)
+    options = IMPROVED
+    assert options.cross_replay == 5
+    alone = learn_from(trace, dataclasses.replace(options, cross_replay=0), 0)
+    crossed = learn_from(trace, options, 0)
+    assert crossed.operators == alone.operators
+    changed = {
+        name
+        for name, module in crossed.modules.items()
+        if not np.array_equal(module.learner.weights_, alone.modules[name].learner.weights_)
+    }
+    approaches = {
+        op.name
+        for op in crossed.operators
+        if (op.add - op.pre) & {"Nextto-White", "At-Wall-End"}
+        and crossed.modules[op.name].sensor.groups in ((0,), (3,))
+    }
+    assert len(approaches) == 2 and changed == approaches
+    for name, module in crossed.modules.items():
+        assert module.sensor == alone.modules[name].sensor, name
+    with pytest.raises(ConfigError, match="cross_replay and shaping must be ≥ 0"):
+        dataclasses.replace(options, cross_replay=-1)
+    with pytest.raises(ConfigError, match="cross_replay reads each step's target"):
+        WallOptions(cross_replay=5)
+
+
 def test_the_ablation_takes_out_one_part_at_a_time() -> None:
     config = WallBuildingConfig(quick=True, max_time=200.0, ablation=True)
     names = [key.condition for key in tasks(config)]
@@ -153,7 +185,11 @@ def test_the_ablation_takes_out_one_part_at_a_time() -> None:
             for f in dataclasses.fields(IMPROVED)
             if getattr(options, f.name) != getattr(IMPROVED, f.name)
         }
-        pairs = ({"guard", "safe_exploration"}, {"focus", "focus_goal"})
+        pairs = (
+            {"guard", "safe_exploration"},
+            {"replay", "cross_replay"},
+            {"focus", "focus_goal", "cross_replay"},
+        )
         assert changed and (len(changed) == 1 or changed in pairs), name
     records = [run_task(config, key) for key in tasks(config)]
     result = collect(config, records)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -34,6 +35,7 @@ __all__ = [
     "observe",
     "observed_primitives",
     "segments_of",
+    "sibling_replay",
 ]
 
 #: A domain's conditions: the names that hold for a robot of a world.
@@ -112,6 +114,7 @@ def observe(
     *,
     perceive: Perceive | None = None,
     replay: int = 0,
+    cross_replay: int = 0,
     shaping: float = 0.0,
     effectors: str = "all",
     priming: str = "point",
@@ -136,6 +139,15 @@ def observe(
         replay: Beyond the paper: after priming, feed each segment to its module this
             many times with the demonstrator's primitives inferred from its motion
             (``replay_segment``); 0, the default, is CH's priming alone.
+        cross_replay: Beyond the paper, with ``focus``: after every module is primed
+            and replayed, each step whose segments show the wheels alone (an approach)
+            is also replayed this many passes on every other such step's segments whose
+            module reads an input of the same length, read with that step's own
+            sensor (``sibling_replay``). A focused module reads one target through one
+            egocentric layout (left, front, right, ahead, near, claw, …), so "move to
+            the end of the wall" shows "go to a block" another approach to a target
+            under the claw, and the reverse. After one watched cycle each step has a
+            single approach to learn from. 0, the default, replays nothing across.
         shaping: Beyond the paper: the modules' similarity shaping toward the
             demonstrator's input at its +1 signal (``WatkinsQLambda``); 0 is off.
         effectors: ``"all"`` (CH): every module chooses among all five primitives;
@@ -174,9 +186,10 @@ def observe(
 
     Raises:
         DataError: for a demonstration with no segments.
-        ConfigError: for a negative ``replay``, an unknown ``effectors`` or ``priming``,
-            ``focus_goal`` without ``focus``, or a ``merge_every`` that does not divide
-            the segments into whole repeats.
+        ConfigError: for a negative ``replay`` or ``cross_replay``, an unknown
+            ``effectors`` or ``priming``, ``focus_goal`` or ``cross_replay`` without
+            ``focus``, or a ``merge_every`` that does not divide the segments into
+            whole repeats.
     """
     if priming not in PRIMINGS:
         raise ConfigError(f"observe: priming must be one of {PRIMINGS}, got {priming!r}")
@@ -186,6 +199,13 @@ def observe(
         raise ConfigError(f"observe: effectors must be one of {EFFECTORS}, got {effectors!r}")
     if focus_goal and not focus:
         raise ConfigError("observe: focus_goal narrows the focus; it needs focus=True")
+    if cross_replay < 0:
+        raise ConfigError(f"observe: cross_replay must be ≥ 0 passes, got {cross_replay}")
+    if cross_replay and not focus:
+        raise ConfigError(
+            "observe: cross_replay reads each step's target with its own focused sensor; "
+            "it needs focus=True"
+        )
     sensor = ColourSensor(colours) if isinstance(colours, tuple) else colours
 
     worlds: dict[int, World] = {}
@@ -220,6 +240,7 @@ def observe(
     modules: dict[str, ReactiveModule] = {}
     sources: dict[str, tuple[str, str]] = {}
     goals: dict[str, frozenset[str]] = {}
+    segments: dict[str, list[tuple[Trace, range]]] = {}
     seeds = np.random.SeedSequence([check_seed(seed, "observe"), 11]).generate_state(len(operators))
     for op, group, s in zip(operators, groups, seeds, strict=True):
         shown = [spans[i] for i in group]
@@ -247,7 +268,41 @@ def observe(
         trace, span = shown[0]
         sources[op.name] = (trace.scenario, trace.label_at(span[-1]))
         modules[op.name] = module
+        segments[op.name] = shown
+    if cross_replay:
+        sibling_replay(modules, segments, cross_replay)
     return Observed(tuple(operators), modules, sources, goals)
+
+
+def sibling_replay(
+    modules: dict[str, ReactiveModule],
+    segments: dict[str, list[tuple[Trace, range]]],
+    passes: int,
+) -> None:
+    """Replay each approach step's module on its siblings' segments [B] (``observe``).
+
+    An approach is a step whose every segment shows the wheels alone
+    (``observed_primitives``); its siblings are the other approaches whose modules read
+    an input of the same length. Each sibling segment is read with the sibling's own
+    sensor and fed to the module's learner ``passes`` times (``replay_segment``), in
+    the operators' order, after every module has been primed and replayed.
+    """
+    drive = frozenset(DRIVE_PRIMITIVES)
+    approaches = [
+        name
+        for name, shown in segments.items()
+        if all(frozenset(observed_primitives(t, sp)) <= drive for t, sp in shown)
+    ]
+    for name in approaches:
+        target = modules[name]
+        for other in approaches:
+            source = modules[other]
+            if other == name or source.sensor.n_inputs != target.sensor.n_inputs:
+                continue
+            # The target's learner and primitives, the sibling's view of its own target.
+            borrowed = dataclasses.replace(target, sensor=source.sensor)
+            for trace, span in segments[other]:
+                replay_segment(borrowed, trace, span, trace.world_at(span[0]), passes)
 
 
 #: How close to the last effect's coming true another must come true to share the

@@ -102,6 +102,9 @@ class WallOptions:
 
     replay: int = 0
     """Passes of vicarious replay of each demonstrated step (``observe``)."""
+    cross_replay: int = 0
+    """With ``focus``, passes of each approach step's module on its siblings' segments
+    ("go to a block" and "move to the end of the wall", ``observe(cross_replay=…)``)."""
     shaping: float = 0.0
     """Similarity shaping toward the demonstrator's input at its +1 (``WatkinsQLambda``)."""
     success: str = "effects"
@@ -164,8 +167,15 @@ class WallOptions:
             raise ConfigError(f"wall-building: success must be one of {SUCCESS_TESTS}")
         if self.focus_goal and not self.focus:
             raise ConfigError("wall-building: focus_goal narrows the focus; it needs focus=true")
-        if self.replay < 0 or not self.shaping >= 0:
-            raise ConfigError(f"wall-building: replay and shaping must be ≥ 0, got {self}")
+        if self.replay < 0 or self.cross_replay < 0 or not self.shaping >= 0:
+            raise ConfigError(
+                f"wall-building: replay, cross_replay and shaping must be ≥ 0, got {self}"
+            )
+        if self.cross_replay and not self.focus:
+            raise ConfigError(
+                "wall-building: cross_replay reads each step's target with its own focused "
+                "sensor; it needs focus=true"
+            )
         if not 0.0 <= self.greedy_for < math.inf:
             raise ConfigError(
                 f"wall-building: greedy_for must be a finite number ≥ 0, got {self.greedy_for!r}"
@@ -195,9 +205,13 @@ class WallOptions:
 #: block alone: more or as many walls, the mean 8-23 % lower; checked on 5000-9900),
 #: and last each step's goal, waited for and read instead of all its changes (chosen
 #: on root seeds 0-4900 in steps of 100 with one and two watched cycles: after one,
-#: 498 walls of 500 against 449 in half the time; checked on 5000-9900).
+#: 498 walls of 500 against 449 in half the time; checked on 5000-9900), then each
+#: approach step also replayed 5 passes on the other's segment (chosen on root seeds
+#: 0-4900 in steps of 100: after one watched cycle the mean 22 % lower, 18 % with the
+#: nearest block alone, after two about the same; checked on 5000-9900).
 IMPROVED = WallOptions(
     replay=10,
+    cross_replay=5,
     shaping=1.0,
     success="goal",
     guard="gripper",
@@ -228,14 +242,17 @@ CONDITIONS: dict[str, WallOptions | None] = {
 #: the focus it narrows).
 ABLATIONS: dict[str, WallOptions] = {
     "improved-point-priming": dataclasses.replace(IMPROVED, priming="point"),
-    "improved-no-replay": dataclasses.replace(IMPROVED, replay=0),
+    "improved-no-replay": dataclasses.replace(IMPROVED, replay=0, cross_replay=0),
+    "improved-no-cross-replay": dataclasses.replace(IMPROVED, cross_replay=0),
     "improved-no-shaping": dataclasses.replace(IMPROVED, shaping=0.0),
     "improved-all-effects": dataclasses.replace(IMPROVED, success="effects"),
     "improved-changes-test": dataclasses.replace(IMPROVED, success="changes"),
     "improved-changes-focus": dataclasses.replace(IMPROVED, focus_goal=False),
     "improved-no-safe-exploration": dataclasses.replace(IMPROVED, safe_exploration=False),
     "improved-no-guard": dataclasses.replace(IMPROVED, guard="off", safe_exploration=False),
-    "improved-no-focus": dataclasses.replace(IMPROVED, focus=False, focus_goal=False),
+    "improved-no-focus": dataclasses.replace(
+        IMPROVED, focus=False, focus_goal=False, cross_replay=0
+    ),
     "improved-no-reflex": dataclasses.replace(IMPROVED, reflex=False),
     "improved-ch-alpha": dataclasses.replace(IMPROVED, alpha=ALPHA),
     "improved-gripper-not-final": dataclasses.replace(IMPROVED, gripper_final=False),
@@ -344,6 +361,7 @@ def learn_from(trace: Trace, options: WallOptions, seed: int) -> Observed:
         seed,
         perceive=wall_conditions,
         replay=options.replay,
+        cross_replay=options.cross_replay,
         shaping=options.shaping,
         effectors=options.effectors,
         priming=options.priming,

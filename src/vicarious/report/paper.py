@@ -148,7 +148,8 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
     (
         "Beyond the paper: an improved wall builder, beside CH's",
         "CH's imitator (priming only) completes no wall in 8 hours in our world. The improved "
-        "one adds vicarious replay of the demonstrator's primitives read off its motion, "
+        "one adds vicarious replay of the demonstrator's primitives read off its motion "
+        "(each approach step also on the other approach's segment), "
         "similarity shaping toward the primed input, steps that wait only for their goal "
         "(the effects they change that came true last in the watched cycle), a guard that "
         "ends a step the moment it drops its block, and no random grasp or release while "
