@@ -26,7 +26,7 @@ from vicarious.execution.modules import (
     PRIMITIVES,
     ReactiveModule,
 )
-from vicarious.execution.observe import goal_conditions
+from vicarious.execution.observe import goal_conditions, negative_preconditions_of
 from vicarious.experiments.full_planning import (
     COLOURS,
     FullPlanningConfig,
@@ -213,6 +213,68 @@ def test_observed_effectors_keep_the_gripper_out_of_steps_shown_without_it(
     assert set(chosen) <= set(DRIVE_PRIMITIVES)
     with pytest.raises(ConfigError, match="effectors"):
         observe(traces, COLOURS, seed=0, effectors="some")
+
+
+def test_gripper_steps_work_the_gripper_both_ways_where_it_was_worked(
+    traces: list[Trace],
+) -> None:
+    shown = observe(traces, COLOURS, seed=0, effectors="gripper-steps")
+    by_step = {shown.sources[name][1]: m.primitives for name, m in shown.modules.items()}
+    both = (*DRIVE_PRIMITIVES, PRIMITIVES.index("grasp"), PRIMITIVES.index("release"))
+    assert by_step["Go-Red"] == DRIVE_PRIMITIVES
+    assert by_step["Pickup-Green"] == both and by_step["Drop-Green"] == both
+
+
+# Figure 7's Pickup-Red, Pull-Away and Drop-Red, with STRIPS delete lists.
+PICKUP_RED = Operator(
+    "Op0",
+    frozenset({"Near-Green", "Nextto-Red"}),
+    frozenset({"Near-Green", "Holding-Red", "Clear-Green"}),
+    frozenset({"Nextto-Red"}),
+)
+PULL_AWAY = Operator(
+    "Op1",
+    frozenset({"Near-Green", "Holding-Red", "Clear-Green"}),
+    frozenset({"Holding-Red"}),
+    frozenset({"Near-Green", "Clear-Green"}),
+)
+DROP_RED = Operator(
+    "Op2", frozenset({"Holding-Red"}), frozenset({"Nextto-Red"}), frozenset({"Holding-Red"})
+)
+
+
+def test_an_operator_needs_false_what_the_step_before_it_made_false() -> None:
+    ops, negated = negative_preconditions_of([PICKUP_RED, PULL_AWAY, DROP_RED], [1, 1, 1])
+    pickup, pull, drop = ops
+    assert "Not-Near-Green" in pickup.delete  # it adds Near-Green
+    assert drop.pre == {"Holding-Red", "Not-Near-Green"}
+    assert pull.pre == PULL_AWAY.pre | {"Not-Nextto-Red"}
+    # Pull-Away is expected to take red away from green ...
+    assert "Not-Near-Green" in pull.add
+    # ... but not to undo Clear-Green: green is out of sight at its end, not made unclear.
+    assert "Clear-Green" not in pull.delete
+    assert "Near-Green" in pull.delete
+    assert negated == {"Near-Green", "Nextto-Red"}
+    # Steps of different demonstrations are not read against each other.
+    ops, negated = negative_preconditions_of([PICKUP_RED, PULL_AWAY, DROP_RED], [1, 2, 2])
+    assert ops[1].pre == PULL_AWAY.pre and ops[2].pre == {"Holding-Red", "Not-Near-Green"}
+
+
+def test_negative_preconditions_plan_pull_away_and_complete_the_imitators_states(
+    traces: list[Trace],
+) -> None:
+    shown = observe(traces, COLOURS, seed=0, negative_preconditions=True)
+    by_step = {shown.sources[op.name][1]: op for op in shown.operators}
+    assert "Not-Near-Green" in by_step["Drop-Red"].pre
+    assert "Not-Near-Green" in by_step["Pull-Away"].add
+    assert "Near-Green" in shown.negated
+    imitator = Imitator(shown, frozenset({"Near-GreenBlue-Collection"}))
+    world = World(ch_demo2_scene(np.random.default_rng(0)), seed=0)
+    state = imitator.perceive(world, 0)
+    assert "Not-Holding-Red" in state and "Holding-Red" not in state
+    assert observe(traces, COLOURS, seed=0).negated == frozenset()
+    with pytest.raises(ConfigError, match="merge_every"):
+        observe(traces, COLOURS, seed=0, negative_preconditions=True, merge_every=4)
 
 
 def test_action_priming_credits_the_primitive_the_demonstrator_was_seen_taking(

@@ -129,3 +129,24 @@ def test_greedy_for_keeps_exploration_out_of_an_attempts_first_seconds() -> None
         StepRules(greedy_for=-1.0)
     with pytest.raises(ConfigError, match="greedy_for"):
         StepRules(greedy_for=float("nan"))
+
+
+def wrong_grasp(undo: bool) -> tuple[World, EventLog]:
+    """A pick-up of green that can only grasp, with a blue block in the claw."""
+    block = ObjectSpec(Colour.BLUE, 0.2 + WC.GRASP_DISTANCE, 0.25)
+    arena = Arena("test", (Room(0.0, 0.0, 0.5, 0.5),))
+    world = World(WorldConfig(arena, (RobotSpec(0.2, 0.25, 0.0),), (block,), motor_noise=0.0), 0)
+    pickup = Operator("Op0", frozenset(), frozenset({"Holding-Green"}))
+    module = ReactiveModule.create("Op0", (Colour.GREEN, Colour.BLUE), seed=0, primitives=(3,))
+    log = attempt(pickup, module, world, conditions, StepRules(undo_wrong_grasp=undo))
+    return world, log
+
+
+def test_a_grasp_of_what_the_step_is_not_meant_to_hold_is_undone_only_when_asked() -> None:
+    world, log = wrong_grasp(undo=False)
+    assert world.robots[0].held == 0 and not log.of("grasp-undone")
+    world, log = wrong_grasp(undo=True)
+    undone = log.of("grasp-undone")
+    assert undone and undone[0].detail == {"operator": "Op0", "held": ["Holding-Blue"]}
+    assert world.robots[0].held == -1
+    assert world.objects[0].held_by == -1

@@ -10,7 +10,7 @@ from vicarious.errors import ConfigError
 from vicarious.execution.events import EventLog
 from vicarious.execution.modules import ReactiveModule
 from vicarious.execution.monitor import RHO, T0, StepMonitor
-from vicarious.execution.observe import Observed, Perceive
+from vicarious.execution.observe import Observed, Perceive, completing
 from vicarious.execution.step import CH_RULES, StepRules, execute_step
 from vicarious.perception import conditions
 from vicarious.planning import D_MAX, Operator, Plan, Task, backtrack, dfid
@@ -65,7 +65,8 @@ class Imitator:
         watch: Called after every motor primitive with the world and the imitator
             (to draw an animation; ``current`` and ``plan`` say where it is).
         perceive: The conditions of a robot in a world (default: Figure 6's,
-            ``perception.conditions``).
+            ``perception.conditions``); completed with the negation facts of
+            ``observed.negated``, if any (``completing``).
         rules: What runs around each step's module (``StepRules``: the guard, safe
             exploration, the reflex, a final gripper change, all beyond the paper);
             the default is CH's modules alone.
@@ -104,7 +105,7 @@ class Imitator:
         self.modules: dict[str, ReactiveModule] = observed.modules
         self.log = EventLog()
         self.watch = watch
-        self.perceive = perceive
+        self.perceive = completing(perceive, observed.negated)
         self.rules = rules
         self.plan: Plan | None = None
         self.current: str = ""

@@ -21,7 +21,13 @@ from vicarious.execution.modules import (
     ReactiveModule,
 )
 from vicarious.execution.replay import infer_primitives, replay_segment
-from vicarious.planning import Operator, OperatorLearner
+from vicarious.perception import named_colours
+from vicarious.planning import (
+    Operator,
+    OperatorLearner,
+    complete_state,
+    with_negative_preconditions,
+)
 from vicarious.reactive import ALPHA, GAMMA
 from vicarious.world import Colour, World
 
@@ -31,7 +37,9 @@ __all__ = [
     "PRIMINGS",
     "Observed",
     "Perceive",
+    "completing",
     "goal_conditions",
+    "negative_preconditions_of",
     "observe",
     "observed_primitives",
     "segments_of",
@@ -40,9 +48,11 @@ __all__ = [
 
 #: A domain's conditions: the names that hold for a robot of a world.
 Perceive = Callable[[World, int], frozenset[str]]
-#: ``observe(effectors=…)``: every module drives all primitives (CH), or only those
-#: whose motors the demonstrator used in the module's segment (beyond CH).
-EFFECTORS = ("all", "observed")
+#: ``observe(effectors=…)``: every module drives all primitives (CH); or, beyond CH, only
+#: those whose motors the demonstrator used in the module's segment (``observed``), or
+#: the gripper both ways in a step whose demonstrator worked it and not at all in one
+#: that only drove (``gripper-steps``).
+EFFECTORS = ("all", "observed", "gripper-steps")
 #: How a signal primes a module (``observe(priming=…)``): every primitive, or the seen one.
 PRIMINGS = ("point", "action")
 _GRASP, _RELEASE = PRIMITIVES.index("grasp"), PRIMITIVES.index("release")
@@ -73,12 +83,16 @@ class Observed:
         sources: For each operator, (scenario, the demonstrator's step label).
         goals: For each operator, its step's goal: the changed effects that came true
             last in the demonstrations (``goal_conditions``).
+        negated: The conditions whose negation facts (``Not-c``) the operators use
+            (``observe(negative_preconditions=True)``); a perceived state must be
+            completed with them (``planning.complete_state``). Empty for CH's operators.
     """
 
     operators: tuple[Operator, ...]
     modules: dict[str, ReactiveModule]
     sources: dict[str, tuple[str, str]]
     goals: dict[str, frozenset[str]] = field(default_factory=dict)
+    negated: frozenset[str] = frozenset()
 
 
 def segments_of(trace: Trace, boundaries: npt.NDArray[np.int64] | None = None) -> list[range]:
@@ -123,6 +137,7 @@ def observe(
     focus_goal: bool = False,
     gamma: float = GAMMA,
     alpha: float = ALPHA,
+    negative_preconditions: bool = False,
 ) -> Observed:
     """Watch each demonstration; learn an operator and prime a module per segment.
 
@@ -153,7 +168,11 @@ def observe(
         effectors: ``"all"`` (CH): every module chooses among all five primitives;
             ``"observed"``, beyond the paper: a module drives the gripper only as its
             segment's demonstrator did (``observed_primitives``), so that a step shown
-            with the wheels alone cannot pick up or drop what it meets.
+            with the wheels alone cannot pick up or drop what it meets;
+            ``"gripper-steps"``, beyond the paper: as ``"observed"``, but a step whose
+            demonstrator worked the gripper may both grasp and release. A pick-up
+            shown only closing the claw otherwise has no way to open it again after a
+            grasp that missed, and every later grasp of the attempt closes nothing.
         priming: ``"point"`` (CH, spec §6) primes every primitive alike; ``"action"``,
             beyond the paper, primes only the primitive the demonstrator was seen
             taking last before the signal (``replay.infer_primitives``), as
@@ -183,13 +202,20 @@ def observe(
         gamma: The modules' discount per decision (CH §4.2: 0.8, the default).
         alpha: The modules' step size, in priming, replay and execution alike (CH §4.2:
             0.15, the default).
+        negative_preconditions: Beyond the paper: each operator also requires the
+            conditions that the step before it in the same demonstration made false to
+            be false (``negative_preconditions_of``). CH's Pull-Away (Figure 7: effect
+            Holding-Red, already a precondition) adds nothing a plan could need, so a
+            planner never chooses it and Drop-Red sets red down where it stood; with
+            this, Drop-Red needs Near-Green false, and Pull-Away is the step that makes
+            it so. False, the default, is CH's positive preconditions.
 
     Raises:
         DataError: for a demonstration with no segments.
         ConfigError: for a negative ``replay`` or ``cross_replay``, an unknown
             ``effectors`` or ``priming``, ``focus_goal`` or ``cross_replay`` without
-            ``focus``, or a ``merge_every`` that does not divide the segments into
-            whole repeats.
+            ``focus``, a ``merge_every`` that does not divide the segments into
+            whole repeats, or ``negative_preconditions`` with ``merge_every``.
     """
     if priming not in PRIMINGS:
         raise ConfigError(f"observe: priming must be one of {PRIMINGS}, got {priming!r}")
@@ -205,6 +231,11 @@ def observe(
         raise ConfigError(
             "observe: cross_replay reads each step's target with its own focused sensor; "
             "it needs focus=True"
+        )
+    if negative_preconditions and merge_every:
+        raise ConfigError(
+            "observe: negative_preconditions reads each step against the one before it in "
+            "its demonstration; it does not combine with merge_every"
         )
     sensor = ColourSensor(colours) if isinstance(colours, tuple) else colours
 
@@ -244,11 +275,7 @@ def observe(
     seeds = np.random.SeedSequence([check_seed(seed, "observe"), 11]).generate_state(len(operators))
     for op, group, s in zip(operators, groups, seeds, strict=True):
         shown = [spans[i] for i in group]
-        primitives = (
-            ALL_PRIMITIVES
-            if effectors == "all"
-            else tuple(sorted({p for t, sp in shown for p in observed_primitives(t, sp)}))
-        )
+        primitives = _primitives(effectors, shown)
         goals[op.name] = goal = goal_conditions(op.add - op.pre, shown, conditions_at)
         read = sensor
         if focus:
@@ -271,7 +298,77 @@ def observe(
         segments[op.name] = shown
     if cross_replay:
         sibling_replay(modules, segments, cross_replay)
-    return Observed(tuple(operators), modules, sources, goals)
+    negated: frozenset[str] = frozenset()
+    if negative_preconditions:
+        compiled, negated = negative_preconditions_of(operators, [id(t) for t, _ in spans])
+        operators = list(compiled)
+    return Observed(tuple(operators), modules, sources, goals, negated)
+
+
+def completing(perceive: Perceive, negated: frozenset[str]) -> Perceive:
+    """``perceive`` whose states also hold ``Not-c`` for each c of ``negated`` they lack.
+
+    An imitator whose operators have negative preconditions (``Observed.negated``)
+    plans and monitors on these states; with nothing negated it is ``perceive`` itself.
+    """
+    if not negated:
+        return perceive
+
+    def complete(world: World, robot: int) -> frozenset[str]:
+        return complete_state(perceive(world, robot), negated)
+
+    return complete
+
+
+def _primitives(effectors: str, shown: Sequence[tuple[Trace, range]]) -> tuple[int, ...]:
+    """The primitives of a module whose step ``shown`` shows, under ``effectors``."""
+    if effectors == "all":
+        return ALL_PRIMITIVES
+    seen = {p for t, sp in shown for p in observed_primitives(t, sp)}
+    if effectors == "observed" or seen <= set(DRIVE_PRIMITIVES):
+        return tuple(sorted(seen))
+    return (*DRIVE_PRIMITIVES, _GRASP, _RELEASE)
+
+
+#: Clear-X says whether X can be picked up (spec §2.1): where X's neighbours stand, which
+#: a robot driving away does not change.
+_CLEAR = "Clear-"
+
+
+def negative_preconditions_of(
+    operators: Sequence[Operator], demonstration: Sequence[object]
+) -> tuple[tuple[Operator, ...], frozenset[str]]:
+    """Operators that need false what the step before them made false [B] (``observe``).
+
+    CH §3.3 reads only what holds at a segment's start. But a demonstrator that makes a
+    condition false and then goes on shows that the next step starts from its being
+    false: Pull-Away takes red away from green (Near-Green false) before Drop-Red sets
+    it down. So operator k's negative preconditions are the delete list of operator
+    k − 1 when both come from the same demonstration (``demonstration[k]`` says which).
+    They are compiled into ``Not-c`` facts (``planning.with_negative_preconditions``):
+    every operator that deletes such a c adds ``Not-c``, so its step is expected to
+    make c false as the demonstrator did.
+
+    What a step made false is its delete list, preconditions − effects, with one
+    exception: a ``Clear-X`` that ends false when no effect is about X any more, X
+    having left the perception radius, was not made false. It is a property of the
+    place X stands in and stays what it was; deleting it would have Pull-Away undo the
+    Clear-Green that Pickup-Red brought about.
+
+    Returns:
+        The compiled operators and the negated conditions (``Observed.negated``).
+    """
+    ops = []
+    for op in operators:
+        about = frozenset().union(*(named_colours(c) for c in op.add))
+        unseen = {c for c in op.delete if c.startswith(_CLEAR) and not named_colours(c) & about}
+        ops.append(Operator(op.name, op.pre, op.add, op.delete - unseen))
+    negative = {
+        op.name: prev.delete
+        for prev, op, a, b in zip(ops, ops[1:], demonstration, demonstration[1:], strict=False)
+        if a == b and prev.delete
+    }
+    return with_negative_preconditions(ops, negative)
 
 
 def sibling_replay(

@@ -16,7 +16,7 @@ from vicarious.errors import ConfigError
 from vicarious.execution.events import EventLog
 from vicarious.execution.imitator import MAX_TIME, ImitatorOutcome
 from vicarious.execution.monitor import RHO, T0
-from vicarious.execution.observe import Observed, Perceive
+from vicarious.execution.observe import Observed, Perceive, completing
 from vicarious.execution.step import StepRules, execute_step
 from vicarious.planning import Operator
 from vicarious.world import World
@@ -89,7 +89,8 @@ class SequenceImitator:
         robot: The imitator's robot.
         cycle: The operators' names in the order to repeat them (default: every
             observed operator, in observation order).
-        perceive: The domain's conditions (what the monitor checks effects against).
+        perceive: The domain's conditions (what the monitor checks effects against),
+            completed with the negation facts of ``observed.negated`` (``completing``).
         t0, rho: Timeout and its shrink factor (spec §7).
         max_time: Give up after this many simulated seconds.
         success: Which effects a step waits for (``success_test``; CH: ``effects``).
@@ -133,7 +134,7 @@ class SequenceImitator:
         self.modules = observed.modules
         self.done = done
         self.robot = robot
-        self.perceive = perceive
+        self.perceive = completing(perceive, observed.negated)
         self.t0, self.rho, self.max_time = t0, rho, max_time
         self.rules = rules
         self.watch = watch

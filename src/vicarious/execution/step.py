@@ -26,6 +26,8 @@ __all__ = ["CH_RULES", "GUARDS", "StepRules", "execute_step"]
 
 #: The primitive whose stall sets off the reflex.
 _FORWARD = PRIMITIVES.index("forward")
+_GRASP, _RELEASE = PRIMITIVES.index("grasp"), PRIMITIVES.index("release")
+_HOLDING = "Holding-"
 #: Named guards for ``StepRules(guard=…)``: nothing (CH), what the gripper holds
 #: (Holding-X, Hand-Empty), or every condition a step must keep.
 GUARDS: dict[str, Callable[[str], bool] | None] = {
@@ -68,6 +70,12 @@ class StepRules:
             it was shown, and a random move near a block or a slot is one more move to
             undo; exploring only once the attempt has gone on longer keeps it for
             where the greedy choices are not working. 0 (CH) explores throughout.
+        undo_wrong_grasp: Beyond the paper: a grasp that takes hold of an object the
+            step's effects do not say it holds (a ``Holding-X`` outside ``op.add``) is
+            undone at once by a release, logged as a ``grasp-undone`` event. A pick-up
+            module that wanders off green may close on blue; with no operator that
+            puts blue down, every later plan would need an empty gripper, and the
+            imitator would stop with no plan.
     """
 
     stop_early: bool = False
@@ -76,6 +84,7 @@ class StepRules:
     reflex: bool = False
     gripper_final: bool = False
     greedy_for: float = 0.0
+    undo_wrong_grasp: bool = False
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.greedy_for < math.inf:
@@ -146,6 +155,13 @@ def execute_step(
             ):
                 log.add(world.time, world.t, "reflex", operator=op.name)
                 back_off(world, robot, until)
+            if rules.undo_wrong_grasp and primitive == _GRASP:
+                taken = {c for c in perceive(world, robot) if c.startswith(_HOLDING)} - op.add
+                if taken:
+                    execute_primitive(world, robot, _RELEASE, until)
+                    log.add(
+                        world.time, world.t, "grasp-undone", operator=op.name, held=sorted(taken)
+                    )
             if watch is not None:
                 watch(world)
             state = perceive(world, robot)

@@ -31,6 +31,7 @@ from vicarious.experiments.base import Experiment, ExperimentResult, register
 from vicarious.experiments.planning_ch import FIGURE7, GOAL, implied_aside, record_demonstration
 from vicarious.experiments.stats import summarise
 from vicarious.perception import HAND_EMPTY, conditions, conditions_with_hand
+from vicarious.planning import NOT_PREFIX
 from vicarious.reactive import ALPHA, GAMMA
 from vicarious.world import Colour, World, WorldConfig, ch_demo2_scene
 
@@ -77,7 +78,9 @@ class FullPlanningConfig:
     effectors: str = "all"
     """Which primitives each module drives (``execution.EFFECTORS``): ``all`` is CH's;
     ``observed``, beyond the paper, lets a module work the gripper only as its segment's
-    demonstrator did, so that a go-to step cannot pick up or drop what it meets."""
+    demonstrator did, so that a go-to step cannot pick up or drop what it meets;
+    ``gripper-steps``, beyond the paper, as ``observed`` but a step that worked the
+    gripper may grasp and release, so that a pick-up can open the claw after a miss."""
     guard: str = "off"
     """Beyond the paper, as in ``wall-building`` (``execution.GUARDS``): ``off`` (CH),
     ``gripper``, a step that drops what it must carry ends at once with reward −1, or
@@ -118,6 +121,13 @@ class FullPlanningConfig:
     """Beyond the paper: the imitator also perceives ``Hand-Empty``
     (``perception.conditions_with_hand``), so that its operators learn whether a step
     needs an empty gripper; CH's imitator knows Figure 6's conditions only."""
+    negative_preconditions: bool = False
+    """Beyond the paper: each operator also needs false what the step before it in its
+    demonstration made false (``observe(negative_preconditions=…)``), so that Drop-Red
+    needs red taken away from green first, and Pull-Away is planned to do it."""
+    undo_wrong_grasp: bool = False
+    """Beyond the paper: a grasp that takes an object the step is not meant to hold is
+    undone at once by a release (``StepRules.undo_wrong_grasp``)."""
 
     @property
     def n_runs(self) -> int:
@@ -132,6 +142,7 @@ class FullPlanningConfig:
             reflex=self.reflex,
             gripper_final=self.gripper_final,
             greedy_for=self.greedy_for,
+            undo_wrong_grasp=self.undo_wrong_grasp,
         )
 
 
@@ -145,13 +156,18 @@ def improved(config: FullPlanningConfig) -> FullPlanningConfig:
     return dataclasses.replace(config, guard="gripper", safe_exploration=True, priming="action")
 
 
+def _figure6_only(conditions: frozenset[str]) -> frozenset[str]:
+    return frozenset(c for c in conditions if c != HAND_EMPTY and not c.startswith(NOT_PREFIX))
+
+
 def figure7_rows(observed_ops: Any, sources: dict[str, tuple[str, str]]) -> list[dict[str, Any]]:
     """Our operator table beside Figure 7, row by row (implied Near-X set aside)."""
     rows = []
     for op, (step, _name, pre, eff) in zip(observed_ops, FIGURE7, strict=False):
-        # Hand-Empty is not one of Figure 6's conditions: it is set aside like implied Near-X.
-        ours_pre = implied_aside(op.pre - {HAND_EMPTY})
-        ours_eff = implied_aside(op.add - {HAND_EMPTY})
+        # Hand-Empty and the negation facts (Not-c) are not among Figure 6's conditions:
+        # they are set aside like implied Near-X.
+        ours_pre = implied_aside(_figure6_only(op.pre))
+        ours_eff = implied_aside(_figure6_only(op.add))
         rows.append(
             {
                 "operator": op.name,
@@ -286,6 +302,7 @@ def _observe(config: FullPlanningConfig, traces: list[Trace], seed: int) -> Obse
         focus_goal=config.focus_goal,
         gamma=config.gamma,
         alpha=config.alpha,
+        negative_preconditions=config.negative_preconditions,
     )
 
 

@@ -3,6 +3,12 @@
 from __future__ import annotations
 
 from vicarious.planning.learning import OperatorLearner, Segment, operator_table
+from vicarious.planning.negation import (
+    NOT_PREFIX,
+    complete_state,
+    negation,
+    with_negative_preconditions,
+)
 from vicarious.planning.pddl import (
     PDDLTask,
     export_pddl,
@@ -26,6 +32,7 @@ from vicarious.planning.strips import Operator, PDDLError, PlanningError, State,
 
 __all__ = [
     "D_MAX",
+    "NOT_PREFIX",
     "SEARCHES",
     "STRONGEST",
     "ChoicePoint",
@@ -41,15 +48,18 @@ __all__ = [
     "State",
     "Task",
     "backtrack",
+    "complete_state",
     "dfid",
     "export_pddl",
     "gbfs",
     "ida",
     "load_pddl",
+    "negation",
     "operator_table",
     "parse_plan_text",
     "plan_text",
     "regression_plan",
     "sanitise",
     "search",
+    "with_negative_preconditions",
 ]
