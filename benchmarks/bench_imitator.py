@@ -22,14 +22,17 @@ NAME = "imitator"
 GOAL_FULL_PLANNING_S = 60.0
 
 
-def time_full_planning(quick: bool) -> tuple[float, int, int, int]:
-    """Wall seconds of ``full-planning`` in this process (CH's imitator and the improved
-    one beside it, as the experiment runs by default), each one's successes, and runs."""
+def time_full_planning(quick: bool) -> tuple[float, int, int, int, int]:
+    """Wall seconds of ``full-planning`` in this process (CH's imitator, and the improved
+    one and the one that makes CH's plans beside it, as the experiment runs by default),
+    each one's successes, and runs."""
     config = FullPlanningConfig(quick=quick)
     t0 = time.perf_counter()
     result = run_full_planning(config)
     m = result.metrics
-    return time.perf_counter() - t0, m["succeeded"], m["improved"]["succeeded"], m["runs"]
+    seconds = time.perf_counter() - t0
+    beside = m["improved"]["succeeded"], m["ch_plans"]["succeeded"]
+    return seconds, m["succeeded"], *beside, m["runs"]
 
 
 def time_wall_builder(max_time: float) -> tuple[float, float]:
@@ -45,12 +48,13 @@ def time_wall_builder(max_time: float) -> tuple[float, float]:
 
 def run(quick: bool) -> dict[str, Any]:
     """Full-planning's wall time (2 runs when quick) and the wall builder's simulation rate."""
-    seconds, succeeded, improved_succeeded, runs = time_full_planning(quick)
+    seconds, succeeded, improved_succeeded, planned_succeeded, runs = time_full_planning(quick)
     wall_s, simulated_s = time_wall_builder(600.0 if quick else 3600.0)
     figures: dict[str, Any] = {
         "full_planning_runs": runs,
         "full_planning_succeeded": succeeded,
         "full_planning_improved_succeeded": improved_succeeded,
+        "full_planning_ch_plans_succeeded": planned_succeeded,
         "full_planning_wall_s": round(seconds, 2),
         "wall_builder_simulated_s": round(simulated_s, 1),
         "wall_builder_wall_s": round(wall_s, 2),

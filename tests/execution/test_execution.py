@@ -188,7 +188,11 @@ def test_full_planning_quick_is_deterministic_and_repairs_op0() -> None:
     assert sum(a.metrics["routes"].values()) == len(ours) == 2
     better = a.metrics["improved"]
     assert better["runs"] == 2 and sum(better["routes"].values()) == 2
-    assert "improved" not in run(FullPlanningConfig(quick=True, beside_improved=False)).metrics
+    planned = a.metrics["ch_plans"]
+    assert planned["runs"] == 2 and sum(planned["routes"].values()) == 2
+    assert {r["condition"] for r in a.records} == {"imitator", "improved", "ch-plans"}
+    alone = run(FullPlanningConfig(quick=True, beside_improved=False, beside_ch_plans=False))
+    assert "improved" not in alone.metrics and "ch_plans" not in alone.metrics
     assert any(r["kind"] == "step-failed" and r["operator"] == "Op0" for r in first["repairs"])
 
 

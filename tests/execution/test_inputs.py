@@ -127,3 +127,29 @@ def test_the_wall_sensor_can_read_the_nearest_loose_block_alone() -> None:
     assert (x[left], x[right]) == (1.0, 0.0)
     focused = nearest.focused(frozenset({"Nextto-White"}))
     assert focused.nearest and focused(world, 0)[right] == 0.0
+
+
+def _blue_ahead(distance: float) -> World:
+    """A robot at the room's centre facing +x, a blue block ``distance`` ahead of its centre."""
+    arena = Arena("test", (Room(0.0, 0.0, 1.0, 1.0),))
+    block = ObjectSpec(Colour.BLUE, 0.5 + distance, 0.5)
+    return World(WorldConfig(arena, (RobotSpec(0.5, 0.5, 0.0),), (block,), motor_noise=0.0), 0)
+
+
+@pytest.mark.parametrize(("distance", "within"), [(0.08, 1.0), (0.14, 0.0)])
+def test_the_reach_tells_an_object_beside_the_claw_from_one_farther_ahead(
+    distance: float, within: float
+) -> None:
+    world = _blue_ahead(distance)
+    plain = module_input(world, 0, (Colour.BLUE,), sides=True)
+    x = module_input(world, 0, (Colour.BLUE,), sides=True, reach=True)
+    stride = inputs_per_group(True, True)
+    assert x.shape == (stride + 2,) == (INPUTS_PER_COLOUR + len(SIDE_PARTS) + 1 + 2,)
+    assert np.array_equal(x[: stride - 1], plain[: stride - 1])
+    assert x[stride - 1] == within
+    # Near and dead ahead hold at both distances: without the reach they are one input.
+    assert np.array_equal(plain, module_input(_blue_ahead(0.08), 0, (Colour.BLUE,), sides=True))
+    sensor = ColourSensor((Colour.GREEN, Colour.BLUE), reach=True)
+    assert sensor.focused(frozenset({"Near-Blue"})) == ColourSensor((Colour.BLUE,), reach=True)
+    assert sensor.n_inputs == sensor(world, 0).size == 2 * inputs_per_group(False, True) + 2
+    assert input_names((Colour.BLUE,), reach=True)[-3] == "blue-reach"

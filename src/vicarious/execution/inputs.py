@@ -12,12 +12,15 @@ import numpy.typing as npt
 
 from vicarious.errors import ConfigError
 from vicarious.perception import NEAR_RADIUS, SECTORS, named_colours
+from vicarious.perception.conditions import COLLECTION_GAP
 from vicarious.perception.wall import AT_WALL, AT_WALL_END, WALL, wall_state
 from vicarious.world import Arm, Colour, Robot, World
+from vicarious.world import constants as WC
 from vicarious.world.physics import wrap_angle
 
 __all__ = [
     "INPUTS_PER_COLOUR",
+    "REACH_PARTS",
     "SIDE_PARTS",
     "WALL_GROUPS",
     "ColourSensor",
@@ -43,15 +46,21 @@ _PARTS = ("left", "front", "right", "ahead", "near", "claw", "held")
 #: time and then turns back and forth between the two bearings (docs/execution.md).
 SIDE_PARTS = ("front-left", "front-right")
 _FRONT_LO, _FRONT_HI = SECTORS[1]
+#: Beyond the paper (``reach=True``): an object close enough to the claw that a block set
+#: down from it would stand with the object as a collection (edge gap ≤ ``COLLECTION_GAP``).
+#: "Near" (15 cm) and "dead ahead" are the same at 5 cm and at 14 cm, so a module carrying
+#: green to blue cannot tell where to release it (docs/execution.md).
+REACH_PARTS = ("reach",)
 
 
-def inputs_per_group(sides: bool = False) -> int:
-    """Inputs per colour or group: ``INPUTS_PER_COLOUR``, and the front's sides if ``sides``."""
-    return INPUTS_PER_COLOUR + (len(SIDE_PARTS) if sides else 0)
+def inputs_per_group(sides: bool = False, reach: bool = False) -> int:
+    """Inputs per colour or group: ``INPUTS_PER_COLOUR``, the front's sides if ``sides``
+    and the claw's reach if ``reach``."""
+    return INPUTS_PER_COLOUR + (len(SIDE_PARTS) if sides else 0) + (1 if reach else 0)
 
 
-def _parts(sides: bool) -> tuple[str, ...]:
-    return _PARTS + SIDE_PARTS if sides else _PARTS
+def _parts(sides: bool, reach: bool = False) -> tuple[str, ...]:
+    return _PARTS + (SIDE_PARTS if sides else ()) + (REACH_PARTS if reach else ())
 
 
 class ModuleSensor(Protocol):
@@ -72,9 +81,12 @@ class ModuleSensor(Protocol):
         ...
 
 
-def input_names(colours: tuple[Colour, ...], sides: bool = False) -> tuple[str, ...]:
-    """Names of the input's components for ``colours`` (with the front's sides if ``sides``)."""
-    names = [f"{c.name.lower()}-{p}" for c in colours for p in _parts(sides)]
+def input_names(
+    colours: tuple[Colour, ...], sides: bool = False, reach: bool = False
+) -> tuple[str, ...]:
+    """Names of the input's components for ``colours`` (with the front's sides if ``sides``,
+    the claw's reach if ``reach``)."""
+    names = [f"{c.name.lower()}-{p}" for c in colours for p in _parts(sides, reach)]
     return (*names, "barrier", "arm-up")
 
 
@@ -86,9 +98,10 @@ def _point(
     y: float,
     radius: float,
     sides: bool = False,
+    reach: bool = False,
 ) -> None:
     """Set group ``base``'s left/front/right, ahead, near and claw inputs for a point
-    (and its front-left or front-right input if ``sides``)."""
+    (and its front-left or front-right input if ``sides``, its reach input if ``reach``)."""
     bearing = wrap_angle(math.atan2(y - me.y, x - me.x) - me.theta)
     for s, (lo, hi) in enumerate(SECTORS):
         if lo <= bearing <= hi:
@@ -105,6 +118,8 @@ def _point(
             out[base + INPUTS_PER_COLOUR] = 1.0
         elif _FRONT_LO <= bearing < -_AHEAD:
             out[base + INPUTS_PER_COLOUR + 1] = 1.0
+    if reach and math.hypot(x - gx, y - gy) - radius - WC.OBJECT_RADIUS <= COLLECTION_GAP:
+        out[base + inputs_per_group(sides, reach) - 1] = 1.0
 
 
 def _gripper(out: npt.NDArray[np.float64], me: Robot) -> None:
@@ -119,16 +134,17 @@ def module_input(
     *,
     exclude: frozenset[int] = frozenset(),
     sides: bool = False,
+    reach: bool = False,
 ) -> npt.NDArray[np.float64]:
     """The input of robot ``robot``'s modules, read with the map sensor (CH §4).
 
     Applied to the demonstrator's index it is the imitator's own sensor model placed at
     the demonstrator's pose, which is what vicarious priming feeds (CH §3.2). Objects in
     ``exclude`` are not seen. ``sides`` adds the front's two sides (``SIDE_PARTS``,
-    beyond the paper) to every colour.
+    beyond the paper) to every colour, ``reach`` the claw's reach (``REACH_PARTS``).
     """
     me = world.robots[robot]
-    stride = inputs_per_group(sides)
+    stride = inputs_per_group(sides, reach)
     out = np.zeros(len(colours) * stride + 2)
     index = {c: k for k, c in enumerate(colours)}
     for j in world.objects_in_room(me.room):
@@ -140,7 +156,7 @@ def module_input(
         if o.held_by == robot:
             out[base + 6] = 1.0
         elif o.active:
-            _point(out, base, me, o.x, o.y, o.radius, sides)
+            _point(out, base, me, o.x, o.y, o.radius, sides, reach)
     _gripper(out, me)
     return out
 
@@ -152,21 +168,24 @@ class ColourSensor:
     colours: tuple[Colour, ...]
     sides: bool = False
     """Also read the front's two sides (``SIDE_PARTS``, beyond the paper)."""
+    reach: bool = False
+    """Also read what is within the claw's reach (``REACH_PARTS``, beyond the paper)."""
 
     @property
     def n_inputs(self) -> int:
-        """Seven inputs per colour (nine with ``sides``) and two for the gripper."""
-        return len(self.colours) * inputs_per_group(self.sides) + 2
+        """Seven inputs per colour (two more with ``sides``, one with ``reach``) and two
+        for the gripper."""
+        return len(self.colours) * inputs_per_group(self.sides, self.reach) + 2
 
     def __call__(self, world: World, robot: int) -> npt.NDArray[np.float64]:
         """The input of robot ``robot``."""
-        return module_input(world, robot, self.colours, sides=self.sides)
+        return module_input(world, robot, self.colours, sides=self.sides, reach=self.reach)
 
     def focused(self, names: frozenset[str]) -> ColourSensor:
         """The colours that ``names`` are about, in this sensor's order."""
         named = frozenset().union(*(named_colours(n) for n in names))
         kept = tuple(c for c in self.colours if c in named)
-        return ColourSensor(kept, self.sides) if kept else self
+        return ColourSensor(kept, self.sides, self.reach) if kept else self
 
 
 def _all_but_nearest_loose(world: World, robot: int, in_wall: frozenset[int]) -> frozenset[int]:

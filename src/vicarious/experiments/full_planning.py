@@ -91,6 +91,9 @@ class FullPlanningConfig:
     beside_improved: bool = True
     """Also run the improved imitator (``improved``: guard, safe exploration, action
     priming) on the same runs, and report it beside this one under ``metrics["improved"]``."""
+    beside_ch_plans: bool = True
+    """Also run the imitator that makes CH's plans (``ch_plans``) on the same runs, and
+    report it beside this one under ``metrics["ch_plans"]``."""
     priming: str = "point"
     """How a demonstrator's signal primes a module (``execution.PRIMINGS``): ``point``,
     every primitive alike (CH, spec §6), or, beyond the paper, ``action``, only the
@@ -117,6 +120,10 @@ class FullPlanningConfig:
     front_sides: bool = False
     """Beyond the paper, as in ``wall-building``: the modules also read on which side of
     "dead ahead" an object in front lies (``ColourSensor(sides=True)``)."""
+    reach: bool = False
+    """Beyond the paper: the modules also read which objects are within the claw's reach,
+    so close that a block set down from the claw would stand with them
+    (``ColourSensor(reach=True)``): Drop-Green can tell blue 3 cm ahead from 14 cm."""
     hand_empty: bool = False
     """Beyond the paper: the imitator also perceives ``Hand-Empty``
     (``perception.conditions_with_hand``), so that its operators learn whether a step
@@ -158,6 +165,29 @@ def improved(config: FullPlanningConfig) -> FullPlanningConfig:
 
 def _figure6_only(conditions: frozenset[str]) -> frozenset[str]:
     return frozenset(c for c in conditions if c != HAND_EMPTY and not c.startswith(NOT_PREFIX))
+
+
+def ch_plans(config: FullPlanningConfig) -> FullPlanningConfig:
+    """``config`` with the imitator that makes CH's sequence of plans (docs/execution.md).
+
+    The improved imitator's three parts (``improved``), and five more, all beyond the
+    paper: the imitator perceives ``Hand-Empty``; a module works the gripper only in a
+    step whose demonstrator did, both ways there (``effectors="gripper-steps"``); the
+    timeout shrinks by 0.9 per effect that comes true rather than spec §7's 0.5, which
+    leaves a seven-effect Go-Red 9.4 s; operators need false what the step before them
+    made false (``negative_preconditions``), so that Pull-Away is planned and red is set
+    down away from green; a wrong grasp is undone; and the modules read the claw's
+    reach, so that Drop-Green can learn to release beside blue.
+    """
+    return dataclasses.replace(
+        improved(config),
+        hand_empty=True,
+        effectors="gripper-steps",
+        rho=0.9,
+        negative_preconditions=True,
+        undo_wrong_grasp=True,
+        reach=True,
+    )
 
 
 def figure7_rows(observed_ops: Any, sources: dict[str, tuple[str, str]]) -> list[dict[str, Any]]:
@@ -293,7 +323,7 @@ def _observe(config: FullPlanningConfig, traces: list[Trace], seed: int) -> Obse
     """The operators and primed modules from both demonstrations under ``config``."""
     return observe(
         traces,
-        ColourSensor(COLOURS, sides=config.front_sides),
+        ColourSensor(COLOURS, sides=config.front_sides, reach=config.reach),
         seed=seed,
         effectors=config.effectors,
         perceive=conditions_with_hand if config.hand_empty else None,
@@ -430,7 +460,8 @@ def run(config: FullPlanningConfig) -> ExperimentResult:
     """Observe both demonstrators, then run the imitator ``n_runs`` times in the blocked scene.
 
     With ``beside_improved`` the improved imitator (``improved``) runs the same runs
-    too, reported under ``metrics["improved"]``.
+    too, reported under ``metrics["improved"]``; with ``beside_ch_plans`` the imitator
+    that makes CH's plans (``ch_plans``), under ``metrics["ch_plans"]``.
     """
     _check(config)
     traces = _demonstrations(config.seed)
@@ -448,6 +479,11 @@ def run(config: FullPlanningConfig) -> ExperimentResult:
         rng = np.random.default_rng(np.random.SeedSequence([config.seed, 46]))
         metrics["improved"] = _outcomes(better, rng)
         records += better
+    if config.beside_ch_plans and ch_plans(config) != config:
+        planned = _run_records(ch_plans(config), traces, "ch-plans")
+        rng = np.random.default_rng(np.random.SeedSequence([config.seed, 47]))
+        metrics["ch_plans"] = _outcomes(planned, rng)
+        records += planned
     paper = {
         "figure7": [
             {"operator": name, "step": step, "preconditions": list(pre), "effects": list(eff)}

@@ -145,42 +145,73 @@ def check_bound(value: object, what: str = "depth bound") -> int:
     return value
 
 
-def _successor(op: Operator, goal: State, ancestors: tuple[State, ...]) -> State | None:
-    """Regress ``goal`` through ``op``; None when irrelevant, inconsistent or pruned."""
-    regressed = op.regress(goal)
-    if regressed is None:
-        return None
+class _Bits:
+    """Conditions as bits of an int, so that the search's set tests are integer ones.
+
+    The search below is spec §7's DLS on bit masks (``Operator.regress`` and the
+    ancestor test, as integer operations): the same search, several times faster.
+    """
+
+    __slots__ = ("bit", "names", "ops")
+
+    def __init__(self, ops: Sequence[Operator], sets: Sequence[State]) -> None:
+        names: set[str] = set().union(*sets)
+        for op in ops:
+            names |= op.conditions
+        self.names = sorted(names)
+        self.bit = {name: 1 << k for k, name in enumerate(self.names)}
+        self.ops = [(self.mask(op.pre), self.mask(op.add), self.mask(op.delete)) for op in ops]
+
+    def mask(self, conditions: State) -> int:
+        bit = self.bit
+        out = 0
+        for name in conditions:
+            out |= bit[name]
+        return out
+
+    def conditions(self, mask: int) -> State:
+        return frozenset(name for k, name in enumerate(self.names) if mask >> k & 1)
+
+
+def _successor_bits(op: tuple[int, int, int], goal: int, ancestors: tuple[int, ...]) -> int:
+    """Regress ``goal`` through ``op``; -1 when irrelevant, inconsistent or pruned."""
+    pre, add, delete = op
+    # CH §3.4: relevant (adds part of the goal) and consistent (deletes none of it).
+    if not add & goal or delete & goal:
+        return -1
+    regressed = (goal & ~add) | pre
     # Spec §7: a regressed goal that contains an ancestor goal (the node's own goal
     # included) can only need more than that ancestor did; prune it.
-    if any(anc <= regressed for anc in ancestors):
-        return None
+    for anc in ancestors:
+        if anc & regressed == anc:
+            return -1
     return regressed
 
 
 # One frame of the path: (goal, index of the chosen operator, ancestors incl. goal, depth).
-_Frame = tuple[State, int, tuple[State, ...], int]
+_Frame = tuple[int, int, tuple[int, ...], int]
 
 
 def _dls(
-    ops: Sequence[Operator],
-    state: State,
-    goal: State,
+    ops: Sequence[tuple[int, int, int]],
+    state: int,
+    goal: int,
     bound: int,
-    ancestors: tuple[State, ...],
+    ancestors: tuple[int, ...],
     depth: int,
     path: list[_Frame],
     counter: _Counter,
 ) -> bool:
     """Spec §7's DLS; on success ``path`` holds the chosen frames from this node down."""
-    if goal <= state:
+    if not goal & ~state:
         return True
     if bound == 0:
         return False
     counter.expand()
     here = (*ancestors, goal)
     for index, op in enumerate(ops):  # a choice point: operators in index order
-        regressed = _successor(op, goal, here)
-        if regressed is None:
+        regressed = _successor_bits(op, goal, here)
+        if regressed < 0:
             continue
         counter.generated += 1
         path.append((goal, index, here, depth))
@@ -190,12 +221,17 @@ def _dls(
     return False
 
 
-def _choice_points(ops: Sequence[Operator], path: list[_Frame]) -> list[ChoicePoint]:
+def _choice_points(ops: Sequence[Operator], bits: _Bits, path: list[_Frame]) -> list[ChoicePoint]:
     """The plan's choice points in execution order (the deepest node acts first)."""
     points = []
     for goal, index, here, depth in reversed(path):
-        rest = tuple(op for op in ops[index + 1 :] if _successor(op, goal, here) is not None)
-        points.append(ChoicePoint(goal, ops[index], rest, depth, here))
+        rest = tuple(
+            op
+            for op, masks in zip(ops[index + 1 :], bits.ops[index + 1 :], strict=True)
+            if _successor_bits(masks, goal, here) >= 0
+        )
+        ancestors = tuple(bits.conditions(a) for a in here)
+        points.append(ChoicePoint(bits.conditions(goal), ops[index], rest, depth, ancestors))
     return points
 
 
@@ -208,11 +244,14 @@ def _deepen(
     depth: int,
     counter: _Counter,
 ) -> tuple[list[ChoicePoint] | None, int]:
+    bits = _Bits(ops, (state, goal, *ancestors))
+    state_m, goal_m = bits.mask(state), bits.mask(goal)
+    ancestors_m = tuple(bits.mask(a) for a in ancestors)
     bound = 0
     for bound in range(max_depth + 1):
         path: list[_Frame] = []
-        if _dls(ops, state, goal, bound, ancestors, depth, path, counter):
-            return _choice_points(ops, path), bound
+        if _dls(bits.ops, state_m, goal_m, bound, ancestors_m, depth, path, counter):
+            return _choice_points(ops, bits, path), bound
     return None, bound
 
 

@@ -485,6 +485,25 @@ def _full_rows(doc: Doc) -> list[Row]:
             ),
             _stat(f"{label}: time to complete, simulated s", 3496.3, better["time_s"]),
         ]
+    planned = m.get("ch_plans")
+    if planned is not None:
+        label = "imitator that makes CH's plans"
+        rows += [
+            Row(
+                f"{label}: runs that reached the goal",
+                "10/10",
+                f"{planned['succeeded']}/{planned['runs']}",
+            ),
+            _stat(f"{label}: time to complete, simulated s", 3496.3, planned["time_s"]),
+        ]
+        for key, target in labels.items():
+            rows.append(
+                Row(
+                    f"{label}: runs where {target}",
+                    "the paper's run",
+                    f"{planned['plan_targets_met'][key]}/{planned['runs']}",
+                )
+            )
     return rows
 
 
@@ -499,10 +518,19 @@ def _full_verdict(doc: Doc) -> Verdict:
         if routes is None
         else f", {routes['blue brought to green']} of them by bringing blue to the blocked green"
     )
+    planned = m.get("ch_plans")
+    beside = ""
+    if planned is not None:
+        targets = planned["plan_targets_met"].values()
+        beside = (
+            f" (beyond the paper, the imitator that makes CH's plans: "
+            f"{planned['succeeded']}/{planned['runs']} reached the goal, targets met in a "
+            f"majority of runs: {sum(2 * v > planned['runs'] for v in targets)}/{len(targets)})"
+        )
     return Verdict(
         _level(ok),
         f"{m['succeeded']}/{runs} runs reached the goal{how}; plan-sequence targets met in a "
-        f"majority of runs: {sum(ok[1:])}/{len(ok) - 1}",
+        f"majority of runs: {sum(ok[1:])}/{len(ok) - 1}{beside}",
     )
 
 
