@@ -11,7 +11,7 @@ from vicarious.cli import main
 from vicarious.cli.demonstrations import default_stride
 from vicarious.demonstration import load_trace
 from vicarious.execution import load_events
-from vicarious.experiments.full_planning import FullPlanningConfig, improved
+from vicarious.experiments.full_planning import FullPlanningConfig, ch_plans, improved
 
 
 def _files(directory: Path) -> dict[str, bytes]:
@@ -130,3 +130,16 @@ def test_imitate_the_improved_full_planning_imitator(
     assert "improved imitator" in capsys.readouterr().out
     assert improved(FullPlanningConfig()).guard == "gripper"
     assert improved(FullPlanningConfig()).safe_exploration
+
+
+def test_imitate_the_full_planning_imitator_that_makes_chs_plans(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    args = ["imitate", "--imitator", "ch-plans", "--max-time", "300"]
+    assert main([*args, "--out", str(tmp_path / "run")]) == 0
+    assert "ch-plans imitator" in capsys.readouterr().out
+    planned = ch_plans(FullPlanningConfig())
+    assert planned.negative_preconditions and planned.reach and planned.guard == "gripper"
+    wrong = ["imitate", "--task", "wall-building", "--imitator", "ch-plans"]
+    assert main([*wrong, "--out", str(tmp_path / "wall")]) == 2
+    assert "ch-plans is for --task full-planning" in capsys.readouterr().err

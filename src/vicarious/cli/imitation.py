@@ -14,6 +14,7 @@ from vicarious.errors import ConfigError
 from vicarious.execution import MAX_TIME, event_panel, save_run
 from vicarious.experiments.full_planning import (
     FullPlanningConfig,
+    ch_plans,
     improved,
     record_imitator_run,
 )
@@ -41,9 +42,10 @@ def add_commands(sub: Any) -> None:
     )
     cmd.add_argument(
         "--imitator",
-        choices=("faithful", "improved"),
+        choices=("faithful", "improved", "ch-plans"),
         default="faithful",
-        help="CH's imitator or the improved one of the task (docs/execution.md; default faithful)",
+        help="CH's imitator, the improved one of the task, or (full-planning) the one that "
+        "makes CH's plans (docs/execution.md; default faithful)",
     )
     cmd.add_argument(
         "--watched",
@@ -81,6 +83,8 @@ def _imitate(args: argparse.Namespace) -> None:
         raise ConfigError("imitate: --watched is for --task wall-building --imitator improved")
     if args.nearest and (args.task, args.imitator) != ("wall-building", "improved"):
         raise ConfigError("imitate: --nearest is for --task wall-building --imitator improved")
+    if args.imitator == "ch-plans" and args.task != "full-planning":
+        raise ConfigError("imitate: --imitator ch-plans is for --task full-planning")
     if args.task == "wall-building":
         wall = WallBuildingConfig(seed=args.seed, max_time=args.max_time)
         condition = args.imitator
@@ -98,6 +102,8 @@ def _imitate(args: argparse.Namespace) -> None:
         config = FullPlanningConfig(seed=args.seed, max_time=args.max_time)
         if args.imitator == "improved":
             config = improved(config)
+        elif args.imitator == "ch-plans":
+            config = ch_plans(config)
         outcome, trace = record_imitator_run(config, args.run)
         what = f"{args.imitator} imitator, {len(outcome.plans)} plans"
         done = "reached the goal"
