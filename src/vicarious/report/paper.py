@@ -135,6 +135,18 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "shallow angle, as CH's imitator reaches them.",
     ),
     (
+        "Beyond the paper: full planning's improved imitators, beside CH's",
+        "Two imitators run the same runs beside CH's, each part an option off in the "
+        "faithful condition. The improved one guards what the gripper holds, explores "
+        "without random grasps or releases while carrying and primes each module for the "
+        "primitive the demonstrator was seen taking. The one that makes CH's plans adds "
+        "Hand-Empty, the gripper only in the steps that worked it (both ways there), a "
+        "timeout shrink of 0.9 per effect, negative preconditions read from the step "
+        "before (so that Pull-Away, whose only effect is its precondition in Figure 7, is "
+        "planned to take red away before Drop-Red), wrong grasps undone, and the claw's "
+        "reach in the modules' input.",
+    ),
+    (
         "Wall building: our descriptives, sensor and stopping rule (CH §4.3)",
         "CH gives neither the conditions nor the modules' input for the wall. Ours: blocks "
         "standing in a wall slot are perceived as Wall, not White; At-Wall (within 30 cm of "
