@@ -169,6 +169,41 @@ def test_the_priming_beside_is_shown_but_not_judged() -> None:
     assert verdict(doc).level == "not"  # judged on CH's priming alone
 
 
+def test_full_planning_imitators_beside_are_shown_but_not_judged() -> None:
+    targets = {
+        "plan1_is_op0_op1_op2_op3": 10,
+        "first_repair_deletes_clear_green_from_op0": 10,
+        "plan2_begins_op4_uses_op8": 10,
+        "plan3_has_op5_op7_before_op8": 10,
+        "final_has_op5_op7_before_op8": 0,
+    }
+    time_s = {"n": 10, "mean": 5000.0, "std": 10.0, "ci_low": 4990.0, "ci_high": 5010.0}
+    beside = {"succeeded": 10, "runs": 10, "time_s": time_s, "plan_targets_met": targets}
+    doc = {
+        "experiment": "full-planning",
+        "paper_values": {},
+        "metrics": {
+            "figure7_rows_matching": 6,
+            "succeeded": 9,
+            "runs": 10,
+            "time_s": time_s,
+            "plan_targets_met": dict.fromkeys(targets, 1),
+            "improved": beside,
+            "ch_plans": beside,
+        },
+    }
+    rows = {r.label: r.ours for r in compare(doc)}
+    assert rows["imitator that makes CH's plans: runs where plan 2 begins Op4 and uses Op8"] == (
+        "10/10"
+    )
+    assert "improved imitator (guard, safe exploration, action priming): runs where" not in (
+        " ".join(rows)
+    )
+    judged = verdict(doc)
+    assert judged.level == "partly"  # judged on CH's imitator alone
+    assert "the imitator that makes CH's plans: 10/10 reached the goal" in judged.reason
+
+
 def test_segmentation_verdict_needs_arm_and_khepera() -> None:
     def doc(arm: tuple[float, float], khepera: tuple[float, float]) -> dict[str, Any]:
         def pr(p: float, r: float) -> dict[str, Any]:

@@ -474,36 +474,27 @@ def _full_rows(doc: Doc) -> list[Row]:
                 f"{routes['green carried']}/{runs}",
             )
         )
-    better = m.get("improved")
-    if better is not None:
-        label = "improved imitator (guard, safe exploration, action priming)"
-        rows += [
-            Row(
-                f"{label}: runs that reached the goal",
-                "10/10",
-                f"{better['succeeded']}/{better['runs']}",
-            ),
-            _stat(f"{label}: time to complete, simulated s", 3496.3, better["time_s"]),
-        ]
-    planned = m.get("ch_plans")
-    if planned is not None:
-        label = "imitator that makes CH's plans"
-        rows += [
-            Row(
-                f"{label}: runs that reached the goal",
-                "10/10",
-                f"{planned['succeeded']}/{planned['runs']}",
-            ),
-            _stat(f"{label}: time to complete, simulated s", 3496.3, planned["time_s"]),
-        ]
-        for key, target in labels.items():
-            rows.append(
-                Row(
-                    f"{label}: runs where {target}",
-                    "the paper's run",
-                    f"{planned['plan_targets_met'][key]}/{planned['runs']}",
-                )
-            )
+    beside = (
+        ("improved", "improved imitator (guard, safe exploration, action priming)", False),
+        ("ch_plans", "imitator that makes CH's plans", True),
+    )
+    for key, label, with_targets in beside:
+        other = m.get(key)
+        if other is not None:
+            rows += _beside_rows(other, label, labels if with_targets else {})
+    return rows
+
+
+def _beside_rows(other: Doc, label: str, targets: dict[str, str]) -> list[Row]:
+    """An imitator run beside CH's: its goals, its time and the plan targets named."""
+    runs = f"/{other['runs']}"
+    rows = [
+        Row(f"{label}: runs that reached the goal", "10/10", f"{other['succeeded']}{runs}"),
+        _stat(f"{label}: time to complete, simulated s", 3496.3, other["time_s"]),
+    ]
+    for key, target in targets.items():
+        met = other["plan_targets_met"][key]
+        rows.append(Row(f"{label}: runs where {target}", "the paper's run", f"{met}{runs}"))
     return rows
 
 
