@@ -200,7 +200,7 @@ def test_full_planning_imitators_beside_are_shown_but_not_judged() -> None:
         " ".join(rows)
     )
     judged = verdict(doc)
-    assert judged.level == "partly"  # judged on CH's imitator alone
+    assert judged.level == "not"  # judged on CH's imitator alone, not on those beside
     assert "the imitator that makes CH's plans: 10/10 reached the goal" in judged.reason
 
 
