@@ -281,6 +281,19 @@ def test_negative_preconditions_plan_pull_away_and_complete_the_imitators_states
         observe(traces, COLOURS, seed=0, negative_preconditions=True, merge_every=4)
 
 
+def test_gripper_replay_replays_only_the_steps_that_worked_the_gripper(
+    traces: list[Trace],
+) -> None:
+    primed = observe(traces, COLOURS, seed=0)
+    replayed = observe(traces, COLOURS, seed=0, gripper_replay=2)
+    for name, module in replayed.modules.items():
+        step = replayed.sources[name][1]
+        same = np.array_equal(module.learner.weights_, primed.modules[name].learner.weights_)
+        assert same == (step.startswith("Go-") or step == "Pull-Away"), step
+    with pytest.raises(ConfigError, match="gripper_replay"):
+        observe(traces, COLOURS, seed=0, gripper_replay=-1)
+
+
 def test_action_priming_credits_the_primitive_the_demonstrator_was_seen_taking(
     traces: list[Trace],
 ) -> None:

@@ -15,6 +15,7 @@ from vicarious.perception import (
     conditions_with_hand,
     is_clear,
     named_colours,
+    reach_conditions,
 )
 from vicarious.world import (
     Action,
@@ -173,6 +174,17 @@ def test_conditions_with_hand_add_hand_empty_only_to_an_empty_gripper():
     world.step([Action(fingers=1.0)])
     assert world.robots[0].held == 0
     assert conditions_with_hand(world, 0) == conditions(world, 0) == {"Holding-Green"}
+
+
+@pytest.mark.parametrize(("ahead", "expected"), [(0.08, {"Reach-Blue"}), (0.14, set())])
+def test_reach_names_what_a_held_block_would_stand_with(ahead: float, expected: set[str]):
+    world = scene([obj(Colour.GREEN, G), obj(Colour.BLUE, ahead, 30.0)])
+    assert reach_conditions(world, 0) == set()  # nothing held: nothing to set down
+    world.step([Action(fingers=1.0)])
+    assert world.robots[0].held == 0
+    world.objects[1].x, world.objects[1].y = polar(ahead, 0.0)  # blue now dead ahead
+    assert reach_conditions(world, 0) == expected
+    assert named_colours("Reach-Blue") == {Colour.BLUE}
 
 
 def test_clear_again_once_the_blocker_is_gone():

@@ -11,11 +11,9 @@ import numpy as np
 import numpy.typing as npt
 
 from vicarious.errors import ConfigError
-from vicarious.perception import NEAR_RADIUS, SECTORS, named_colours
-from vicarious.perception.conditions import COLLECTION_GAP
+from vicarious.perception import NEAR_RADIUS, SECTORS, named_colours, within_reach
 from vicarious.perception.wall import AT_WALL, AT_WALL_END, WALL, wall_state
 from vicarious.world import Arm, Colour, Robot, World
-from vicarious.world import constants as WC
 from vicarious.world.physics import wrap_angle
 
 __all__ = [
@@ -118,7 +116,7 @@ def _point(
             out[base + INPUTS_PER_COLOUR] = 1.0
         elif _FRONT_LO <= bearing < -_AHEAD:
             out[base + INPUTS_PER_COLOUR + 1] = 1.0
-    if reach and math.hypot(x - gx, y - gy) - radius - WC.OBJECT_RADIUS <= COLLECTION_GAP:
+    if reach and within_reach(me, x, y, radius):
         out[base + inputs_per_group(sides, reach) - 1] = 1.0
 
 

@@ -138,6 +138,7 @@ def observe(
     gamma: float = GAMMA,
     alpha: float = ALPHA,
     negative_preconditions: bool = False,
+    gripper_replay: int = 0,
 ) -> Observed:
     """Watch each demonstration; learn an operator and prime a module per segment.
 
@@ -209,18 +210,27 @@ def observe(
             planner never chooses it and Drop-Red sets red down where it stood; with
             this, Drop-Red needs Near-Green false, and Pull-Away is the step that makes
             it so. False, the default, is CH's positive preconditions.
+        gripper_replay: Beyond the paper: a segment whose demonstrator worked the
+            gripper is replayed this many passes more than ``replay``. A pick-up is
+            primed at its signal, when the demonstrator already holds the block, so
+            priming alone leaves the module nothing to choose by in front of one; the
+            approach steps are better left to priming (replaying every step made the
+            full-planning imitator worse). 0, the default, replays nothing more.
 
     Raises:
         DataError: for a demonstration with no segments.
-        ConfigError: for a negative ``replay`` or ``cross_replay``, an unknown
-            ``effectors`` or ``priming``, ``focus_goal`` or ``cross_replay`` without
-            ``focus``, a ``merge_every`` that does not divide the segments into
-            whole repeats, or ``negative_preconditions`` with ``merge_every``.
+        ConfigError: for a negative ``replay``, ``gripper_replay`` or ``cross_replay``,
+            an unknown ``effectors`` or ``priming``, ``focus_goal`` or
+            ``cross_replay`` without ``focus``, a ``merge_every`` that does not divide
+            the segments into whole repeats, or ``negative_preconditions`` with
+            ``merge_every``.
     """
     if priming not in PRIMINGS:
         raise ConfigError(f"observe: priming must be one of {PRIMINGS}, got {priming!r}")
     if replay < 0:
         raise ConfigError(f"observe: replay must be ≥ 0 passes, got {replay}")
+    if gripper_replay < 0:
+        raise ConfigError(f"observe: gripper_replay must be ≥ 0 passes, got {gripper_replay}")
     if effectors not in EFFECTORS:
         raise ConfigError(f"observe: effectors must be one of {EFFECTORS}, got {effectors!r}")
     if focus_goal and not focus:
@@ -291,7 +301,9 @@ def observe(
             alpha=alpha,
         )
         for trace, span in shown:
-            _learn_from_segment(module, trace, span, priming, replay)
+            gripping = not set(observed_primitives(trace, span)) <= set(DRIVE_PRIMITIVES)
+            passes = replay + (gripper_replay if gripping else 0)
+            _learn_from_segment(module, trace, span, priming, passes)
         trace, span = shown[0]
         sources[op.name] = (trace.scenario, trace.label_at(span[-1]))
         modules[op.name] = module

@@ -30,7 +30,13 @@ from vicarious.execution import (
 from vicarious.experiments.base import Experiment, ExperimentResult, register
 from vicarious.experiments.planning_ch import FIGURE7, GOAL, implied_aside, record_demonstration
 from vicarious.experiments.stats import summarise
-from vicarious.perception import HAND_EMPTY, conditions, conditions_with_hand
+from vicarious.perception import (
+    HAND_EMPTY,
+    REACH_PREFIX,
+    conditions,
+    conditions_with_hand,
+    reach_conditions,
+)
 from vicarious.planning import NOT_PREFIX
 from vicarious.reactive import ALPHA, GAMMA
 from vicarious.world import Colour, World, WorldConfig, ch_demo2_scene
@@ -121,9 +127,14 @@ class FullPlanningConfig:
     """Beyond the paper, as in ``wall-building``: the modules also read on which side of
     "dead ahead" an object in front lies (``ColourSensor(sides=True)``)."""
     reach: bool = False
-    """Beyond the paper: the modules also read which objects are within the claw's reach,
-    so close that a block set down from the claw would stand with them
-    (``ColourSensor(reach=True)``): Drop-Green can tell blue 3 cm ahead from 14 cm."""
+    """Beyond the paper: the imitator perceives which objects are within the claw's
+    reach, so close that a block set down from the claw would stand with them: as an
+    input of its modules (``ColourSensor(reach=True)``) and, while it holds a block, as
+    conditions ``Reach-X`` (``perception.reach_conditions``). Go-Blue then learns from
+    the demonstrator to carry green up to blue, not just to Near-Blue."""
+    gripper_replay: int = 0
+    """Beyond the paper: replay passes for each segment whose demonstrator worked the
+    gripper (``observe(gripper_replay=…)``); 0 is CH's priming alone."""
     hand_empty: bool = False
     """Beyond the paper: the imitator also perceives ``Hand-Empty``
     (``perception.conditions_with_hand``), so that its operators learn whether a step
@@ -163,21 +174,24 @@ def improved(config: FullPlanningConfig) -> FullPlanningConfig:
     return dataclasses.replace(config, guard="gripper", safe_exploration=True, priming="action")
 
 
-def _figure6_only(conditions: frozenset[str]) -> frozenset[str]:
-    return frozenset(c for c in conditions if c != HAND_EMPTY and not c.startswith(NOT_PREFIX))
+def _figure6_only(names: frozenset[str]) -> frozenset[str]:
+    beyond = (NOT_PREFIX, REACH_PREFIX)
+    return frozenset(c for c in names if c != HAND_EMPTY and not c.startswith(beyond))
 
 
 def ch_plans(config: FullPlanningConfig) -> FullPlanningConfig:
     """``config`` with the imitator that makes CH's sequence of plans (docs/execution.md).
 
-    The improved imitator's three parts (``improved``), and five more, all beyond the
+    The improved imitator's three parts (``improved``), and seven more, all beyond the
     paper: the imitator perceives ``Hand-Empty``; a module works the gripper only in a
     step whose demonstrator did, both ways there (``effectors="gripper-steps"``); the
-    timeout shrinks by 0.9 per effect that comes true rather than spec §7's 0.5, which
-    leaves a seven-effect Go-Red 9.4 s; operators need false what the step before them
+    timeout shrinks by 0.9 per effect that comes true, not by spec §7's 0.5 (which
+    leaves a seven-effect Go-Red 9.4 s); operators need false what the step before them
     made false (``negative_preconditions``), so that Pull-Away is planned and red is set
-    down away from green; a wrong grasp is undone; and the modules read the claw's
-    reach, so that Drop-Green can learn to release beside blue.
+    down away from green; a wrong grasp is undone; the imitator perceives the claw's
+    reach (``reach``), so that Go-Blue carries green up to blue; and the steps that work
+    the gripper are replayed 10 passes (``gripper_replay``), so that Pickup-Green has
+    learnt a grasp before its first attempt.
     """
     return dataclasses.replace(
         improved(config),
@@ -187,6 +201,7 @@ def ch_plans(config: FullPlanningConfig) -> FullPlanningConfig:
         negative_preconditions=True,
         undo_wrong_grasp=True,
         reach=True,
+        gripper_replay=10,
     )
 
 
@@ -194,8 +209,8 @@ def figure7_rows(observed_ops: Any, sources: dict[str, tuple[str, str]]) -> list
     """Our operator table beside Figure 7, row by row (implied Near-X set aside)."""
     rows = []
     for op, (step, _name, pre, eff) in zip(observed_ops, FIGURE7, strict=False):
-        # Hand-Empty and the negation facts (Not-c) are not among Figure 6's conditions:
-        # they are set aside like implied Near-X.
+        # Hand-Empty, Reach-X and the negation facts (Not-c) are not among Figure 6's
+        # conditions: they are set aside like implied Near-X.
         ours_pre = implied_aside(_figure6_only(op.pre))
         ours_eff = implied_aside(_figure6_only(op.add))
         rows.append(
@@ -316,7 +331,14 @@ def _check(config: FullPlanningConfig) -> None:
 
 
 def _perceive(config: FullPlanningConfig) -> Perceive:
-    return conditions_with_hand if config.hand_empty else conditions
+    base = conditions_with_hand if config.hand_empty else conditions
+    if not config.reach:
+        return base
+
+    def with_reach(world: World, robot: int) -> frozenset[str]:
+        return base(world, robot) | reach_conditions(world, robot)
+
+    return with_reach
 
 
 def _observe(config: FullPlanningConfig, traces: list[Trace], seed: int) -> Observed:
@@ -326,13 +348,14 @@ def _observe(config: FullPlanningConfig, traces: list[Trace], seed: int) -> Obse
         ColourSensor(COLOURS, sides=config.front_sides, reach=config.reach),
         seed=seed,
         effectors=config.effectors,
-        perceive=conditions_with_hand if config.hand_empty else None,
+        perceive=_perceive(config) if config.hand_empty or config.reach else None,
         priming=config.priming,
         focus=config.focus,
         focus_goal=config.focus_goal,
         gamma=config.gamma,
         alpha=config.alpha,
         negative_preconditions=config.negative_preconditions,
+        gripper_replay=config.gripper_replay,
     )
 
 

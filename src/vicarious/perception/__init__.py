@@ -5,6 +5,7 @@ from __future__ import annotations
 from vicarious.perception.conditions import (
     NEAR_RADIUS,
     PERCEPTION_RADIUS,
+    REACH_PREFIX,
     body_fits,
     collection_name,
     condition_vocabulary,
@@ -13,6 +14,8 @@ from vicarious.perception.conditions import (
     is_clear,
     named_colours,
     object_conditions,
+    reach_conditions,
+    within_reach,
 )
 from vicarious.perception.foraging import (
     D_CLOSE,
@@ -50,6 +53,7 @@ __all__ = [
     "HAND_EMPTY",
     "NEAR_RADIUS",
     "PERCEPTION_RADIUS",
+    "REACH_PREFIX",
     "SECTORS",
     "SECTOR_NAMES",
     "SLOT_TOLERANCE",
@@ -70,10 +74,12 @@ __all__ = [
     "next_free_slot",
     "object_conditions",
     "perceived_food",
+    "reach_conditions",
     "sector_input",
     "wall_blocks",
     "wall_complete",
     "wall_condition_vocabulary",
     "wall_conditions",
     "wall_state",
+    "within_reach",
 ]

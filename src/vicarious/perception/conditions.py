@@ -6,7 +6,7 @@ import math
 from collections.abc import Collection
 from itertools import combinations
 
-from vicarious.world import World
+from vicarious.world import Robot, World
 from vicarious.world import constants as WC
 from vicarious.world.physics import fingers_fit
 from vicarious.world.types import Colour
@@ -19,6 +19,7 @@ __all__ = [
     "NEAR_RADIUS",
     "NEXTTO_TOLERANCE",
     "PERCEPTION_RADIUS",
+    "REACH_PREFIX",
     "body_fits",
     "collection_name",
     "condition_vocabulary",
@@ -27,6 +28,8 @@ __all__ = [
     "is_clear",
     "named_colours",
     "object_conditions",
+    "reach_conditions",
+    "within_reach",
 ]
 
 #: CH Figure 6: "Robot within fifteen cm of an object colored X" (centre to object edge).
@@ -205,3 +208,35 @@ def conditions_with_hand(world: World, robot: int) -> frozenset[str]:
     """
     out = conditions(world, robot)
     return out | {HAND_EMPTY} if world.robots[robot].held < 0 else out
+
+
+#: Reach-X: the block the robot holds would stand with an X object if set down now.
+REACH_PREFIX = "Reach-"
+
+
+def within_reach(me: Robot, x: float, y: float, radius: float) -> bool:
+    """Whether a disc at (x, y) of ``radius`` is within the claw's reach of robot ``me``.
+
+    Within reach: a block set down from the claw (at the grasp point) would stand with
+    it as a collection, edge gap at most ``COLLECTION_GAP``.
+    """
+    gx, gy = me.grasp_point
+    return math.hypot(x - gx, y - gy) - radius - WC.OBJECT_RADIUS <= COLLECTION_GAP
+
+
+def reach_conditions(world: World, robot: int) -> frozenset[str]:
+    """``Reach-X`` for each object X within the claw's reach while robot ``robot`` holds one.
+
+    Beyond the paper: Figure 6 has nothing that tells a robot carrying green 3 cm from
+    blue from one 14 cm away (both are Near-Blue and Facing-Blue), so an operator
+    learned from a demonstrator that carried green up to blue cannot ask for it.
+    """
+    me = world.robots[robot]
+    if me.held < 0:
+        return frozenset()
+    out = set()
+    for j in world.objects_in_room(me.room):
+        o = world.objects[j]
+        if j != me.held and o.active and within_reach(me, o.x, o.y, o.radius):
+            out.add(REACH_PREFIX + o.colour.title)
+    return frozenset(out)

@@ -143,8 +143,9 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "Hand-Empty, the gripper only in the steps that worked it (both ways there), a "
         "timeout shrink of 0.9 per effect, negative preconditions read from the step "
         "before (so that Pull-Away, whose only effect is its precondition in Figure 7, is "
-        "planned to take red away before Drop-Red), wrong grasps undone, and the claw's "
-        "reach in the modules' input.",
+        "planned to take red away before Drop-Red), wrong grasps undone, the claw's reach "
+        "as an input and, while carrying, as a condition Reach-X, and replay of the steps "
+        "that work the gripper.",
     ),
     (
         "Wall building: our descriptives, sensor and stopping rule (CH §4.3)",
