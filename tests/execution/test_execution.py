@@ -26,7 +26,8 @@ from vicarious.execution.modules import (
     PRIMITIVES,
     ReactiveModule,
 )
-from vicarious.execution.observe import goal_conditions, negative_preconditions_of
+from vicarious.execution.negation import negative_preconditions_of
+from vicarious.execution.observe import goal_conditions
 from vicarious.experiments.full_planning import (
     COLOURS,
     FullPlanningConfig,

@@ -14,13 +14,13 @@ from vicarious.execution.inputs import (
 )
 from vicarious.execution.modules import DECISION_STEPS, PRIMITIVES, ReactiveModule
 from vicarious.execution.monitor import RHO, T0, StepMonitor
+from vicarious.execution.negation import negative_preconditions_of
 from vicarious.execution.observe import (
     EFFECTORS,
     PRIMINGS,
     Observed,
     Perceive,
     completing,
-    negative_preconditions_of,
     observe,
     observed_primitives,
     segments_of,
