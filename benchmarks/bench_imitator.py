@@ -1,12 +1,13 @@
-"""CH imitator speed: the whole full-planning experiment on one core (issue 7's goal: < 60 s),
-and how many simulated seconds the wall builder runs per wall-clock second."""
+"""CH imitator speed: the full-planning experiment on one core (issue 7's goal: its 10 runs
+in < 60 s), each imitator it runs timed on its own, and how many simulated seconds the wall
+builder runs per wall-clock second."""
 
 from __future__ import annotations
 
 import time
 from typing import Any
 
-from vicarious.experiments.full_planning import FullPlanningConfig
+from vicarious.experiments.full_planning import FullPlanningConfig, ch_plans, improved
 from vicarious.experiments.full_planning import run as run_full_planning
 from vicarious.experiments.wall_building import (
     IMPROVED,
@@ -22,17 +23,24 @@ NAME = "imitator"
 GOAL_FULL_PLANNING_S = 60.0
 
 
-def time_full_planning(quick: bool) -> tuple[float, int, int, int, int]:
-    """Wall seconds of ``full-planning`` in this process (CH's imitator, and the improved
-    one and the one that makes CH's plans beside it, as the experiment runs by default),
-    each one's successes, and runs."""
-    config = FullPlanningConfig(quick=quick)
-    t0 = time.perf_counter()
-    result = run_full_planning(config)
-    m = result.metrics
-    seconds = time.perf_counter() - t0
-    beside = m["improved"]["succeeded"], m["ch_plans"]["succeeded"]
-    return seconds, m["succeeded"], *beside, m["runs"]
+def time_full_planning(quick: bool) -> dict[str, tuple[float, int, int]]:
+    """Wall seconds, successes and runs of ``full-planning``'s imitators, each on its own.
+
+    ``ch``: the experiment as CH §4.4 and the issue describe it, CH's imitator alone;
+    ``improved`` and ``ch_plans``: the two imitators the experiment runs beside it by
+    default, on the same runs. The default experiment costs about their sum.
+    """
+    alone = FullPlanningConfig(quick=quick, beside_improved=False, beside_ch_plans=False)
+    out: dict[str, tuple[float, int, int]] = {}
+    for name, config in (
+        ("ch", alone),
+        ("improved", improved(alone)),
+        ("ch_plans", ch_plans(alone)),
+    ):
+        t0 = time.perf_counter()
+        m = run_full_planning(config).metrics
+        out[name] = (time.perf_counter() - t0, m["succeeded"], m["runs"])
+    return out
 
 
 def time_wall_builder(max_time: float) -> tuple[float, float]:
@@ -48,14 +56,19 @@ def time_wall_builder(max_time: float) -> tuple[float, float]:
 
 def run(quick: bool) -> dict[str, Any]:
     """Full-planning's wall time (2 runs when quick) and the wall builder's simulation rate."""
-    seconds, succeeded, improved_succeeded, planned_succeeded, runs = time_full_planning(quick)
+    timed = time_full_planning(quick)
     wall_s, simulated_s = time_wall_builder(600.0 if quick else 3600.0)
+    seconds = timed["ch"][0]
+    everything = sum(t for t, _, _ in timed.values())
     figures: dict[str, Any] = {
-        "full_planning_runs": runs,
-        "full_planning_succeeded": succeeded,
-        "full_planning_improved_succeeded": improved_succeeded,
-        "full_planning_ch_plans_succeeded": planned_succeeded,
+        "full_planning_runs": timed["ch"][2],
+        "full_planning_succeeded": timed["ch"][1],
+        "full_planning_improved_succeeded": timed["improved"][1],
+        "full_planning_ch_plans_succeeded": timed["ch_plans"][1],
         "full_planning_wall_s": round(seconds, 2),
+        "full_planning_improved_wall_s": round(timed["improved"][0], 2),
+        "full_planning_ch_plans_wall_s": round(timed["ch_plans"][0], 2),
+        "full_planning_with_beside_wall_s": round(everything, 2),
         "wall_builder_simulated_s": round(simulated_s, 1),
         "wall_builder_wall_s": round(wall_s, 2),
         "wall_builder_simulated_s_per_s": round(simulated_s / wall_s, 1),
@@ -63,4 +76,5 @@ def run(quick: bool) -> dict[str, Any]:
     if not quick:
         figures["goal_full_planning_s"] = GOAL_FULL_PLANNING_S
         figures["meets_goal"] = seconds < GOAL_FULL_PLANNING_S
+        figures["meets_goal_with_beside"] = everything < GOAL_FULL_PLANNING_S
     return figures

@@ -322,3 +322,27 @@ def test_the_imitator_hands_its_rules_to_every_step(monkeypatch: pytest.MonkeyPa
         rules=StepRules(guard=guard, safe_exploration=True),
     ).run(world)
     assert seen and all(k["rules"] == StepRules(guard=guard, safe_exploration=True) for k in seen)
+
+
+def test_a_retry_in_the_same_state_reuses_the_plan(monkeypatch: pytest.MonkeyPatch) -> None:
+    searches: list[object] = []
+    real = imitator_module.dfid
+
+    def spy(*args: object, **kwargs: object) -> object:
+        searches.append(args)
+        return real(*args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(imitator_module, "dfid", spy)
+    ops = [Operator("Op0", frozenset(), frozenset({"Holding-Blue"}))]
+    world = World(ch_demo2_scene(np.random.default_rng(1)), seed=1)
+    imitator = Imitator(
+        _observed(ops),
+        frozenset({"Holding-Blue"}),
+        t0=10.0,
+        max_time=40.0,
+        perceive=lambda w, robot: frozenset(),
+    )
+    out = imitator.run(world)
+    # Every retry plans again from the same (empty) state with the same operators.
+    assert len(out.log.of("step-failed")) >= 3 and len(out.plans) >= 3
+    assert len(searches) == 1

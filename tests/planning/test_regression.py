@@ -111,3 +111,12 @@ def test_time_limit_reports_timeout() -> None:
     ]
     out = dfid(Task.of(ops, {"p0"}, {"p12"}), time_limit=0.0)
     assert out.plan is None and out.timed_out
+
+
+def test_a_bound_that_cuts_nothing_ends_the_deepening() -> None:
+    # q needs p, and nothing adds p: bound 2 expands {p} and finds no successor, so every
+    # deeper bound would search the same two nodes again.
+    op = Operator("a", frozenset({"p"}), frozenset({"q"}))
+    out = dfid(Task.of([op], (), {"q"}))
+    assert out.plan is None and not out.timed_out
+    assert out.stats.bound == 2 and out.stats.expansions == 3

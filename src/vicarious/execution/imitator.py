@@ -109,6 +109,10 @@ class Imitator:
         self.rules = rules
         self.plan: Plan | None = None
         self.current: str = ""
+        # Answers of the planner by (operators, state): a retry in the same perceived
+        # state with the same operators asks the same question, and the search is
+        # deterministic, so its answer is reused rather than searched for again.
+        self._searched: dict[tuple[tuple[Operator, ...], frozenset[str]], Plan | None] = {}
 
     # -- planning layer ------------------------------------------------------
     def _plan(self, state: frozenset[str], world: World) -> Plan | None:
@@ -120,8 +124,11 @@ class Imitator:
         for ops, which in ((self.operators, "current"), (self.operators + spare, "all")):
             if which == "all" and not spare:
                 break
-            task = Task.of(ops, state, self.goal)
-            plan = dfid(task, max_depth=self.max_depth).plan
+            key = (tuple(ops), state)
+            if key not in self._searched:
+                task = Task.of(ops, state, self.goal)
+                self._searched[key] = dfid(task, max_depth=self.max_depth).plan
+            plan = self._searched[key]
             if plan is not None:
                 self.log.add(world.time, world.t, "plan", plan=list(plan.names), operators=which)
                 return plan

@@ -115,12 +115,14 @@ class _TimeoutError(Exception):
 
 
 class _Counter:
-    __slots__ = ("deadline", "expansions", "generated")
+    __slots__ = ("cutoff", "deadline", "expansions", "generated")
 
     def __init__(self, deadline: float | None) -> None:
         self.expansions = 0
         self.generated = 0
         self.deadline = deadline
+        # Whether the current iteration left a node unexpanded at its depth bound.
+        self.cutoff = False
 
     def expand(self) -> None:
         self.expansions += 1
@@ -206,6 +208,7 @@ def _dls(
     if not goal & ~state:
         return True
     if bound == 0:
+        counter.cutoff = True
         return False
     counter.expand()
     here = (*ancestors, goal)
@@ -250,8 +253,15 @@ def _deepen(
     bound = 0
     for bound in range(max_depth + 1):
         path: list[_Frame] = []
+        counter.cutoff = False
         if _dls(bits.ops, state_m, goal_m, bound, ancestors_m, depth, path, counter):
             return _choice_points(ops, bits, path), bound
+        if not counter.cutoff:
+            # No node was left at the bound: this iteration saw the whole (pruned, so
+            # finite) tree, and every deeper one would search the same tree and fail
+            # the same way. Stopping here changes no plan, only the work on a goal
+            # that has none (a learned operator set after a repair, often).
+            break
     return None, bound
 
 

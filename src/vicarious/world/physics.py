@@ -154,10 +154,14 @@ def release(
 
 
 def _clamp_disc(x: float, y: float, r: float, room: Room) -> tuple[float, float]:
-    return (
-        min(max(x, room.x0 + r), room.x1 - r),
-        min(max(y, room.y0 + r), room.y1 - r),
-    )
+    # min(max(v, lo), hi) written out: the hottest call of a world step, and the same
+    # arithmetic (x1 = x0 + width, as Room.x1) without four builtin and two property calls.
+    x0, y0 = room.x0, room.y0
+    lo, hi = x0 + r, (x0 + room.width) - r
+    x = lo if x < lo else hi if x > hi else x
+    lo, hi = y0 + r, (y0 + room.height) - r
+    y = lo if y < lo else hi if y > hi else y
+    return x, y
 
 
 def _push_apart(o: WorldObject, cx: float, cy: float, cr: float) -> bool:
