@@ -11,7 +11,12 @@ from vicarious.cli import main
 from vicarious.cli.demonstrations import default_stride
 from vicarious.demonstration import load_trace
 from vicarious.execution import load_events
-from vicarious.experiments.full_planning import FullPlanningConfig, ch_plans, improved
+from vicarious.experiments.full_planning import (
+    CH_PLANS_T0,
+    FullPlanningConfig,
+    ch_plans,
+    improved,
+)
 
 
 def _files(directory: Path) -> dict[str, bytes]:
@@ -140,6 +145,7 @@ def test_imitate_the_full_planning_imitator_that_makes_chs_plans(
     assert "ch-plans imitator" in capsys.readouterr().out
     planned = ch_plans(FullPlanningConfig())
     assert planned.negative_preconditions and planned.reach and planned.guard == "gripper"
+    assert planned.reflex and planned.rho == 1.0 and planned.t0 == CH_PLANS_T0
     wrong = ["imitate", "--task", "wall-building", "--imitator", "ch-plans"]
     assert main([*wrong, "--out", str(tmp_path / "wall")]) == 2
     assert "ch-plans is for --task full-planning" in capsys.readouterr().err

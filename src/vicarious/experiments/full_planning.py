@@ -42,6 +42,7 @@ from vicarious.reactive import ALPHA, GAMMA
 from vicarious.world import Colour, World, WorldConfig, ch_demo2_scene
 
 __all__ = [
+    "CH_PLANS_T0",
     "FIGURE7",
     "ROUTES",
     "FullPlanningConfig",
@@ -179,29 +180,41 @@ def _figure6_only(names: frozenset[str]) -> frozenset[str]:
     return frozenset(c for c in names if c != HAND_EMPTY and not c.startswith(beyond))
 
 
+#: ``ch_plans``'s timeout: every attempt gets this long, however many effects come true.
+CH_PLANS_T0 = 2400.0
+
+
 def ch_plans(config: FullPlanningConfig) -> FullPlanningConfig:
     """``config`` with the imitator that makes CH's sequence of plans (docs/execution.md).
 
-    The improved imitator's three parts (``improved``), and seven more, all beyond the
+    The improved imitator's three parts (``improved``), and eight more, all beyond the
     paper: the imitator perceives ``Hand-Empty``; a module works the gripper only in a
-    step whose demonstrator did, both ways there (``effectors="gripper-steps"``); the
-    timeout shrinks by 0.9 per effect that comes true, not by spec §7's 0.5 (which
-    leaves a seven-effect Go-Red 9.4 s); operators need false what the step before them
-    made false (``negative_preconditions``), so that Pull-Away is planned and red is set
-    down away from green; a wrong grasp is undone; the imitator perceives the claw's
-    reach (``reach``), so that Go-Blue carries green up to blue; and the steps that work
-    the gripper are replayed 10 passes (``gripper_replay``), so that Pickup-Green has
-    learnt a grasp before its first attempt.
+    step whose demonstrator did, both ways there (``effectors="gripper-steps"``);
+    operators need false what the step before them made false
+    (``negative_preconditions``), so that Pull-Away is planned and red is set down away
+    from green; a wrong grasp is undone; the imitator perceives the claw's reach
+    (``reach``), so that Go-Blue carries green up to blue; the steps that work the
+    gripper are replayed 10 passes (``gripper_replay``), so that Pickup-Green has learnt
+    a grasp before its first attempt; a stalled forward move is followed by the back-off
+    reflex (``reflex``), so that a module pressed against a wall with its target behind
+    it gets free; and every attempt has ``CH_PLANS_T0`` (2400 s) whatever comes true
+    (``rho=1``). Plan 3 succeeds only if Pickup-Green, Go-Blue and Drop-Green, none of
+    them practised before, each succeed at their first attempt; spec §7's shrinking
+    timeout (ρ = 0.5: a seven-effect Go-Red has 9.4 s) ends most of those attempts
+    first. The cost is the two timeouts CH's sequence needs to run out, Op0's in plan 1
+    and Op8's in plan 2: 2400 s each.
     """
     return dataclasses.replace(
         improved(config),
         hand_empty=True,
         effectors="gripper-steps",
-        rho=0.9,
+        t0=CH_PLANS_T0,
+        rho=1.0,
         negative_preconditions=True,
         undo_wrong_grasp=True,
         reach=True,
         gripper_replay=10,
+        reflex=True,
     )
 
 

@@ -140,12 +140,13 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "faithful condition. The improved one guards what the gripper holds, explores "
         "without random grasps or releases while carrying and primes each module for the "
         "primitive the demonstrator was seen taking. The one that makes CH's plans adds "
-        "Hand-Empty, the gripper only in the steps that worked it (both ways there), a "
-        "timeout shrink of 0.9 per effect, negative preconditions read from the step "
-        "before (so that Pull-Away, whose only effect is its precondition in Figure 7, is "
-        "planned to take red away before Drop-Red), wrong grasps undone, the claw's reach "
-        "as an input and, while carrying, as a condition Reach-X, and replay of the steps "
-        "that work the gripper.",
+        "Hand-Empty, the gripper only in the steps that worked it (both ways there), "
+        "negative preconditions read from the step before (so that Pull-Away, whose only "
+        "effect is its precondition in Figure 7, is planned to take red away before "
+        "Drop-Red), wrong grasps undone, the claw's reach as an input and, while carrying, "
+        "as a condition Reach-X, replay of the steps that work the gripper, the back-off "
+        "reflex after a stall, and a timeout of 2400 s that does not shrink, so that the "
+        "steps of plan 3 never practised before can succeed at their first attempt.",
     ),
     (
         "Wall building: our descriptives, sensor and stopping rule (CH §4.3)",
