@@ -213,14 +213,20 @@ def _dls(
     counter.expand()
     here = (*ancestors, goal)
     for index, op in enumerate(ops):  # a choice point: operators in index order
-        regressed = _successor_bits(op, goal, here)
-        if regressed < 0:
+        # _successor_bits written out: this loop is where a search spends its time.
+        pre, add, delete = op
+        if not add & goal or delete & goal:
             continue
-        counter.generated += 1
-        path.append((goal, index, here, depth))
-        if _dls(ops, state, regressed, bound - 1, here, depth + 1, path, counter):
-            return True
-        path.pop()
+        regressed = (goal & ~add) | pre
+        for anc in here:
+            if anc & regressed == anc:
+                break
+        else:
+            counter.generated += 1
+            path.append((goal, index, here, depth))
+            if _dls(ops, state, regressed, bound - 1, here, depth + 1, path, counter):
+                return True
+            path.pop()
     return False
 
 
