@@ -30,6 +30,7 @@ from vicarious.execution.observe import goal_conditions
 from vicarious.experiments.full_planning import (
     COLOURS,
     FullPlanningConfig,
+    ch_plans,
     distinct_plans,
     plan_targets,
     route,
@@ -346,3 +347,12 @@ def test_a_retry_in_the_same_state_reuses_the_plan(monkeypatch: pytest.MonkeyPat
     # Every retry plans again from the same (empty) state with the same operators.
     assert len(out.log.of("step-failed")) >= 3 and len(out.plans) >= 3
     assert len(searches) == 1
+
+
+@pytest.mark.slow
+def test_ch_plans_makes_spec_7s_plans_in_every_run_of_seed_0() -> None:
+    # docs/execution.md: the imitator that makes CH's plans, on the experiment's default seed.
+    config = ch_plans(FullPlanningConfig(beside_improved=False, beside_ch_plans=False))
+    m = run(config).metrics
+    assert m["succeeded"] == m["runs"] == 10
+    assert all(met == 10 for met in m["plan_targets_met"].values())
