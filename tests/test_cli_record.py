@@ -7,7 +7,7 @@ from pathlib import Path
 import imageio.v3 as iio
 import pytest
 
-from vicarious.cli import main
+from vicarious.cli import imitation, main
 from vicarious.cli.demonstrations import default_stride
 from vicarious.demonstration import load_trace
 from vicarious.execution import load_events
@@ -149,3 +149,28 @@ def test_imitate_the_full_planning_imitator_that_makes_chs_plans(
     wrong = ["imitate", "--task", "wall-building", "--imitator", "ch-plans"]
     assert main([*wrong, "--out", str(tmp_path / "wall")]) == 2
     assert "ch-plans is for --task full-planning" in capsys.readouterr().err
+
+
+def test_imitate_set_changes_the_imitators_config_after_its_own_settings(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    seen: list[FullPlanningConfig] = []
+    real = imitation.record_imitator_run
+
+    def spy(config: FullPlanningConfig, k: int = 0) -> object:
+        seen.append(config)
+        return real(config, k)
+
+    monkeypatch.setattr(imitation, "record_imitator_run", spy)
+    args = ["imitate", "--imitator", "ch-plans", "--max-time", "60"]
+    settings = ["--set", "t0=600", "--set", "reflex=false", "--set", "rho=0.9"]
+    assert main([*args, *settings, "--out", str(tmp_path / "run")]) == 0
+    (config,) = seen
+    assert (config.t0, config.rho, config.reflex) == (600.0, 0.9, False)
+    assert config.negative_preconditions and config.reach  # the rest of ch_plans stays
+    capsys.readouterr()
+    assert main([*args, "--set", "nope=1", "--out", str(tmp_path / "bad")]) == 2
+    err = capsys.readouterr().err
+    assert "imitate: unknown config field 'nope'" in err and len(err.strip().splitlines()) == 1
+    assert main([*args, "--set", "rho=fast", "--out", str(tmp_path / "bad")]) == 2
+    assert "imitate: --set rho needs a number" in capsys.readouterr().err

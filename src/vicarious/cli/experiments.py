@@ -5,12 +5,11 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
-import typing
 from pathlib import Path
 from typing import Any
 
-from vicarious.cli._args import seed
-from vicarious.errors import ConfigError, VicariousError
+from vicarious.cli._args import config_setting, seed
+from vicarious.errors import VicariousError
 from vicarious.experiments import EXPERIMENTS, make_config, run_experiment
 from vicarious.experiments.demo import run_demo
 
@@ -49,55 +48,6 @@ def _list(args: argparse.Namespace) -> None:
         print(f"{'':<{width}}  {exp.summary}")
 
 
-_KINDS = {"bool": "true or false", "int": "an integer", "float": "a number", "tuple": "a JSON list"}
-
-
-def _field_kind(config_type: type, name: str, default: object) -> type:
-    """The type a ``--set`` value must have: the default's, or, for a default of None,
-    the annotation's other member (``compare_vote: str | None = None`` takes a str)."""
-    if default is not None:
-        return type(default)
-    hint = typing.get_type_hints(config_type)[name]
-    members = [typing.get_origin(t) or t for t in typing.get_args(hint) if t is not type(None)]
-    return members[0] if len(members) == 1 and isinstance(members[0], type) else type(None)
-
-
-def _setting(exp_name: str, config_type: type, item: str) -> tuple[str, object]:
-    """``NAME=VALUE`` as a config field and a value of the field's type."""
-    name, sep, text = item.partition("=")
-    if not sep or not name:
-        raise ConfigError(f"run {exp_name}: --set takes NAME=VALUE, got {item!r}")
-    fields = {f.name: f for f in dataclasses.fields(config_type)}
-    if name not in fields:
-        raise ConfigError(f"run {exp_name}: unknown config field {name!r}; known: {sorted(fields)}")
-    default = fields[name].default
-    if text in ("none", "null") and "None" in str(fields[name].type):
-        return name, None  # an optional field (e.g. beside=none): leave it unset
-    kind = _field_kind(config_type, name, default)
-    try:
-        value: object = json.loads(text)
-    except json.JSONDecodeError:
-        value = text
-    if kind is bool:
-        ok = isinstance(value, bool)
-    elif kind is int:
-        ok = isinstance(value, int) and not isinstance(value, bool)
-    elif kind is float:
-        ok = isinstance(value, int | float) and not isinstance(value, bool)
-        value = float(value) if ok else value  # type: ignore[arg-type]
-    elif kind is str:
-        ok, value = True, text
-    elif kind is tuple:
-        ok = isinstance(value, list)
-        value = tuple(value) if ok else value  # type: ignore[arg-type]
-    else:
-        ok = False
-    if not ok:
-        needs = _KINDS.get(kind.__name__, kind.__name__)
-        raise ConfigError(f"run {exp_name}: --set {name} needs {needs}, got {text!r}")
-    return name, value
-
-
 def _run(args: argparse.Namespace) -> None:
     if args.experiment not in EXPERIMENTS:
         known = ", ".join(EXPERIMENTS)
@@ -107,7 +57,7 @@ def _run(args: argparse.Namespace) -> None:
     if args.seed is not None:
         overrides["seed"] = args.seed
     for item in args.set:
-        name, value = _setting(exp.name, exp.config_type, item)
+        name, value = config_setting(f"run {exp.name}", exp.config_type, item)
         overrides[name] = value
     config = make_config(exp, **overrides)
     doc = run_experiment(exp, config, args.out)

@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from vicarious.cli._args import seed
+from vicarious.cli._args import config_setting, seed
 from vicarious.demonstration import animate, annotation
 from vicarious.errors import ConfigError
 from vicarious.execution import MAX_TIME, event_panel, save_run
@@ -71,6 +71,14 @@ def add_commands(sub: Any) -> None:
         default=MAX_TIME,
         help=f"give up after this many simulated seconds (default {MAX_TIME:.0f})",
     )
+    cmd.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="set a field of the task's config after the imitator's own settings, e.g. "
+        "--set t0=600 (repeatable; the fields of FullPlanningConfig or WallBuildingConfig)",
+    )
     cmd.add_argument("--gif", type=Path, help="also write the animation with its event log")
     cmd.add_argument("--every", type=int, default=300, help="GIF: every N-th frame (default 300)")
     cmd.set_defaults(handler=_imitate)
@@ -85,8 +93,11 @@ def _imitate(args: argparse.Namespace) -> None:
         raise ConfigError("imitate: --nearest is for --task wall-building --imitator improved")
     if args.imitator == "ch-plans" and args.task != "full-planning":
         raise ConfigError("imitate: --imitator ch-plans is for --task full-planning")
+    config_type = WallBuildingConfig if args.task == "wall-building" else FullPlanningConfig
+    settings = dict(config_setting("imitate", config_type, item) for item in args.set)
     if args.task == "wall-building":
         wall = WallBuildingConfig(seed=args.seed, max_time=args.max_time)
+        wall = dataclasses.replace(wall, **settings)  # type: ignore[arg-type]
         condition = args.imitator
         if args.watched != 1:
             if not 1 <= args.watched <= WALL_LENGTH:
@@ -104,6 +115,7 @@ def _imitate(args: argparse.Namespace) -> None:
             config = improved(config)
         elif args.imitator == "ch-plans":
             config = ch_plans(config)
+        config = dataclasses.replace(config, **settings)  # type: ignore[arg-type]
         outcome, trace = record_imitator_run(config, args.run)
         what = f"{args.imitator} imitator, {len(outcome.plans)} plans"
         done = "reached the goal"
