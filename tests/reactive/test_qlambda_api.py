@@ -136,6 +136,24 @@ def test_quadratic_and_onehot_features() -> None:
     assert agent.weights_.shape == (3, 28)
 
 
+def test_features_without_the_constant_feature() -> None:
+    x = np.array([0.5, 0.0, 2.0])
+    assert FeatureMap("linear", 3, bias=False)(x).tolist() == [0.5, 0.0, 2.0]
+    quadratic = FeatureMap("quadratic", 2, bias=False)(np.array([1.0, 2.0]))
+    assert quadratic.tolist() == [1.0, 2.0, 1.0, 2.0, 4.0]
+    assert not FeatureMap("linear", 3, bias=False).has_bias
+    assert FeatureMap("linear", 3).has_bias and not FeatureMap("onehot", 3).has_bias
+    # Nothing in sight gives Q = 0 for every action, whatever was learnt elsewhere: the
+    # credit of driving at green does not spread to where green is not seen.
+    agent = WatkinsQLambda(3, 2, bias=False, seed=0).initialize()
+    agent.prime(np.array([1.0, 0.0, 0.0]), 1.0, action=0)
+    agent.start(np.array([1.0, 0.0, 0.0]), action=0)
+    agent.step(1.0, np.array([1.0, 0.0, 0.0]), terminated=True)
+    assert agent.q_values(np.zeros(3)).tolist() == [0.0, 0.0]
+    with pytest.raises(ReactiveError, match="bias"):
+        FeatureMap("linear", 3, bias=1)  # type: ignore[arg-type]
+
+
 @pytest.mark.parametrize(
     ("kwargs", "match"),
     [

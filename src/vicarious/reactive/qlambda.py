@@ -49,6 +49,8 @@ class WatkinsQLambda:
         epsilon: ε of ε-greedy, in [0, 1] (our choice: 0.1).
         features: ``"linear"`` φ = [1, x] (the paper's), ``"onehot"`` (tabular) or
             ``"quadratic"`` (second order, beyond the paper).
+        bias: Whether φ starts with the constant feature 1 (``FeatureMap``); spec §6's
+            [1, x] by default, False for CH §3.5's linear function of the input alone.
         cut: Watkins's trace cut after a non-greedy action; ``False`` gives naive Q(λ),
             kept only to show that the cut matters.
         similarity_reward: Beyond the paper (spec §6 variant, CH §3.5): extra reward
@@ -83,6 +85,7 @@ class WatkinsQLambda:
         gamma: float = GAMMA,
         epsilon: float = EPSILON,
         features: str = "linear",
+        bias: bool = True,
         cut: bool = True,
         similarity_reward: float = 0.0,
         similarity_tol: float = 1e-9,
@@ -96,6 +99,7 @@ class WatkinsQLambda:
         self.gamma = gamma
         self.epsilon = epsilon
         self.features = features
+        self.bias = bias
         self.cut = cut
         self.similarity_reward = similarity_reward
         self.similarity_tol = similarity_tol
@@ -144,7 +148,7 @@ class WatkinsQLambda:
             ReactiveError: for a bad setting (α ≤ 0, γ outside (0, 1], …).
         """
         self._check_settings()
-        self.features_ = FeatureMap(self.features, self.n_inputs)
+        self.features_ = FeatureMap(self.features, self.n_inputs, self.bias)
         shape = (int(self.n_actions), self.features_.size)
         self.weights_: FloatArray = np.zeros(shape)
         self.trace_: FloatArray = np.zeros(shape)
