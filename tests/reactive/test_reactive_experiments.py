@@ -51,13 +51,13 @@ def test_vl_curves_quick_is_deterministic_and_draws(tmp_path: Path) -> None:
     assert set(a.metrics) == {"baseline", "positive", "positive+negative", "goals", "beside"}
     assert len(a.metrics["positive"]["steps"]) == 3
     beside = a.metrics["beside"]
-    assert beside["priming"] == "action" and len(beside["positive"]["steps"]) == 3
+    assert beside["priming"] == "point" and len(beside["positive"]["steps"]) == 3
     assert set(beside["goals"]) == set(a.metrics["goals"])
     alone = exp.run(make_config(exp, quick=True, seed=1, beside=None))
     assert "beside" not in alone.metrics
     assert alone.metrics["positive"] == a.metrics["positive"]  # CH's curves unchanged
     with pytest.raises(ConfigError, match="unknown condition"):
-        exp.run_task(make_config(exp, quick=True), TaskKey("baseline/action", 0))
+        exp.run_task(make_config(exp, quick=True), TaskKey("baseline/point", 0))
     path = tmp_path / "vl_curves.png"
     a.figures["vl_curves.png"](str(path))
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -73,11 +73,17 @@ def test_negative_signal_quick() -> None:
     # Scenes in the 4 ft arena: a random point lies some 40-80 cm from red.
     assert ref["n"] == 2 and 40.0 < ref["mean"] < 80.0
     beside = res.metrics["beside"]
-    assert beside["priming"] == "action"
+    assert beside["priming"] == "point"
     assert set(beside["avg_distance_cm"]) == {"without", "with"}
     assert set(beside["goals"]) == {"farther_with", "fewer_touches_with"}
     conditions = {r["condition"] for r in res.records}
-    assert conditions == {"without", "with", "without/action", "with/action"}
+    assert conditions == {"without", "with", "without/point", "with/point"}
+    # The paired difference is with − without over the same runs.
+    by = {(r["condition"], r["seed"]): r["avg_distance_cm"] for r in res.records}
+    diff = [by["with", k] - by["without", k] for k in range(2)]
+    assert res.metrics["avg_distance_cm_difference"]["mean"] == pytest.approx(np.mean(diff))
+    ci_low = res.metrics["avg_distance_cm_difference"]["ci_low"]
+    assert res.metrics["goals"]["farther_with"] == (ci_low > 0.0)
     alone = exp.run(make_config(exp, quick=True, beside=None))
     assert "beside" not in alone.metrics
     # the imitators beside change nothing of CH's own
@@ -108,3 +114,36 @@ def test_priming_variants_are_options_and_bad_ones_are_refused() -> None:
         exp.run(make_config(exp, quick=True, beside="telepathy"))
     with pytest.raises(ConfigError, match="unknown condition"):
         exp.run_task(make_config(exp, quick=True), TaskKey("with/path", 0))
+
+
+def test_vl_curves_records_the_greedy_episode_and_the_primed_values() -> None:
+    exp = EXPERIMENTS["vl-curves"]
+    res = exp.run(make_config(exp, quick=True, seed=2, beside=None))
+    rows = [r for r in res.records if r["condition"] == "positive"]
+    assert all(0.0 < r["greedy_seconds"] <= 600.0 for r in rows)
+    first = next(r for r in rows if r["episode"] == 1)
+    # Primed on the demonstrator's action alone: one action valued, the others at 0.
+    before = first["q_at_signal_before"]
+    assert sorted(v > 0.0 for v in before) == [False, False, True]
+    assert first["q_at_signal_after"] != before  # the episode moved them
+    baseline = [r for r in res.records if r["condition"] == "baseline"]
+    assert all(r["q_at_signal_before"] is None for r in baseline)
+    assert len(res.metrics["positive"]["greedy_seconds_mean"]) == 3
+    quiet = exp.run(make_config(exp, quick=True, seed=2, beside=None, greedy_evaluation=False))
+    assert all("greedy_seconds" not in r for r in quiet.records)
+    # The evaluation learns nothing: the learning episodes are the same without it.
+    strip = [{k: v for k, v in r.items() if not k.startswith("greedy")} for r in res.records]
+    assert strip == quiet.records
+
+
+def test_vl_curves_sector_input_and_bias_are_checked_options() -> None:
+    exp = EXPERIMENTS["vl-curves"]
+    graded = exp.run(make_config(exp, quick=True, beside=None, greedy_evaluation=False))
+    binary = exp.run(
+        make_config(exp, quick=True, beside=None, greedy_evaluation=False, sector_input="binary")
+    )
+    assert graded.records != binary.records
+    with pytest.raises(ConfigError, match="sector_input"):
+        exp.run(make_config(exp, quick=True, sector_input="sonar"))
+    with pytest.raises(ConfigError, match="bias"):
+        exp.run(make_config(exp, quick=True, bias="yes"))

@@ -7,7 +7,6 @@ from typing import Any
 
 import numpy as np
 
-from vicarious.envs import GoToGreenEnv
 from vicarious.errors import ConfigError
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.experiments.stats import summarise
@@ -16,6 +15,7 @@ from vicarious.experiments.vl_curves import (
     beside_priming,
     check_config,
     imitator_episode,
+    make_env,
     make_imitator,
 )
 
@@ -50,20 +50,24 @@ class NegativeSignalConfig:
     """Runs per condition (CH: ten)."""
     episodes: int = 7
     """Episodes per run (CH Fig. 4: seven)."""
-    max_steps: int = 3000
-    """Step cap of one episode (0.1 s steps)."""
-    decision_steps: int = 10
+    max_steps: int = VLCurvesConfig.max_steps
+    """Step cap of one episode (0.1 s steps), as ``vl-curves``."""
+    decision_steps: int = VLCurvesConfig.decision_steps
     """World steps one chosen action is held for (as ``vl-curves``, our choice)."""
     demonstrations: int = 1
     """Demonstrations watched before the first episode (each bumps red, then reaches green)."""
     epsilon: float = 0.1
     """ε of the imitator's ε-greedy exploration (spec §6)."""
-    priming: str = "point"
-    """How a signal primes (``vl_curves.PRIMING``): ``point`` is CH's; the others go beyond."""
-    beside: str | None = "action"
+    sector_input: str = VLCurvesConfig.sector_input
+    """The sector input, ``graded`` or ``binary`` (``vl_curves.SECTOR_INPUTS``)."""
+    bias: bool = VLCurvesConfig.bias
+    """Whether φ has the constant feature (as ``vl-curves``)."""
+    priming: str = "action"
+    """How a signal primes (``vl_curves.PRIMING``): ``action`` (spec §6) moves the action
+    the demonstrator was seen taking; ``point`` every action alike; the others go beyond."""
+    beside: str | None = "point"
     """Also run both imitators with this priming on the same runs and scenes, reported
-    under ``metrics["beside"]`` (beyond the paper: ``action`` primes only the action the
-    demonstrator was seen taking); None runs ``priming`` alone."""
+    under ``metrics["beside"]``; None runs ``priming`` alone."""
 
     def as_vl(self, priming: str | None = None) -> VLCurvesConfig:
         """The same settings in ``vl-curves`` form (with ``priming`` instead, if given)."""
@@ -77,8 +81,11 @@ class NegativeSignalConfig:
             demonstrations=self.demonstrations,
             bump_red=True,
             epsilon=self.epsilon,
+            sector_input=self.sector_input,
+            bias=self.bias,
             priming=self.priming if priming is None else priming,
             beside=None,
+            greedy_evaluation=False,
         )
 
 
@@ -118,7 +125,7 @@ def run_task(config: NegativeSignalConfig, key: TaskKey) -> dict[str, Any]:
     rng = np.random.default_rng([config.seed, k])
     demo_rng = np.random.default_rng([config.seed, k, 1])
     agent = make_imitator(vl, CONDITIONS[condition], int(rng.integers(2**63 - 1)), demo_rng)
-    env = GoToGreenEnv(max_steps=config.max_steps)
+    env = make_env(vl)
     eps = [
         imitator_episode(agent, env, vl, int(rng.integers(2**31 - 1))) for _ in range(n_episodes)
     ]
@@ -139,21 +146,30 @@ def run_task(config: NegativeSignalConfig, key: TaskKey) -> dict[str, Any]:
 def _measured(
     records: list[dict[str, Any]], stats_rng: np.random.Generator, suffix: str = ""
 ) -> dict[str, Any]:
-    """Distances, touches and the two goals of the records of ``CONDITION + suffix``."""
+    """Distances, touches, their paired differences and the goals of ``CONDITION + suffix``.
 
-    def values(key: str, name: str) -> list[float]:
-        return [float(r[key]) for r in records if r["condition"] == name + suffix]
+    Run k of both conditions meets the same scenes, so the comparison is paired: per run,
+    with − without. The imitator keeps farther from red when that difference's 95 %
+    interval lies above 0.
+    """
 
-    distance = {n: summarise(values("avg_distance_cm", n), stats_rng) for n in CONDITIONS}
-    touches = {n: summarise(values("touches", n), stats_rng) for n in CONDITIONS}
-    return {
-        "avg_distance_cm": distance,
-        "touches": touches,
-        "goals": {
-            "farther_with": bool(distance["with"]["mean"] > distance["without"]["mean"]),
-            "fewer_touches_with": bool(touches["with"]["mean"] < touches["without"]["mean"]),
-        },
+    def by_run(key: str, name: str) -> dict[int, float]:
+        return {int(r["seed"]): float(r[key]) for r in records if r["condition"] == name + suffix}
+
+    out: dict[str, Any] = {}
+    for key in ("avg_distance_cm", "touches"):
+        values = {n: by_run(key, n) for n in CONDITIONS}
+        out[key] = {n: summarise(list(v.values()), stats_rng) for n, v in values.items()}
+        paired = sorted(set(values["with"]) & set(values["without"]))
+        diff = [values["with"][k] - values["without"][k] for k in paired]
+        out[f"{key}_difference"] = summarise(diff, stats_rng)
+    distance = out["avg_distance_cm_difference"]
+    touches = out["touches"]
+    out["goals"] = {
+        "farther_with": bool(distance["ci_low"] > 0.0),
+        "fewer_touches_with": bool(touches["with"]["mean"] < touches["without"]["mean"]),
     }
+    return out
 
 
 def collect(config: NegativeSignalConfig, records: list[dict[str, Any]]) -> ExperimentResult:
@@ -167,8 +183,7 @@ def collect(config: NegativeSignalConfig, records: list[dict[str, Any]]) -> Expe
     # so one reference serves both: where a robot that ignored red would keep from it.
     reference = [float(r["random_distance_cm"]) for r in records if r["condition"] == "without"]
     metrics: dict[str, Any] = {
-        "avg_distance_cm": main["avg_distance_cm"],
-        "touches": main["touches"],
+        **{k: v for k, v in main.items() if k != "goals"},
         "random_point_distance_cm": summarise(reference, stats_rng),
         "goals": main["goals"],
     }

@@ -29,14 +29,18 @@ __all__ = [
     "CONDITIONS",
     "PATH_INPUTS",
     "PRIMING",
+    "SECTOR_INPUTS",
     "SIMILARITY",
     "Signal",
     "VLCurvesConfig",
     "beside_priming",
     "collect",
     "demonstrate",
+    "greedy_episode",
     "imitator_episode",
+    "make_env",
     "make_imitator",
+    "q_at_signal",
     "run",
     "run_one",
     "run_task",
@@ -53,7 +57,9 @@ CONDITIONS: dict[str, tuple[float, ...]] = {
 #: Steps the demonstrator backs away after bumping red (our choice: 12 cm).
 _BACK_OFF = 30
 #: How a vicarious signal primes the module (``VLCurvesConfig.priming``).
-PRIMING = ("point", "path", "similarity", "action")
+PRIMING = ("action", "point", "path", "similarity")
+#: The sector inputs (``VLCurvesConfig.sector_input``).
+SECTOR_INPUTS = ("graded", "binary")
 #: ``path`` priming: the demonstrator's inputs, one per decision, before its signal.
 PATH_INPUTS = 8
 #: ``similarity`` priming: the reward per matching input, times σ.
@@ -86,12 +92,14 @@ class VLCurvesConfig:
     """Runs per condition (CH Fig. 3: ten)."""
     episodes: int = 10
     """Episodes per run (our choice: CH's curves flatten well within ten)."""
-    max_steps: int = 3000
-    """Step cap of one episode (0.1 s steps: 300 simulated seconds; GoToGreen-v0's default)."""
-    decision_steps: int = 10
+    max_steps: int = 6000
+    """Step cap of one episode (0.1 s steps: 600 simulated seconds). Our choice: at 300 s
+    most of the baseline's first episodes end at the cap, so its curve would measure the
+    cap rather than learning (docs/decisions/vl-learner.md)."""
+    decision_steps: int = 5
     """World steps (0.1 s each) one chosen action is held for (our choice: CH gives no
-    control rate; at 1 s a turn is 60°, one sector of the sector input, and forward is
-    4 cm, so the learner's γ = 0.8 per decision spans the arena instead of 4 mm)."""
+    control rate; at 0.5 s a turn is 30°, half a sector of the sector input, and forward
+    is 2 cm; chosen on root seeds 1000-1003 against 1 s, docs/decisions/vl-learner.md)."""
     demonstrations: int = 1
     """Demonstrations watched before the first episode (our choice: one, as CH §4.2)."""
     bump_red: bool = True
@@ -99,15 +107,31 @@ class VLCurvesConfig:
     same demonstration is shown in every primed condition, only the signals used differ."""
     epsilon: float = 0.1
     """ε of the imitator's ε-greedy exploration (spec §6), constant."""
-    priming: str = "point"
-    """How a signal primes (``PRIMING``): ``point``, spec §6's trace at the input alone
-    (CH); beyond the paper, ``path``, a trajectory trace along the demonstrator's last
-    ``PATH_INPUTS`` observed inputs, ``similarity``, a reward of ``SIMILARITY`` × σ
-    whenever the imitator's input matches a primed one, or ``action``, the point trace
-    set for the action the demonstrator was seen taking only (``seen_action``)."""
-    beside: str | None = "action"
+    sector_input: str = "graded"
+    """The sector input (``SECTOR_INPUTS``): ``graded``, each entry 1 − d/R for the
+    nearest object of that colour in the sector (R the room's diagonal), or ``binary``,
+    its presence alone. CH §4.2 says each value "indicated the presence" of an object and
+    gives no grading; with binary entries green ahead at 1 m and at 5 cm are one input
+    and the learnt module gets worse after its first episode (docs/decisions/vl-learner.md)."""
+    bias: bool = False
+    """Whether φ has the constant feature: False is CH §3.5's weighted linear function of
+    the input; True, spec §6's first φ = [1, x], carries the credit of driving at green to
+    driving forward everywhere (docs/decisions/vl-learner.md)."""
+    priming: str = "action"
+    """How a signal primes (``PRIMING``): ``action``, spec §6's trace at the input, set for
+    the action the demonstrator was seen taking (``seen_action``; CH §3.2: observing "both
+    the actions of and rewards to the other agent"); ``point``, the same trace set for
+    every action alike (spec §6's first form); beyond the paper, ``path``, a trajectory
+    trace along the demonstrator's last ``PATH_INPUTS`` observed inputs, or
+    ``similarity``, a reward of ``SIMILARITY`` × σ whenever the imitator's input matches a
+    primed one."""
+    beside: str | None = "point"
     """Also run the primed conditions with this priming on the same runs and scenes,
     reported under ``metrics["beside"]`` and drawn dashed (None: ``priming`` alone)."""
+    greedy_evaluation: bool = True
+    """After each learning episode, run one greedy episode (ε = 0, no learning) in a scene
+    of its own and record its time as ``greedy_seconds``: what the module has learnt, apart
+    from its exploration."""
 
     @property
     def n_runs(self) -> int:
@@ -145,6 +169,7 @@ def demonstrate(
     bump_red: bool = True,
     max_steps: int = 4000,
     decision_steps: int = 10,
+    graded: bool = False,
 ) -> list[Signal]:
     """One demonstration in a scene of its own; the signals the imitator sees.
 
@@ -153,7 +178,12 @@ def demonstrate(
     red it signals −1, on touching green +1 (spec §3). The input paired with a signal is
     the imitator's own sensor model placed at the demonstrator's pose (CH §3.2); so are
     the inputs of its path, read every ``decision_steps`` world steps of each approach.
+    ``graded`` reads the graded sector input (``VLCurvesConfig.sector_input``).
     """
+
+    def sense(pose: tuple[float, float, float] | None = None) -> npt.NDArray[np.float64]:
+        return sector_input(world, 0, pose=pose, continuous=graded)
+
     world = World(ch_vl_scene(rng), seed=int(rng.integers(2**63 - 1)))
     events: list[Signal] = []
     was_red = _touching(world, Colour.RED)
@@ -166,7 +196,7 @@ def demonstrate(
         poses: deque[tuple[float, float, float]] = deque(maxlen=decision_steps)
         for step in range(max_steps):
             if step % decision_steps == 0:
-                path.append(sector_input(world, 0))
+                path.append(sense())
             poses.append(world.robots[0].pose)
             creep = Action(WC.SLOW_SPEED, WC.SLOW_SPEED)
             world.step([creep if behaviour.finished(world) else behaviour.act(world)])
@@ -174,12 +204,12 @@ def demonstrate(
             pose = world.robots[0].pose
             seen = seen_action(poses[0], pose, len(poses) * WC.DT)
             if red and not was_red:
-                events.append(Signal(sector_input(world, 0, pose=pose), -1.0, list(path), seen))
+                events.append(Signal(sense(pose), -1.0, list(path), seen))
             was_red = red
             if colour is Colour.RED and red:
                 break
             if _touching(world, Colour.GREEN):
-                events.append(Signal(sector_input(world, 0, pose=pose), 1.0, list(path), seen))
+                events.append(Signal(sense(pose), 1.0, list(path), seen))
                 break
         if colour is Colour.RED:
             for _ in range(_BACK_OFF):
@@ -200,11 +230,16 @@ def make_imitator(
         rng: The demonstrations' generator.
     """
     reward = SIMILARITY if config.priming == "similarity" else 0.0
-    agent = WatkinsQLambda(6, 3, epsilon=config.epsilon, seed=seed, similarity_reward=reward)
+    agent = WatkinsQLambda(
+        6, 3, epsilon=config.epsilon, bias=config.bias, seed=seed, similarity_reward=reward
+    )
     agent.initialize()
+    graded = config.sector_input == "graded"
     if signals:
         for _ in range(config.demonstrations):
-            for event in demonstrate(rng, config.bump_red, decision_steps=config.decision_steps):
+            for event in demonstrate(
+                rng, config.bump_red, decision_steps=config.decision_steps, graded=graded
+            ):
                 if event.sigma in signals:
                     path = event.path[-PATH_INPUTS:] if config.priming == "path" else None
                     action = event.action if config.priming == "action" else None
@@ -271,20 +306,66 @@ def imitator_episode(
     }
 
 
+def make_env(config: VLCurvesConfig) -> GoToGreenEnv:
+    """The GoToGreen-v0 task with the experiment's episode cap and sector input."""
+    return GoToGreenEnv(max_steps=config.max_steps, continuous=config.sector_input == "graded")
+
+
+def greedy_episode(
+    agent: WatkinsQLambda, env: GoToGreenEnv, config: VLCurvesConfig, seed: int
+) -> dict[str, Any]:
+    """One episode of the module's greedy policy, learning nothing: seconds and success.
+
+    Ties among the best actions are broken at random, as the learner breaks them.
+    """
+    obs, _ = env.reset(seed=seed)
+    ties = np.random.default_rng([seed, 11])
+    steps, terminated, truncated = 0, False, False
+    while not (terminated or truncated):
+        q = agent.q_values(obs)
+        best = np.flatnonzero(q == q.max())
+        action = int(best[ties.integers(best.size)])
+        for _ in range(config.decision_steps):
+            obs, _, terminated, truncated, _ = env.step(action)
+            steps += 1
+            if terminated or truncated:
+                break
+    return {"greedy_seconds": steps * WC.DT, "greedy_reached": bool(terminated)}
+
+
+def q_at_signal(agent: WatkinsQLambda) -> list[float] | None:
+    """Q(x_m, ·) at the demonstrator's input at its +1 signal, or None if unprimed."""
+    for phi_m, sigma in agent.primed_:
+        if sigma > 0:
+            return [float(v) for v in agent.weights_ @ phi_m]
+    return None
+
+
 def run_one(
     config: VLCurvesConfig, name: str, k: int, label: str | None = None
 ) -> list[dict[str, Any]]:
-    """Run k of condition ``name``: one record per episode (its condition ``label``)."""
+    """Run k of condition ``name``: one record per episode (its condition ``label``).
+
+    Each record has the learning episode's figures, the Q-values at the demonstrator's
+    +1 input before and after it, and, with ``greedy_evaluation``, a greedy episode's.
+    """
     # The same stream per run in every condition: the scenes match across curves.
     rng = np.random.default_rng([config.seed, k])
     demo_rng = np.random.default_rng([config.seed, k, 1])
     agent_seed = int(rng.integers(2**63 - 1))
     agent = make_imitator(config, CONDITIONS[name], agent_seed, demo_rng)
-    env = GoToGreenEnv(max_steps=config.max_steps)
+    env = make_env(config)
     records = []
     for e in range(config.n_episodes):
-        out = imitator_episode(agent, env, config, int(rng.integers(2**31 - 1)))
-        records.append({"condition": label or name, "seed": k, "episode": e + 1, **out})
+        episode_seed = int(rng.integers(2**31 - 1))
+        before = q_at_signal(agent)
+        out = imitator_episode(agent, env, config, episode_seed)
+        row = {"condition": label or name, "seed": k, "episode": e + 1, **out}
+        row |= {"q_at_signal_before": before, "q_at_signal_after": q_at_signal(agent)}
+        if config.greedy_evaluation:
+            # A scene of its own (the episode's seed, shifted), drawn the same way.
+            row |= greedy_episode(agent, env, config, episode_seed ^ 0x5EED)
+        records.append(row)
     return records
 
 
@@ -365,17 +446,44 @@ def check_config(config: VLCurvesConfig, name: str = "vl-curves") -> None:
     for field, value in (("priming", config.priming), ("beside", config.beside)):
         if value not in PRIMING and not (field == "beside" and value is None):
             raise ConfigError(f"{name}: {field} must be one of {PRIMING}, got {value!r}")
+    if config.sector_input not in SECTOR_INPUTS:
+        raise ConfigError(
+            f"{name}: sector_input must be one of {SECTOR_INPUTS}, got {config.sector_input!r}"
+        )
+    for field in ("bias", "greedy_evaluation", "bump_red", "quick"):
+        if not isinstance(getattr(config, field), bool):
+            raise ConfigError(f"{name}: {field} must be true or false")
+
+
+#: Episodes at the end of a curve whose mean is its final level (``_goals``).
+FINAL_EPISODES = 3
 
 
 def _goals(metrics: dict[str, Any]) -> dict[str, Any]:
-    """The Figure 3 goals on one set of curves (the baseline's and both primed ones)."""
-    base1 = metrics["baseline"]["steps"][0]["mean"]
-    pos = [c["mean"] for c in metrics["positive"]["steps"]]
-    posneg1 = metrics["positive+negative"]["steps"][0]["mean"]
+    """The Figure 3 goals on one set of curves (the baseline's and both primed ones).
+
+    - ``positive_ep1_over_baseline_ep1``: "excellent at the task on the first episode";
+    - ``positive_reached_from_ep2`` and ``positive_from_ep2_over_final`` (the mean time of
+      episodes 2 on over the mean of the last ``FINAL_EPISODES``): "has converged by the
+      second";
+    - ``baseline_last_over_first``: the baseline "learns the task purely through
+      reinforcement learning";
+    - ``positive+negative_ep1_between``: "more slowly than one primed with just a
+      positive signal, but still much faster than the baseline agent".
+    """
+    base = metrics["baseline"]["seconds_mean"]
+    pos = metrics["positive"]["seconds_mean"]
+    posneg1 = metrics["positive+negative"]["seconds_mean"][0]
+    final = float(np.mean(pos[-FINAL_EPISODES:]))
+    later = pos[1:] or pos
+    reached = metrics["positive"]["reached_per_episode"]
+    runs = metrics["positive"]["episodes"] / len(pos)
     return {
-        "positive_ep1_over_baseline_ep1": pos[0] / base1,
-        "positive_ep2_over_final": pos[min(1, len(pos) - 1)] / pos[-1],
-        "positive+negative_ep1_between": bool(pos[0] <= posneg1 <= base1),
+        "positive_ep1_over_baseline_ep1": pos[0] / base[0],
+        "positive_reached_from_ep2": float(np.sum(reached[1:] or reached)) / (runs * len(later)),
+        "positive_from_ep2_over_final": float(np.mean(later)) / final,
+        "baseline_last_over_first": base[-1] / base[0],
+        "positive+negative_ep1_between": bool(pos[0] <= posneg1 <= base[0]),
     }
 
 
@@ -402,8 +510,17 @@ def collect(config: VLCurvesConfig, task_records: list[dict[str, Any]]) -> Exper
             "steps": curves[name],
             "seconds_mean": [float(np.mean(v)) * WC.DT for v in per_episode],
             "reached": sum(bool(r["reached"]) for r in rows),
+            "reached_per_episode": [
+                sum(bool(r["reached"]) for r in rows if r["episode"] == e)
+                for e in range(1, config.n_episodes + 1)
+            ],
             "episodes": len(rows),
         }
+        if config.greedy_evaluation:
+            metrics[name]["greedy_seconds_mean"] = [
+                float(np.mean([r["greedy_seconds"] for r in rows if r["episode"] == e]))
+                for e in range(1, config.n_episodes + 1)
+            ]
     metrics["goals"] = _goals(metrics)
     beside = beside_priming(config.priming, config.beside)
     if beside is not None:
