@@ -263,8 +263,8 @@ def test_gripper_replay_replays_only_the_steps_that_worked_the_gripper(
 def test_action_priming_credits_the_primitive_the_demonstrator_was_seen_taking(
     traces: list[Trace],
 ) -> None:
-    every = observe(traces, COLOURS, seed=0)
-    seen = observe(traces, COLOURS, seed=0, priming="action")
+    every = observe(traces, COLOURS, seed=0, priming="point")
+    seen = observe(traces, COLOURS, seed=0)  # spec §6: the seen action, by default
     grasp = PRIMITIVES.index("grasp")
     by_step = {seen.sources[name][1]: name for name in seen.modules}
     for step, primitive in (("Pickup-Green", grasp), ("Go-Green", PRIMITIVES.index("forward"))):
@@ -274,7 +274,7 @@ def test_action_priming_credits_the_primitive_the_demonstrator_was_seen_taking(
         assert moved.tolist() == [primitive], step  # only the seen primitive's weights
         assert not w[:, 0].any()  # and not the constant feature's
         w_every = every.modules[name].learner.weights_
-        assert np.all(w_every == w_every[0])  # spec §6: every primitive alike
+        assert np.all(w_every == w_every[0])  # spec §6's first form: every primitive alike
     with pytest.raises(ConfigError, match="priming"):
         observe(traces, COLOURS, seed=0, priming="telepathy")
 

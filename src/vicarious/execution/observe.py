@@ -125,7 +125,7 @@ def observe(
     cross_replay: int = 0,
     shaping: float = 0.0,
     effectors: str = "all",
-    priming: str = "point",
+    priming: str = "action",
     merge_every: int = 0,
     focus: bool = False,
     focus_goal: bool = False,
@@ -168,11 +168,12 @@ def observe(
             demonstrator worked the gripper may both grasp and release. A pick-up
             shown only closing the claw otherwise has no way to open it again after a
             grasp that missed, and every later grasp of the attempt closes nothing.
-        priming: ``"point"`` (CH, spec §6) primes every primitive alike; ``"action"``,
-            beyond the paper, primes only the primitive the demonstrator was seen
-            taking last before the signal (``replay.infer_primitives``), as
+        priming: ``"action"`` (spec §6, CH §3.2: VL observes "both the actions of and
+            rewards to the other agent") primes only the primitive the demonstrator was
+            seen taking last before the signal (``replay.infer_primitives``), as
             ``WatkinsQLambda.prime(action=…)`` does; a signal with no primitive seen
             before it, or one the module does not drive, primes every primitive.
+            ``"point"``, spec §6's first form, primes every primitive alike.
         merge_every: Beyond the paper (CH §5 leaves "merging multiple operators into
             one" to future work): segments k, k + merge_every, k + 2·merge_every, … show
             the same step, repeated; they make one operator ``Op{k}`` whose

@@ -101,10 +101,10 @@ class FullPlanningConfig:
     beside_ch_plans: bool = True
     """Also run the imitator that makes CH's plans (``ch_plans``) on the same runs, and
     report it beside this one under ``metrics["ch_plans"]``."""
-    priming: str = "point"
-    """How a demonstrator's signal primes a module (``execution.PRIMINGS``): ``point``,
-    every primitive alike (CH, spec §6), or, beyond the paper, ``action``, only the
-    primitive the demonstrator was seen taking."""
+    priming: str = "action"
+    """How a demonstrator's signal primes a module (``execution.PRIMINGS``): ``action``,
+    the primitive the demonstrator was seen taking (spec §6, CH §3.2), or ``point``,
+    every primitive alike (spec §6's first form)."""
     focus: bool = False
     """Beyond the paper, as in ``wall-building``: each module reads only the colours its
     operator's changed effects name (``observe(focus=…)``)."""
@@ -310,7 +310,7 @@ def check_step_options(
     experiment: str,
     guard: str,
     effectors: str,
-    priming: str = "point",
+    priming: str = "action",
     gamma: float = GAMMA,
     alpha: float = ALPHA,
 ) -> None:

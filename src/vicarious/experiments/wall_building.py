@@ -116,9 +116,9 @@ class WallOptions:
     """Guarded conditions (``execute_step``): ``off``, ``gripper`` (what it holds) or ``all``."""
     effectors: str = "all"
     """Which primitives each module drives (``observe``): ``all`` or the ``observed`` ones."""
-    priming: str = "point"
-    """How a signal primes a module (``observe``): every primitive (``point``, CH) or the
-    one the demonstrator was seen taking (``action``)."""
+    priming: str = "action"
+    """How a signal primes a module (``observe``): the primitive the demonstrator was
+    seen taking (``action``, spec §6) or every primitive alike (``point``)."""
     focus: bool = False
     """Each module reads only the objects its step changes (``observe(focus=…)``)."""
     focus_goal: bool = False
