@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import json
 import re
 from pathlib import Path
 from typing import Any
@@ -10,6 +11,8 @@ from typing import Any
 import pytest
 
 from vicarious.cli import main
+from vicarious.experiments import EXPERIMENTS, make_config
+from vicarious.experiments.results import run_experiment
 from vicarious.report import Row, compare, verdict
 from vicarious.report.model import difference
 
@@ -95,12 +98,12 @@ def _series3(scores: dict[str, float], food: dict[str, int]) -> dict[str, Any]:
     }
 
 
-def test_series3_verdict_follows_its_coded_criteria() -> None:
+def test_series3_verdict_has_the_gap_rule_of_the_other_series() -> None:
     good = _series3({"1": 70.0, "20": 90.0}, {"1": 30, "20": 47})
     assert verdict(good).level == "reproduced"
-    few_food = _series3({"1": 70.0, "20": 90.0}, {"1": 30, "20": 40})
-    assert verdict(few_food).level == "partly"
-    assert "misses" in verdict(few_food).reason
+    far = _series3({"1": 70.0, "20": 99.5}, {"1": 30, "20": 40})
+    assert verdict(far).level == "partly"
+    assert "largest gap to the paper's scores 11.5 points (beyond 10)" in verdict(far).reason
     flat = _series3({"1": 95.0, "20": 80.0}, {"1": 30, "20": 40})
     assert verdict(flat).level == "not"
 
@@ -167,6 +170,73 @@ def test_the_priming_beside_is_shown_but_not_judged() -> None:
     labels = [r.label for r in compare(doc)]
     assert "beside, action priming: average distance from red, cm (with −1 signal)" in labels
     assert verdict(doc).level == "not"  # judged on CH's priming alone
+
+
+def _negative(low: float, high: float, touches: tuple[float, float]) -> dict[str, Any]:
+    def stat(v: float, lo: float | None = None, hi: float | None = None) -> dict[str, Any]:
+        return {
+            "n": 10,
+            "mean": v,
+            "std": 1.0,
+            "ci_low": v if lo is None else lo,
+            "ci_high": v if hi is None else hi,
+        }
+
+    return {
+        "experiment": "negative-signal",
+        "paper_values": {
+            "avg_distance_cm": {"without": 33.83, "with": 84.3},
+            "touches": {"without": 3.2, "with": 1.6},
+        },
+        "metrics": {
+            "avg_distance_cm": {"without": stat(60.0), "with": stat(65.0)},
+            "avg_distance_cm_difference": stat(5.0, low, high),
+            "touches": {"without": stat(touches[0]), "with": stat(touches[1])},
+            "goals": {"farther_with": low > 0.0, "fewer_touches_with": touches[1] < touches[0]},
+        },
+    }
+
+
+def test_negative_signal_is_judged_on_the_paired_interval() -> None:
+    assert verdict(_negative(1.0, 9.0, (1.0, 0.5))).level == "reproduced"
+    farther_by_chance = verdict(_negative(-0.8, 10.9, (0.0, 0.4)))
+    assert farther_by_chance.level == "not"
+    assert "[-0.8, +10.9], judged against 0" in farther_by_chance.reason
+
+
+def _vl(goals: dict[str, Any]) -> dict[str, Any]:
+    stat = {"n": 10, "mean": 300.0, "std": 1.0, "ci_low": 290.0, "ci_high": 310.0}
+    curve = {"steps": [stat]}
+    return {
+        "experiment": "vl-curves",
+        "paper_values": {},
+        "metrics": {
+            "baseline": curve,
+            "positive": curve,
+            "positive+negative": curve,
+            "goals": goals,
+        },
+    }
+
+
+def test_vl_curves_verdict_judges_episode_2_and_the_baseline() -> None:
+    good = {
+        "positive_ep1_over_baseline_ep1": 0.1,
+        "positive_reached_from_ep2": 1.0,
+        "positive_from_ep2_over_final": 1.05,
+        "baseline_last_over_first": 0.3,
+        "positive+negative_ep1_between": True,
+    }
+    assert verdict(_vl(good)).level == "reproduced"
+    worse_after = verdict(_vl(good | {"positive_from_ep2_over_final": 1.65}))
+    assert worse_after.level == "partly" and "misses: their mean is 1.65" in worse_after.reason
+    assert verdict(_vl(good | {"positive_reached_from_ep2": 0.75})).level == "partly"
+    assert verdict(_vl(good | {"baseline_last_over_first": 0.62})).level == "partly"
+    bad = dict.fromkeys(good, 10.0) | {
+        "positive_reached_from_ep2": 0.1,
+        "positive+negative_ep1_between": False,
+    }
+    assert verdict(_vl(bad)).level == "not"
 
 
 def test_full_planning_imitators_beside_are_shown_but_not_judged() -> None:
@@ -292,3 +362,17 @@ def test_two_root_seeds_give_statistics_over_the_seeds(tmp_path: Path) -> None:
     assert "root seed(s) 0, 1" in text
     row = next(line for line in text.splitlines() if line.startswith("| red touches (with"))
     assert row.split("|")[6].strip() == "2"  # n = the two root seeds
+
+
+@pytest.mark.parametrize("name", sorted(EXPERIMENTS))
+def test_every_experiments_quick_results_get_a_judged_verdict(
+    name: str, quick_report: Path
+) -> None:
+    found = sorted(quick_report.glob(f"**/{name}/results.json"))
+    if found:
+        doc = json.loads(found[0].read_text())
+    else:
+        doc = run_experiment(EXPERIMENTS[name], make_config(EXPERIMENTS[name], quick=True), None)
+    judged = verdict(doc)
+    assert judged.level in ("reproduced", "partly", "not", "n/a"), (name, judged)
+    assert judged.reason

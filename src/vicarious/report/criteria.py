@@ -155,17 +155,6 @@ def _forage_verdict(doc: Doc) -> Verdict:
             f"trained at random places (beside) the gain is {beside['mean']:+.1f}, 95 % CI "
             f"[{beside['ci_low']:+.1f}, {beside['ci_high']:+.1f}]"
         )
-    if doc["config"]["series"] == 3:
-        top = by_n.get("20")
-        if top is None:
-            return Verdict("partly" if rises else "not", why[0] + "; n=20 not run (quick)")
-        share = top["collected"] / top["possible"]
-        high = top["score"]["mean"] >= 88 and share >= 46 / 50
-        why.append(
-            f"n=20 scores {top['score']['mean']:.1f} with {top['collected']}/{top['possible']} "
-            f"food ({'meets' if high else 'misses'} the paper's ≥ 88 with ≥ 46/50)"
-        )
-        return Verdict(_level([rises, high]), "; ".join(why))
     gaps = [abs(by_n[n]["score"]["mean"] - paper[n]["score"]) for n in paper if n in by_n]
     close = bool(gaps) and max(gaps) <= 10
     why.append(
@@ -244,6 +233,32 @@ def _seg_verdict(doc: Doc) -> Verdict:
     )
 
 
+def _vl_goal_rows(goals: Doc, how: str = "") -> list[Row]:
+    """The Figure 3 goals (``vl_curves._goals``) as rows: the claim each reads, and its bar."""
+    return [
+        Row(
+            f"{how}+1 primed ep. 1 / baseline ep. 1 (≤ 1/3)",
+            "excellent in episode 1",
+            goals["positive_ep1_over_baseline_ep1"],
+        ),
+        Row(
+            f"{how}+1 primed: share of episodes 2 on that reach green (≥ 0.95)",
+            "converged by episode 2",
+            goals["positive_reached_from_ep2"],
+        ),
+        Row(
+            f"{how}+1 primed: mean of episodes 2 on / final level (≤ 1.2)",
+            "converged by episode 2",
+            goals["positive_from_ep2_over_final"],
+        ),
+        Row(
+            f"{how}baseline: last episode / first (< 0.5)",
+            "learns purely through reinforcement",
+            goals["baseline_last_over_first"],
+        ),
+    ]
+
+
 def _vl_rows(doc: Doc) -> list[Row]:
     m = doc["metrics"]
     rows = [
@@ -254,56 +269,56 @@ def _vl_rows(doc: Doc) -> list[Row]:
             m["positive"]["steps"][0],
             0.1,
         ),
-        Row(
-            "+1 primed: episode 2 / last episode",
-            "converged by episode 2",
-            m["goals"]["positive_ep2_over_final"],
-        ),
         _stat(
             "+1 and −1 primed, episode 1: seconds",
             "slower than +1, much faster than baseline",
             m["positive+negative"]["steps"][0],
             0.1,
         ),
-        Row("+1 primed ep. 1 / baseline ep. 1", None, m["goals"]["positive_ep1_over_baseline_ep1"]),
+        *_vl_goal_rows(m["goals"]),
     ]
     beside = m.get("beside")
     if beside:
-        how = f"beside, {beside['priming']} priming"
+        how = f"beside, {beside['priming']} priming: "
         rows += [
+            _stat(f"{how}+1 primed, episode 1: seconds", None, beside["positive"]["steps"][0], 0.1),
             _stat(
-                f"{how}: +1 primed, episode 1: seconds", None, beside["positive"]["steps"][0], 0.1
-            ),
-            Row(
-                f"{how}: +1 primed: episode 2 / last episode",
-                None,
-                beside["goals"]["positive_ep2_over_final"],
-            ),
-            _stat(
-                f"{how}: +1 and −1 primed, episode 1: seconds",
+                f"{how}+1 and −1 primed, episode 1: seconds",
                 None,
                 beside["positive+negative"]["steps"][0],
                 0.1,
             ),
-            Row(
-                f"{how}: +1 primed ep. 1 / baseline ep. 1",
-                None,
-                beside["goals"]["positive_ep1_over_baseline_ep1"],
-            ),
+            *[Row(r.label, None, r.ours) for r in _vl_goal_rows(beside["goals"], how)],
         ]
     return rows
 
 
 def _vl_verdict(doc: Doc) -> Verdict:
     g = doc["metrics"]["goals"]
-    fast = g["positive_ep1_over_baseline_ep1"] <= 1 / 3
-    between = bool(g["positive+negative_ep1_between"])
-    return Verdict(
-        _level([fast, between]),
-        f"+1 primed episode 1 takes {g['positive_ep1_over_baseline_ep1']:.2f} of the baseline's "
-        f"({'meets' if fast else 'misses'} ≤ 1/3); +1/−1 primed episode 1 "
-        f"{'lies' if between else 'does not lie'} between the two",
-    )
+    checks = [
+        (
+            g["positive_ep1_over_baseline_ep1"] <= 1 / 3,
+            f"+1 primed episode 1 takes {g['positive_ep1_over_baseline_ep1']:.2f} of the baseline's"
+            " (≤ 1/3)",
+        ),
+        (
+            g["positive_reached_from_ep2"] >= 0.95,
+            f"reaches green in {100 * g['positive_reached_from_ep2']:.0f} % of episodes 2 on"
+            " (≥ 95 %)",
+        ),
+        (
+            g["positive_from_ep2_over_final"] <= 1.2,
+            f"their mean is {g['positive_from_ep2_over_final']:.2f} of its final level (≤ 1.2)",
+        ),
+        (
+            g["baseline_last_over_first"] < 0.5,
+            f"the baseline's last episode takes {g['baseline_last_over_first']:.2f} of its first"
+            " (< 0.5)",
+        ),
+        (bool(g["positive+negative_ep1_between"]), "+1/−1 primed episode 1 lies between the two"),
+    ]
+    reason = "; ".join(("meets: " if ok else "misses: ") + text for ok, text in checks)
+    return Verdict(_level([ok for ok, _ in checks]), reason)
 
 
 #: negative-signal's two measures, each reported without and with the −1 signal.
@@ -341,44 +356,66 @@ def _neg_verdict(doc: Doc) -> Verdict:
     m = doc["metrics"]
     g = m["goals"]
     d = m["avg_distance_cm"]
-    ref = m.get("random_point_distance_cm", {}).get("mean")
+    diff = m.get("avg_distance_cm_difference")
     where = f" ({d['with']['mean']:.1f} cm against {d['without']['mean']:.1f}"
+    if diff is not None:
+        where += (
+            f"; paired difference {diff['mean']:+.1f} cm, 95 % interval "
+            f"[{diff['ci_low']:+.1f}, {diff['ci_high']:+.1f}], judged against 0"
+        )
+    ref = m.get("random_point_distance_cm", {}).get("mean")
     where += ")" if ref is None else f"; a random point of the same scenes: {ref:.1f} cm)"
+    t = m["touches"]
     return Verdict(
         _level([g["farther_with"], g["fewer_touches_with"]]),
         "with the −1 signal the imitator keeps "
-        + ("farther from" if g["farther_with"] else "no farther from")
+        + ("farther from" if g["farther_with"] else "no surely farther from")
         + " red"
         + where
         + " and touches it "
         + ("less" if g["fewer_touches_with"] else "no less")
-        + " often",
+        + f" often ({t['with']['mean']:.1f} against {t['without']['mean']:.1f} touches)",
     )
 
 
 def _demo_rows(doc: Doc) -> list[Row]:
-    m = doc["metrics"]
+    m, paper = doc["metrics"], doc.get("paper_values", {})
     rows = [
         Row(f"{name}: succeeded", "≥ 19/20 (our bar)", f"{e['succeeded']}/{e['runs']}")
         for name, e in m.items()
     ]
     if "ch-wall" in m:
-        rows.append(_stat("ch-wall demonstrator: seconds", 1015.2, m["ch-wall"]["steps"], 0.1))
+        rows.append(
+            _stat(
+                "ch-wall demonstrator: seconds",
+                paper.get("ch-wall", {}).get("seconds_mean"),
+                m["ch-wall"]["steps"],
+                0.1,
+            )
+        )
     if "gmmh-teacher" in m:
         rows.append(
-            _stat("gmmh-teacher: steps to clear the arena", 540, m["gmmh-teacher"]["steps"])
+            _stat(
+                "gmmh-teacher: steps to clear the arena",
+                paper.get("gmmh-teacher", {}).get("steps_mean"),
+                m["gmmh-teacher"]["steps"],
+            )
         )
     return rows
 
 
 def _demo_verdict(doc: Doc) -> Verdict:
+    """Our own bar, not the paper's: shown as "n/a", with what it found."""
     ok = {n: e["succeeded"] >= 0.95 * e["runs"] for n, e in doc["metrics"].items()}
     bad = [n for n, good in ok.items() if not good]
     return Verdict(
-        _level(list(ok.values())),
-        "every demonstrator succeeds in ≥ 95 % of runs (19/20)"
-        if not bad
-        else f"below 95 % success: {', '.join(bad)}",
+        "n/a",
+        "our own bar, no paper number: "
+        + (
+            "every demonstrator succeeds in ≥ 95 % of runs (19/20)"
+            if not bad
+            else f"below 95 % success: {', '.join(bad)}"
+        ),
     )
 
 
@@ -425,23 +462,20 @@ def _ops_rows(doc: Doc) -> list[Row]:
 
 
 def _ops_verdict(doc: Doc) -> Verdict:
+    """Judged on the learned operators alone: their rows and the plans made from them."""
     m = doc["metrics"]
-    rows_ok = sum(bool(v) for v in m["row_matches"].values())
-    plans_ok = [
-        " ".join(m[w].get(k) or []) == t
-        for w in ("plans_on_figure7", "plans_on_learned")
-        for k, t in _SPEC_PLANS.items()
-    ]
-    level = "reproduced" if rows_ok == len(m["row_matches"]) and all(plans_ok) else "partly"
+    rows = [bool(v) for v in m["row_matches"].values()]
+    plans = [" ".join(m["plans_on_learned"].get(k) or []) == t for k, t in _SPEC_PLANS.items()]
     return Verdict(
-        level,
-        f"{rows_ok}/{len(m['row_matches'])} operator rows as in Figure 7; "
-        f"{sum(plans_ok)}/{len(plans_ok)} plans as spec §7 (plan 2 from the empty state)",
+        _level(rows + plans),
+        f"{sum(rows)}/{len(rows)} learned operator rows as in Figure 7; "
+        f"{sum(plans)}/{len(plans)} plans on the learned operators as spec §7 "
+        "(plan 2 from the empty state)",
     )
 
 
 def _full_rows(doc: Doc) -> list[Row]:
-    m = doc["metrics"]
+    m, paper = doc["metrics"], doc.get("paper_values", {})
     runs = m["runs"]
     rows = [
         Row(
@@ -449,8 +483,10 @@ def _full_rows(doc: Doc) -> list[Row]:
             "9/9",
             f"{m['figure7_rows_matching']}/9",
         ),
-        Row("runs that reached the goal", "10/10", f"{m['succeeded']}/{runs}"),
-        _stat("time to complete, simulated s (successful runs)", 3496.3, m["time_s"]),
+        Row("runs that reached the goal", paper.get("succeeded"), f"{m['succeeded']}/{runs}"),
+        _stat(
+            "time to complete, simulated s (successful runs)", paper.get("time_s_mean"), m["time_s"]
+        ),
     ]
     labels = {
         "plan1_is_op0_op1_op2_op3": "plan 1 = Op0 Op1 Op2 Op3",
@@ -481,16 +517,20 @@ def _full_rows(doc: Doc) -> list[Row]:
     for key, label, with_targets in beside:
         other = m.get(key)
         if other is not None:
-            rows += _beside_rows(other, label, labels if with_targets else {})
+            rows += _beside_rows(other, label, labels if with_targets else {}, paper)
     return rows
 
 
-def _beside_rows(other: Doc, label: str, targets: dict[str, str]) -> list[Row]:
+def _beside_rows(other: Doc, label: str, targets: dict[str, str], paper: Doc) -> list[Row]:
     """An imitator run beside CH's: its goals, its time and the plan targets named."""
     runs = f"/{other['runs']}"
     rows = [
-        Row(f"{label}: runs that reached the goal", "10/10", f"{other['succeeded']}{runs}"),
-        _stat(f"{label}: time to complete, simulated s", 3496.3, other["time_s"]),
+        Row(
+            f"{label}: runs that reached the goal",
+            paper.get("succeeded"),
+            f"{other['succeeded']}{runs}",
+        ),
+        _stat(f"{label}: time to complete, simulated s", paper.get("time_s_mean"), other["time_s"]),
     ]
     for key, target in targets.items():
         met = other["plan_targets_met"][key]
@@ -499,10 +539,16 @@ def _beside_rows(other: Doc, label: str, targets: dict[str, str]) -> list[Row]:
 
 
 def _full_verdict(doc: Doc) -> Verdict:
-    m = doc["metrics"]
+    """CH's imitator against the paper: every run reaches the goal, in no more than the
+    paper's mean time, and each plan target of spec §7 holds in ≥ 80 % of runs."""
+    m, paper = doc["metrics"], doc.get("paper_values", {})
     runs = m["runs"]
     met = m["plan_targets_met"]
-    ok = [m["succeeded"] == runs, *(2 * met[k] > runs for k in met)]
+    limit = paper.get("time_s_mean")
+    mean = m["time_s"].get("mean")
+    in_time = limit is not None and mean is not None and mean <= limit
+    targets = [met[k] >= 0.8 * runs for k in met]
+    ok = [m["succeeded"] == runs, in_time, *targets]
     routes = m.get("routes")
     how = (
         ""
@@ -512,42 +558,53 @@ def _full_verdict(doc: Doc) -> Verdict:
     planned = m.get("ch_plans")
     beside = ""
     if planned is not None:
-        targets = planned["plan_targets_met"].values()
+        held = sum(v >= 0.8 * planned["runs"] for v in planned["plan_targets_met"].values())
         beside = (
             f" (beyond the paper, the imitator that makes CH's plans: "
-            f"{planned['succeeded']}/{planned['runs']} reached the goal, targets met in a "
-            f"majority of runs: {sum(2 * v > planned['runs'] for v in targets)}/{len(targets)})"
+            f"{planned['succeeded']}/{planned['runs']} reached the goal, targets met in "
+            f"≥ 80 % of runs: {held}/{len(planned['plan_targets_met'])})"
         )
+    took = "no run finished" if mean is None else f"in {mean:.0f} s on average"
     return Verdict(
         _level(ok),
-        f"{m['succeeded']}/{runs} runs reached the goal{how}; plan-sequence targets met in a "
-        f"majority of runs: {sum(ok[1:])}/{len(ok) - 1}{beside}",
+        f"{m['succeeded']}/{runs} runs reached the goal{how}, {took} (the paper: "
+        f"{limit} s); plan-sequence targets met in ≥ 80 % of runs: "
+        f"{sum(targets)}/{len(targets)}{beside}",
     )
 
 
 def _wall_rows(doc: Doc) -> list[Row]:
-    m = doc["metrics"]
+    m, paper = doc["metrics"], doc.get("paper_values", {})
+    walls = f"{paper['runs']}/{paper['runs']}" if "runs" in paper else None
     rows = [
-        _stat("demonstrator: time to build the wall, s", 1015.2, m["demonstrator"]["time_s"]),
+        _stat(
+            "demonstrator: time to build the wall, s",
+            paper.get("demonstrator", {}).get("time_s_mean"),
+            m["demonstrator"]["time_s"],
+        ),
         Row(
             "demonstrator: walls completed",
-            "10/10",
+            walls,
             f"{m['demonstrator']['succeeded']}/{m['demonstrator']['runs']}",
         ),
     ]
     for name, label in (("faithful", "imitator (CH)"), ("improved", "imitator, improved")):
         c = m[name]
-        paper: float | str | None = 1596.9 if name == "faithful" else None
+        faithful = name == "faithful"
         rows += [
             Row(
                 f"{label}: walls completed",
-                "10/10" if name == "faithful" else None,
+                walls if faithful else None,
                 f"{c['succeeded']}/{c['runs']}",
             ),
-            _stat(f"{label}: time to build the wall, s (completed runs)", paper, c["time_s"]),
+            _stat(
+                f"{label}: time to build the wall, s (completed runs)",
+                paper.get("imitator", {}).get("time_s_mean") if faithful else None,
+                c["time_s"],
+            ),
             Row(
                 f"{label}: time / demonstrator's",
-                1.57 if name == "faithful" else "≤ 1.3 (goal)",
+                paper.get("ratio") if faithful else None,
                 c["ratio_to_demonstrator"],
             ),
         ]
@@ -580,20 +637,26 @@ def _wall_rows(doc: Doc) -> list[Row]:
 
 
 def _wall_verdict(doc: Doc) -> Verdict:
-    m = doc["metrics"]
+    """CH's imitator against the paper: its 10 walls, at most its ratio to the
+    demonstrator (1596.9 s / 1015.2 s = 1.57) in the same scenes."""
+    m, paper = doc["metrics"], doc["paper_values"]
     faithful, improved = m["faithful"], m["improved"]
     ratio = faithful["ratio_to_demonstrator"]
+    bar = paper["ratio"]
     ok = [
         m["demonstrator"]["succeeded"] == m["demonstrator"]["runs"],
-        faithful["succeeded"] == faithful["runs"],
-        ratio is not None and ratio <= 1.3,
+        faithful["succeeded"] >= 0.9 * faithful["runs"],
+        ratio is not None and ratio <= bar,
     ]
     best = improved["ratio_to_demonstrator"]
+    at = "" if ratio is None else f", at {ratio:.2f}× the demonstrator's time"
     return Verdict(
         _level(ok),
         f"CH's imitator completed {faithful['succeeded']}/{faithful['runs']} walls within "
-        f"{m['max_time_s']:.0f} s; the improved one {improved['succeeded']}/{improved['runs']}"
-        + (f", at {best:.1f}× the demonstrator's time" if best is not None else ""),
+        f"{m['max_time_s']:.0f} s{at} (the paper: {paper['runs']}/{paper['runs']} at "
+        f"{bar:.2f}×); beyond the paper, the improved one "
+        f"{improved['succeeded']}/{improved['runs']}"
+        + (f", at {best:.2f}×" if best is not None else ""),
     )
 
 

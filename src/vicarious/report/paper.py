@@ -49,23 +49,26 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "to its change mode. tango and the ruptures baselines do not.",
     ),
     (
-        "Vicarious learning decides once a second (CH Figs. 3-4)",
-        "CH gives no control rate. Our imitator holds each chosen action for 10 world steps "
-        "(1 s: a 60° turn is one sector of the sector input, forward is 4 cm), so γ = 0.8 "
-        "per decision spans the arena. Episodes are capped at 300 simulated seconds and a "
-        "run is 10 episodes (Fig. 3) or 7 (Fig. 4).",
+        "Vicarious learning: the module's input, features and control rate (CH Figs. 3-4)",
+        "CH gives no control rate, no grading of the sector input and no constant term. "
+        "Our imitator holds each chosen action for 0.5 s (a 30° turn, 2 cm forward); each "
+        "sector entry is 1 − d/R for the nearest object of its colour there; Q is a linear "
+        "function of the input alone (φ = x); episodes are capped at 600 simulated seconds, "
+        "and a run is 10 episodes (Fig. 3) or 7 (Fig. 4). With binary sectors and φ = [1, x] "
+        "the primed module got worse after its first episode: the constant feature carried "
+        "the credit of driving at green to driving forward everywhere "
+        "(docs/decisions/vl-learner.md). The old choices stay options.",
     ),
     (
         "Our concrete form of vicarious priming",
         "CH says the eligibility trace is set with the model's input and a reward matching "
-        "the signal is fed in. We apply, for every action (the model's action is not "
-        "observed), one Q(λ) update toward σ at the demonstrator's sector input, then clear "
-        "the trace. One demonstration (bump red, back off, reach green) is watched first. "
-        "Moving every action alike leaves a fresh learner's choices as they were, so the −1 "
-        "signal changes neither distance nor touches here; negative-signal shows beside it "
-        "our 'action' priming, which credits only the action the demonstrator was seen "
-        "taking (CH §3.2: vicarious learning observes 'the actions of and rewards to the "
-        "other agent').",
+        "the signal is fed in, and defines vicarious learning as observing 'both the "
+        "actions of and rewards to the other agent' (CH §3.2). We read the demonstrator's "
+        "action off its motion (a turn, a forward move, a grasp, a release), set that "
+        "action's trace with the demonstrator's input as the imitator senses it, apply one "
+        "Q(λ) update toward σ, then clear the trace. One demonstration (bump red, back off, "
+        "reach green) is watched first. The form that moves every action alike is run beside "
+        "as 'point' priming.",
     ),
     (
         "ε-greedy exploration with ε = 0.1",
