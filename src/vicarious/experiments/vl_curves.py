@@ -406,25 +406,48 @@ def run_task(config: VLCurvesConfig, key: TaskKey) -> dict[str, Any]:
     return {"rows": run_one(config, name, key.seed)}
 
 
-def _figure(curves: dict[str, list[dict[str, float | int]]]) -> Callable[[str], None]:
+def _figure(
+    curves: dict[str, list[dict[str, float | int]]], greedy: dict[str, list[float]]
+) -> Callable[[str], None]:
+    """Learning curves (left) and, where recorded, the greedy episodes' times (right)."""
+
+    def style(name: str) -> dict[str, Any]:
+        # The other priming's curve of a condition: its colour, dashed.
+        base, beside = name.split(" (", maxsplit=1)[0], " (" in name
+        return {"ls": "--" if beside else "-", "color": f"C{list(CONDITIONS).index(base)}"}
+
     def write(path: str) -> None:
         # The object-oriented API draws on the Agg canvas without touching pyplot state.
-        fig = Figure(figsize=(8.0, 4.0))
-        ax = fig.add_subplot()
+        fig = Figure(figsize=(12.0 if greedy else 8.0, 4.0))
+        axes = fig.subplots(1, 2 if greedy else 1, squeeze=False)[0]
+        ax = axes[0]
         for name, rows in curves.items():
             x = np.arange(1, len(rows) + 1)
             mean = np.array([r["mean"] for r in rows]) * WC.DT
             low = np.array([r["ci_low"] for r in rows]) * WC.DT
             high = np.array([r["ci_high"] for r in rows]) * WC.DT
-            # The other priming's curve of a condition: its colour, dashed.
-            base, beside = name.split(" (")[0], " (" in name
-            colour = f"C{list(CONDITIONS).index(base)}"
-            ax.plot(x, mean, marker="o", label=name, ls="--" if beside else "-", color=colour)
-            ax.fill_between(x, low, high, alpha=0.1 if beside else 0.2, color=colour)
+            ax.plot(x, mean, marker="o", label=name, **style(name))
+            ax.fill_between(
+                x, low, high, alpha=0.1 if " (" in name else 0.2, color=style(name)["color"]
+            )
         ax.set_xlabel("episode")
         ax.set_ylabel("seconds to reach green (mean, 95 % CI)")
         ax.set_title("Vicarious learning (CH Fig. 3)")
-        ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        if greedy:
+            right = axes[1]
+            for name, means in greedy.items():
+                right.plot(np.arange(1, len(means) + 1), means, marker="s", **style(name))
+            right.set_xlabel("after learning episode")
+            right.set_ylabel("greedy episode: seconds (mean)")
+            right.set_title("What the module has learnt (ε = 0, no learning)")
+            right.set_ylim(bottom=0.0)
+        axes[-1].legend(
+            [*ax.get_lines()],
+            list(curves),
+            fontsize="small",
+            loc="upper left",
+            bbox_to_anchor=(1.01, 1.0),
+        )
         fig.tight_layout()
         with atomic_path(path) as tmp:
             fig.savefig(tmp, format="png", dpi=120)
@@ -522,14 +545,22 @@ def collect(config: VLCurvesConfig, task_records: list[dict[str, Any]]) -> Exper
                 for e in range(1, config.n_episodes + 1)
             ]
     metrics["goals"] = _goals(metrics)
+    greedy = {
+        name: metrics[name]["greedy_seconds_mean"]
+        for name in by_condition
+        if "greedy_seconds_mean" in metrics[name]
+    }
     beside = beside_priming(config.priming, config.beside)
     if beside is not None:
         other = {name: metrics.pop(f"{name}/{beside}") for name in PRIMED}
         other["goals"] = _goals({"baseline": metrics["baseline"], **other})
         metrics["beside"] = {"priming": beside, **other}
-        curves = {
-            (f"{n.split('/')[0]} ({beside})" if "/" in n else n): c for n, c in curves.items()
-        }
+
+        def label(n: str) -> str:
+            return f"{n.split('/', maxsplit=1)[0]} ({beside})" if "/" in n else n
+
+        curves = {label(n): c for n, c in curves.items()}
+        greedy = {label(n): g for n, g in greedy.items()}
     paper = {
         "summary": "positive-primed: excellent in episode 1, converged by episode 2; "
         "positive+negative: slower, but much faster than the baseline (CH Fig. 3, 10 runs)"
@@ -538,7 +569,7 @@ def collect(config: VLCurvesConfig, task_records: list[dict[str, Any]]) -> Exper
         metrics=metrics,
         paper_values=paper,
         records=records,
-        figures={"vl_curves.png": _figure(curves)},
+        figures={"vl_curves.png": _figure(curves, greedy)},
     )
 
 
