@@ -13,8 +13,8 @@ from vicarious.planning import SEARCHES, STRONGEST, load_pddl
 
 NAME = "planning"
 
-#: The standard tasks (spec §7 [B]; ../shared/data/pddl/README.md).
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data" / "pddl"
+#: The standard tasks (spec §7 [B]; data/pddl/README.md).
+DATA = Path(__file__).resolve().parents[1] / "data" / "pddl"
 TASKS = [("blocks", k) for k in range(1, 13)] + [("gripper", k) for k in range(1, 5)]
 QUICK_TASKS = [("blocks", 1), ("blocks", 2), ("blocks", 3), ("gripper", 1)]
 #: The issue's bar: every task within 60 s.

@@ -10,7 +10,7 @@ from vicarious.behaviours import scenario, scenario_seeds
 from vicarious.cli import main
 from vicarious.demonstration import record, save_trace
 
-DATA = Path(__file__).resolve().parents[3] / "shared" / "data" / "pddl"
+DATA = Path(__file__).resolve().parents[2] / "data" / "pddl"
 BLOCKS = DATA / "blocks" / "domain.pddl"
 
 

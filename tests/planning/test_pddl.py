@@ -22,7 +22,7 @@ from vicarious.planning import (
     search,
 )
 
-DATA = Path(__file__).resolve().parents[3] / "shared" / "data" / "pddl"
+DATA = Path(__file__).resolve().parents[2] / "data" / "pddl"
 GOAL = {"Near-GreenBlue-Collection"}
 SMALL = [("blocks", 1), ("blocks", 2), ("blocks", 3), ("gripper", 1)]
 ALL = [("blocks", k) for k in range(1, 13)] + [("gripper", k) for k in range(1, 5)]

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
 import re
 import shutil
 import subprocess
@@ -23,22 +22,11 @@ _PROBE = (
 
 
 def _chromium() -> str:
-    """The Chromium binary; installed from Debian's packages when absent (as root)."""
+    """The Chromium binary on PATH; the test is skipped without one (a test installs
+    nothing: `.ci/run` installs the browser as a set-up step of its own)."""
     found = shutil.which("chromium") or shutil.which("chromium-browser")
-    if found:
-        return found
-    if os.geteuid() != 0 or shutil.which("apt-get") is None:
-        pytest.skip("chromium is not installed and cannot be installed (needs root and apt-get)")
-    for cmd in (["apt-get", "update"], ["apt-get", "install", "-y", "chromium"]):
-        try:
-            done = subprocess.run(cmd, capture_output=True, text=True, timeout=900, check=False)
-        except subprocess.TimeoutExpired:
-            pytest.skip(f"installing chromium timed out at `{' '.join(cmd)}`")
-        if done.returncode != 0:
-            pytest.skip(f"cannot install chromium: `{' '.join(cmd)}` failed: {done.stderr[-300:]}")
-    found = shutil.which("chromium")
     if not found:
-        pytest.skip("apt-get installed chromium but no `chromium` is on PATH")
+        pytest.skip("no chromium on PATH (`apt-get install chromium` to run this test)")
     return found
 
 
