@@ -89,6 +89,32 @@ def test_unwritable_output_is_an_error_not_a_traceback(tmp_path: Path) -> None:
     assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
 
 
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["demo", "--out", "{file}"],
+        ["forage", "train", "--episodes", "1", "--out", "{file}"],
+        ["reproduce", "--quick", "--no-progress", "--only", "world-crossing", "--out", "{file}"],
+        ["learn", "{recording}", "--out", "{file}/ops"],
+    ],
+    ids=["demo", "forage-train", "reproduce", "learn"],
+)
+def test_an_output_path_that_cannot_be_made_is_one_line_status_2(
+    command: list[str], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    recording = tmp_path / "rec"
+    if "{recording}" in command:
+        assert main(["record", "ch-demo1", "--seed", "0", "--out", str(recording)]) == 0
+    capsys.readouterr()
+    argv = [a.format(file=blocker, recording=recording) for a in command]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and str(blocker) in err and "cannot use" in err
+    assert blocker.read_text() == "x"  # nothing written over it
+
+
 def test_negative_seeds_and_usage_errors_are_one_line_status_2(
     capsys: pytest.CaptureFixture[str],
 ) -> None:

@@ -73,6 +73,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         # nothing of the project); at the command line all bad input looks the same.
         print(f"vicarious: error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:
+        # A path that cannot be read or written (an existing file where a folder must go,
+        # no permission, a full disk): the file and the reason, not a traceback.
+        where = f" {exc.filename!r}" if exc.filename is not None else ""
+        print(f"vicarious: error: cannot use{where}: {exc.strerror or exc}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("vicarious: interrupted", file=sys.stderr)
         return 130
