@@ -10,6 +10,8 @@ from pathlib import Path
 import pytest
 
 from vicarious.cli import main
+from vicarious.experiments import EXPERIMENTS, make_config
+from vicarious.experiments.results import run_experiment
 
 
 def test_list_names_every_experiment(capsys: pytest.CaptureFixture[str]) -> None:
@@ -22,6 +24,31 @@ def test_run_quick_writes_results(tmp_path: Path, capsys: pytest.CaptureFixture[
     doc = json.loads((tmp_path / "world-crossing" / "results.json").read_text())
     assert doc["config"]["seed"] == 3
     assert "wrote" in capsys.readouterr().out
+
+
+def test_run_prints_a_summary_or_with_json_the_metrics(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    args = ["run", "negative-signal", "--quick", "--no-progress", "--out", str(tmp_path)]
+    assert main(args) == 0
+    out = capsys.readouterr().out
+    doc = json.loads((tmp_path / "negative-signal" / "results.json").read_text())
+    assert out.splitlines()[1].startswith("verdict: ")
+    assert "average distance from red, cm (with −1 signal)" in out and "84.3" in out
+    assert '"avg_distance_cm"' not in out  # no raw JSON by default
+    assert main([*args, "--json"]) == 0
+    out = capsys.readouterr().out
+    assert '"avg_distance_cm"' in out and "verdict: " not in out
+    again = json.loads((tmp_path / "negative-signal" / "results.json").read_text())
+    assert again["metrics"] == doc["metrics"]
+
+
+def test_a_progress_bar_leaves_the_results_as_they_were() -> None:
+    exp = EXPERIMENTS["vl-curves"]
+    config = make_config(exp, quick=True, seed=4)
+    with_bar = run_experiment(exp, config, None, progress=True)
+    without = run_experiment(exp, config, None)
+    assert with_bar["metrics"] == without["metrics"]
 
 
 def test_run_sets_config_fields(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -12,6 +13,8 @@ from vicarious.cli._args import config_setting, seed
 from vicarious.errors import VicariousError
 from vicarious.experiments import EXPERIMENTS, make_config, run_experiment
 from vicarious.experiments.demo import run_demo
+from vicarious.report import compare, verdict
+from vicarious.report.render import fmt
 
 __all__ = ["add_commands"]
 
@@ -33,6 +36,10 @@ def add_commands(sub: Any) -> None:
         metavar="NAME=VALUE",
         help="set a config field, e.g. --set runs=3 (repeatable; see the config in results.json)",
     )
+    run.add_argument(
+        "--json", action="store_true", help="print the whole metrics as JSON, not a summary"
+    )
+    run.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     run.set_defaults(handler=_run)
 
     demo = sub.add_parser("demo", help="robots in each arena, every demonstrator recorded")
@@ -60,13 +67,38 @@ def _run(args: argparse.Namespace) -> None:
         name, value = config_setting(f"run {exp.name}", exp.config_type, item)
         overrides[name] = value
     config = make_config(exp, **overrides)
-    doc = run_experiment(exp, config, args.out)
+    progress = not args.no_progress and sys.stderr.isatty()
+    doc = run_experiment(exp, config, args.out, progress=progress)
     print(f"{exp.name}: {exp.paper}")
-    print(f"config: {json.dumps(dataclasses.asdict(config))}")
-    print(json.dumps(doc["metrics"], indent=2))
-    if doc["paper_values"]:
-        print(f"paper: {json.dumps(doc['paper_values'])}")
+    if args.json:
+        print(f"config: {json.dumps(dataclasses.asdict(config))}")
+        print(json.dumps(doc["metrics"], indent=2))
+        if doc["paper_values"]:
+            print(f"paper: {json.dumps(doc['paper_values'])}")
+    else:
+        print(_summary(doc))
     print(f"wrote {args.out / exp.name / 'results.json'} ({doc['runtime_s']:.1f} s)")
+
+
+#: Rows of the comparison with the paper that the summary prints at most.
+SUMMARY_ROWS = 12
+
+
+def _summary(doc: dict[str, Any]) -> str:
+    """The verdict and the first rows of the comparison with the paper, as text."""
+    judged = verdict(doc)
+    rows = compare(doc)
+    lines = [f"verdict: {judged.level} — {judged.reason}"]
+    if rows:
+        width = min(60, max(len(r.label) for r in rows[:SUMMARY_ROWS]))
+        lines.append(f"  {'quantity':<{width}}  {'ours':>10}  paper")
+        for row in rows[:SUMMARY_ROWS]:
+            label = row.label if len(row.label) <= width else row.label[: width - 1] + "…"
+            paper, ours = fmt(row.paper), fmt(row.ours)
+            lines.append(f"  {label:<{width}}  {ours:>10}  {paper}")
+        if len(rows) > SUMMARY_ROWS:
+            lines.append(f"  … {len(rows) - SUMMARY_ROWS} more rows in the report (--json: all)")
+    return "\n".join(lines)
 
 
 def _demo(args: argparse.Namespace) -> None:

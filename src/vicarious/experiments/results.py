@@ -5,9 +5,12 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import sys
 import time
 from pathlib import Path
 from typing import Any
+
+from tqdm import tqdm
 
 from vicarious import __version__
 from vicarious.errors import VicariousError
@@ -33,14 +36,42 @@ def to_json(value: Any) -> Any:
     return value
 
 
-def run_experiment(experiment: Experiment, config: Any, out: Path | None) -> dict[str, Any]:
+def _run_with_progress(experiment: Experiment, config: Any) -> ExperimentResult:
+    """``experiment.run(config)`` task by task, with a progress bar over the tasks on stderr.
+
+    The registry's contract makes this the same result: ``run(config)`` equals
+    ``collect(config, [run_task(config, k) for k in tasks(config)])``.
+    """
+    assert experiment.tasks and experiment.run_task and experiment.collect  # split
+    keys = experiment.tasks(config)
+    records = [
+        experiment.run_task(config, key)
+        for key in tqdm(keys, desc=experiment.name, unit="run", file=sys.stderr, leave=False)
+    ]
+    return experiment.collect(config, records)
+
+
+def run_experiment(
+    experiment: Experiment, config: Any, out: Path | None, progress: bool = False
+) -> dict[str, Any]:
     """Run ``experiment`` with ``config``; write ``out/NAME/`` when ``out`` is given.
+
+    Args:
+        experiment: What to run.
+        config: Its settings.
+        out: The folder to write ``NAME/results.json`` (and the rest) into, or None.
+        progress: A progress bar over the experiment's tasks on stderr (experiments
+            that split their work into tasks; the others run as one).
 
     Returns:
         The results document (what ``results.json`` holds).
     """
     start = time.perf_counter()
-    result: ExperimentResult = experiment.run(config)
+    result: ExperimentResult = (
+        _run_with_progress(experiment, config)
+        if progress and experiment.split
+        else experiment.run(config)
+    )
     runtime = time.perf_counter() - start
     document: dict[str, Any] = to_json(
         {
