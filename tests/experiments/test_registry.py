@@ -10,6 +10,7 @@ import pytest
 
 from vicarious.errors import ConfigError
 from vicarious.experiments import EXPERIMENTS, Experiment, make_config, register, run_experiment
+from vicarious.experiments.base import scaled_config
 
 REQUIRED = {"experiment", "paper", "config", "metrics", "paper_values", "runtime_s"}
 
@@ -34,6 +35,33 @@ def test_quick_run_writes_the_schema(name: str, tmp_path: Path) -> None:
     assert written["config"]["quick"] is True
     records = (tmp_path / name / "records.jsonl").read_text().splitlines()
     assert all({"condition", "seed"} <= set(json.loads(line)) for line in records)
+
+
+#: Experiments whose quick flag changes only config fields (segmentation's also shortens
+#: its streams, which no field says, so its config keeps ``quick: true`` for that).
+FIELDS_ONLY = ["ch-planning-operators", "negative-signal", "vl-curves", "world-crossing"]
+
+
+@pytest.mark.parametrize("name", FIELDS_ONLY)
+def test_a_quick_results_config_is_the_run_that_was_done(name: str) -> None:
+    exp = EXPERIMENTS[name]
+    doc = run_experiment(exp, make_config(exp, quick=True), None)
+    values = {k: tuple(v) if isinstance(v, list) else v for k, v in doc["config"].items()}
+    again = run_experiment(exp, make_config(exp, **(values | {"quick": False})), None)
+    assert again["metrics"] == doc["metrics"]
+
+
+def test_quick_settings_are_written_as_used() -> None:
+    for name, used in (
+        ("vl-curves", {"runs": 2, "episodes": 3}),
+        ("wall-building", {"runs": 1, "max_time": 3600.0}),
+        ("full-planning", {"runs": 2, "max_time": 3600.0}),
+        ("segmentation", {"streams": 1, "quick": True}),
+    ):
+        exp = EXPERIMENTS[name]
+        config = dataclasses.asdict(scaled_config(make_config(exp, quick=True)))
+        assert {k: config[k] for k in used} == used, name
+        assert scaled_config(make_config(exp)) == make_config(exp)  # full size unchanged
 
 
 def test_unknown_config_field_is_named() -> None:

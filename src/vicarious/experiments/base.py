@@ -16,6 +16,7 @@ __all__ = [
     "TaskKey",
     "make_config",
     "register",
+    "scaled_config",
 ]
 
 
@@ -112,6 +113,16 @@ def register(experiment: Experiment) -> Experiment:
         )
     EXPERIMENTS[experiment.name] = experiment
     return experiment
+
+
+def scaled_config(config: Any) -> Any:
+    """``config`` as run: after its quick flag (its ``scaled()``), where it has one.
+
+    ``results.json`` records this, so that the config describes the run that was done
+    (``quick: true`` stays, for what no field says, such as a shorter stream).
+    """
+    scaled = getattr(config, "scaled", None)
+    return scaled() if callable(scaled) else config
 
 
 def make_config(experiment: Experiment, **overrides: Any) -> Any:

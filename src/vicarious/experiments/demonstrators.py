@@ -6,8 +6,9 @@ GMMH §7 — the teacher needed 540 steps on average to clear the arena of 2 foo
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Self
 
 import numpy as np
 
@@ -40,6 +41,10 @@ class DemonstratorsConfig:
     def n_runs(self) -> int:
         """Runs per scenario after the quick flag."""
         return min(self.runs, 3) if self.quick else self.runs
+
+    def scaled(self) -> Self:
+        """The config after the quick flag: the fields hold what the run used."""
+        return dataclasses.replace(self, runs=self.n_runs)
 
 
 def run_demonstration(

@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Any, Protocol, Self
 
 import numpy as np
 
@@ -152,6 +152,14 @@ class FullPlanningConfig:
     def n_runs(self) -> int:
         """Runs after the quick flag."""
         return min(self.runs, 2) if self.quick else self.runs
+
+    def scaled(self) -> Self:
+        """The config after the quick flag: the fields hold what the run used."""
+        return dataclasses.replace(
+            self,
+            runs=self.n_runs,
+            max_time=min(self.max_time, 3600.0) if self.quick else self.max_time,
+        )
 
     def rules(self) -> StepRules:
         """What runs around each step's module under these settings (all off: CH)."""

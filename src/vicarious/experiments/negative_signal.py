@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Self
 
 import numpy as np
 
@@ -68,6 +69,11 @@ class NegativeSignalConfig:
     beside: str | None = "point"
     """Also run both imitators with this priming on the same runs and scenes, reported
     under ``metrics["beside"]``; None runs ``priming`` alone."""
+
+    def scaled(self) -> Self:
+        """The config after the quick flag: the fields hold what the run used."""
+        n_runs, n_episodes = _sizes(self)
+        return dataclasses.replace(self, runs=n_runs, episodes=n_episodes)
 
     def as_vl(self, priming: str | None = None) -> VLCurvesConfig:
         """The same settings in ``vl-curves`` form (with ``priming`` instead, if given)."""

@@ -11,7 +11,7 @@ import dataclasses
 import itertools
 from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Self
 
 from vicarious.behaviours import scenario, scenario_seeds
 from vicarious.demonstration import Trace, record
@@ -80,6 +80,10 @@ class PlanningCHConfig:
     """Shrink the experiment for tests: one recording per demonstrator."""
     recordings: int = 10
     """Recordings per demonstrator (seeds seed … seed + recordings − 1), for row match rates."""
+
+    def scaled(self) -> Self:
+        """The config after the quick flag: the fields hold what the run used."""
+        return dataclasses.replace(self, recordings=1) if self.quick else self
 
 
 def figure7_operators() -> list[Operator]:

@@ -23,7 +23,7 @@ from tqdm import tqdm
 from vicarious import __version__
 from vicarious.errors import ConfigError, DataError
 from vicarious.experiments.backends import check_backend, run_jobs
-from vicarious.experiments.base import EXPERIMENTS, make_config
+from vicarious.experiments.base import EXPERIMENTS, make_config, scaled_config
 from vicarious.experiments.results import RESULTS_SCHEMA_VERSION, to_json, write_results
 from vicarious.experiments.store import STORE_NAME, STORE_VERSION, TaskStore
 from vicarious.experiments.tasks import (
@@ -291,7 +291,7 @@ def finalize(out: Path) -> list[Finalized]:
                     "experiment": name,
                     "paper": exp.paper,
                     "summary": exp.summary,
-                    "config": config_json,
+                    "config": config_to_json(scaled_config(config)),
                     "root_seed": int(root_text),
                     "metrics": result.metrics,
                     "paper_values": result.paper_values,

@@ -14,7 +14,7 @@ from tqdm import tqdm
 
 from vicarious import __version__
 from vicarious.errors import VicariousError
-from vicarious.experiments.base import Experiment, ExperimentResult
+from vicarious.experiments.base import Experiment, ExperimentResult, scaled_config
 from vicarious.fileio import atomic_path, atomic_write_text
 
 __all__ = ["RESULTS_SCHEMA_VERSION", "run_experiment", "to_json", "write_results"]
@@ -77,7 +77,7 @@ def run_experiment(
         {
             "experiment": experiment.name,
             "paper": experiment.paper,
-            "config": dataclasses.asdict(config),
+            "config": dataclasses.asdict(scaled_config(config)),
             "metrics": result.metrics,
             "paper_values": result.paper_values,
             "runtime_s": runtime,

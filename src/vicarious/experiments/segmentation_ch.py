@@ -14,9 +14,10 @@ faithful segmenter's exact recall on Khepera falls short of the paper's.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Self
 
 import numpy as np
 import numpy.typing as npt
@@ -87,6 +88,10 @@ class SegmentationConfig:
     def n_streams(self) -> int:
         """Streams per data set after the quick flag."""
         return 1 if self.quick else self.streams
+
+    def scaled(self) -> Self:
+        """The config after the quick flag: the fields hold what the run used."""
+        return dataclasses.replace(self, streams=self.n_streams)
 
 
 def khepera_stream(seed: int, max_steps: int | None = None) -> Stream:

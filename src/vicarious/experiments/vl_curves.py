@@ -6,7 +6,7 @@ import dataclasses
 from collections import deque
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
-from typing import Any, NamedTuple
+from typing import Any, NamedTuple, Self
 
 import numpy as np
 import numpy.typing as npt
@@ -142,6 +142,10 @@ class VLCurvesConfig:
     def n_episodes(self) -> int:
         """Episodes per run after the quick flag."""
         return min(self.episodes, 3) if self.quick else self.episodes
+
+    def scaled(self) -> Self:
+        """The config after the quick flag: the fields hold what the run used."""
+        return dataclasses.replace(self, runs=self.n_runs, episodes=self.n_episodes)
 
 
 def _touching(world: World, colour: Colour) -> bool:

@@ -26,7 +26,7 @@ import dataclasses
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Self
 
 import numpy as np
 from PIL import Image
@@ -316,6 +316,10 @@ class WallBuildingConfig:
     def cap(self) -> float:
         """The imitator's time cap after the quick flag."""
         return min(self.max_time, 3600.0) if self.quick else self.max_time
+
+    def scaled(self) -> Self:
+        """The config after the quick flag: the fields hold what the run used."""
+        return dataclasses.replace(self, runs=self.n_runs, max_time=self.cap)
 
 
 def _check(config: WallBuildingConfig) -> None:

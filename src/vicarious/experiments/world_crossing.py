@@ -7,9 +7,10 @@ behaviours' fast speed of 40 mm/s, the GMMH arena's 650 mm take about 16 s.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import asdict, dataclass
-from typing import Any
+from typing import Any, Self
 
 import numpy as np
 
@@ -65,6 +66,10 @@ class WorldCrossingConfig:
     def n_runs(self) -> int:
         """Runs per arena after the quick flag."""
         return min(self.runs, 3) if self.quick else self.runs
+
+    def scaled(self) -> Self:
+        """The config after the quick flag: the fields hold what the run used."""
+        return dataclasses.replace(self, runs=self.n_runs)
 
 
 def cross_once(
