@@ -116,30 +116,62 @@ def test_unwritable_output_is_an_error_not_a_traceback(tmp_path: Path) -> None:
     assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
 
 
+PDDL = Path(__file__).resolve().parents[1] / "data" / "pddl" / "blocks"
+
+
 @pytest.mark.parametrize(
-    "command",
+    ("command", "says"),
     [
-        ["demo", "--out", "{file}"],
-        ["forage", "train", "--episodes", "1", "--out", "{file}"],
-        ["reproduce", "--quick", "--no-progress", "--only", "world-crossing", "--out", "{file}"],
-        ["learn", "{recording}", "--out", "{file}/ops"],
+        (
+            ["plan", str(PDDL / "domain.pddl"), str(PDDL / "task01.pddl"), "--out", "{dir}"],
+            "is a folder",
+        ),
+        (["show", "{dir}", "--out", "{dir}"], "is a folder"),
+        (["imitate", "--out", "{dir}/run", "--gif", "{file}/x.gif"], "is a file"),
+        (["segment", "{dir}", "--plot", "{file}/seg.png"], "is a file"),
+        (["run", "world-crossing", "--quick", "--out", "{file}"], "is a file"),
+        (["record", "ch-demo1", "--out", "{file}/rec"], "is a file"),
+        (["demo", "--out", "{file}"], "is a file"),
+        (["forage", "train", "--episodes", "1", "--out", "{file}"], "is a file"),
+        (["reproduce", "--quick", "--no-progress", "--out", "{file}"], "is a file"),
+        (["learn", "{dir}", "--out", "{file}/ops"], "is a file"),
     ],
-    ids=["demo", "forage-train", "reproduce", "learn"],
+    ids=[
+        "plan",
+        "show",
+        "imitate-gif",
+        "segment-plot",
+        "run",
+        "record",
+        "demo",
+        "forage-train",
+        "reproduce",
+        "learn",
+    ],
 )
-def test_an_output_path_that_cannot_be_made_is_one_line_status_2(
-    command: list[str], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+def test_an_output_path_is_checked_before_any_work(
+    command: list[str], says: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     blocker = tmp_path / "file"
     blocker.write_text("x")
-    recording = tmp_path / "rec"
-    if "{recording}" in command:
-        assert main(["record", "ch-demo1", "--seed", "0", "--out", str(recording)]) == 0
-    capsys.readouterr()
-    argv = [a.format(file=blocker, recording=recording) for a in command]
+    argv = [a.format(dir=tmp_path, file=blocker) for a in command]
     assert main(argv) == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and str(blocker) in err and "cannot use" in err
-    assert blocker.read_text() == "x"  # nothing written over it
+    assert err.count("\n") == 1 and says in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["file"]  # nothing written
+
+
+def test_an_os_error_during_a_command_is_one_line_status_2(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    def full_disk(*_: object, **__: object) -> None:
+        raise OSError(28, "No space left on device", str(tmp_path / "results.json"))
+
+    monkeypatch.setattr("vicarious.cli.experiments.run_experiment", full_disk)
+    assert main(["run", "world-crossing", "--quick", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    where = str(tmp_path / "results.json")
+    assert err == f"vicarious: error: cannot use {where!r}: No space left on device\n"
 
 
 def test_negative_seeds_and_usage_errors_are_one_line_status_2(

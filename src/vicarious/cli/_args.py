@@ -5,11 +5,13 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import os
 import typing
+from pathlib import Path
 
 from vicarious.errors import ConfigError
 
-__all__ = ["config_setting", "seed"]
+__all__ = ["config_setting", "output_dir", "output_file", "seed"]
 
 
 def seed(text: str) -> int:
@@ -23,6 +25,48 @@ def seed(text: str) -> int:
     if value < 0:
         raise argparse.ArgumentTypeError(f"a seed must be a whole number ≥ 0, got {value}")
     return value
+
+
+def _writable_place(path: Path) -> None:
+    """Raise ``ArgumentTypeError`` unless ``path`` can be made: its nearest existing
+    ancestor is a folder this process may write into."""
+    for parent in path.absolute().parents:
+        if parent.exists():
+            if not parent.is_dir():
+                raise argparse.ArgumentTypeError(f"{str(path)!r}: {str(parent)!r} is a file")
+            if not os.access(parent, os.W_OK | os.X_OK):
+                raise argparse.ArgumentTypeError(f"{str(path)!r}: cannot write in {str(parent)!r}")
+            return
+
+
+def output_file(text: str) -> Path:
+    """A file to write: checked when the command line is read, before any work.
+
+    Not an existing folder, and in a place that can be made and written.
+    """
+    path = Path(text)
+    if path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text!r} is a folder; give the file to write")
+    if path.exists() and not os.access(path, os.W_OK):
+        raise argparse.ArgumentTypeError(f"{text!r} cannot be written")
+    _writable_place(path)
+    return path
+
+
+def output_dir(text: str) -> Path:
+    """A folder to write into: checked when the command line is read, before any work.
+
+    Not an existing file, and either writable or in a place where it can be made.
+    """
+    path = Path(text)
+    if path.exists() and not path.is_dir():
+        raise argparse.ArgumentTypeError(f"{text!r} is a file; give a folder to write into")
+    if path.is_dir():
+        if not os.access(path, os.W_OK | os.X_OK):
+            raise argparse.ArgumentTypeError(f"cannot write in {text!r}")
+        return path
+    _writable_place(path)
+    return path
 
 
 _KINDS = {"bool": "true or false", "int": "an integer", "float": "a number", "tuple": "a JSON list"}

@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from vicarious.behaviours import SCENARIOS, scenario, scenario_seeds
-from vicarious.cli._args import seed
+from vicarious.cli._args import output_dir, output_file, seed
 from vicarious.demonstration import FPS, animate, annotation, load_trace, record, save_trace
 from vicarious.errors import VicariousError
 from vicarious.execution import event_panel, load_events
@@ -26,7 +26,7 @@ def add_commands(sub: Any) -> None:
     rec.add_argument("scenario", nargs="?", help="scenario name (see `vicarious record --list`)")
     rec.add_argument("--list", action="store_true", help="list the scenarios and exit")
     rec.add_argument("--seed", type=seed, default=0, help="seed of the scene and world (default 0)")
-    rec.add_argument("--out", type=Path, help="directory to write the demonstration to")
+    rec.add_argument("--out", type=output_dir, help="directory to write the demonstration to")
     rec.add_argument("--max-steps", type=int, default=None, help="step cap (default: scenario's)")
     rec.set_defaults(handler=_record)
 
@@ -34,7 +34,7 @@ def add_commands(sub: Any) -> None:
     show.add_argument(
         "demo", type=Path, help="a directory written by `vicarious record` or `vicarious imitate`"
     )
-    show.add_argument("--out", type=Path, required=True, help="the GIF to write")
+    show.add_argument("--out", type=output_file, required=True, help="the GIF to write")
     show.add_argument(
         "--every",
         type=int,

@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from vicarious.cli._args import config_setting, seed
+from vicarious.cli._args import config_setting, output_dir, seed
 from vicarious.errors import VicariousError
 from vicarious.experiments import EXPERIMENTS, make_config, run_experiment
 from vicarious.experiments.demo import run_demo
@@ -28,7 +28,9 @@ def add_commands(sub: Any) -> None:
     run.add_argument("experiment", help="experiment name (see `vicarious list`)")
     run.add_argument("--quick", action="store_true", help="a small version, for a quick look")
     run.add_argument("--seed", type=seed, default=None, help="root seed (default: the config's)")
-    run.add_argument("--out", type=Path, default=Path("runs"), help="output folder (default: runs)")
+    run.add_argument(
+        "--out", type=output_dir, default=Path("runs"), help="output folder (default: runs)"
+    )
     run.add_argument(
         "--set",
         action="append",
@@ -43,7 +45,9 @@ def add_commands(sub: Any) -> None:
     run.set_defaults(handler=_run)
 
     demo = sub.add_parser("demo", help="robots in each arena, every demonstrator recorded")
-    demo.add_argument("--out", type=Path, default=Path("runs/demo"), help="default: runs/demo")
+    demo.add_argument(
+        "--out", type=output_dir, default=Path("runs/demo"), help="default: runs/demo"
+    )
     demo.add_argument("--seed", type=seed, default=0, help="seed of the scenes (default: 0)")
     demo.set_defaults(handler=_demo)
 

@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 
 from vicarious.behaviours import Behaviour
-from vicarious.cli._args import seed
+from vicarious.cli._args import output_dir, seed
 from vicarious.errors import ConfigError
 from vicarious.foraging import (
     PENALTIES,
@@ -43,7 +43,7 @@ def add_commands(sub: Any) -> None:
     train.add_argument("--variant", choices=[v.value for v in StateVariant], default="euclidean")
     train.add_argument("--filtered", action="store_true", help="keep unique vectors only")
     train.add_argument("--seed", type=seed, default=0, help="root seed (default 0)")
-    train.add_argument("--out", type=Path, required=True, help="directory for the files")
+    train.add_argument("--out", type=output_dir, required=True, help="directory for the files")
     train.set_defaults(handler=_train)
 
     recall = fsub.add_parser("recall", help="forage alone with the experience files in DIR...")

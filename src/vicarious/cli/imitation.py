@@ -5,10 +5,9 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import sys
-from pathlib import Path
 from typing import Any
 
-from vicarious.cli._args import config_setting, seed
+from vicarious.cli._args import config_setting, output_dir, output_file, seed
 from vicarious.demonstration import animate, annotation
 from vicarious.errors import ConfigError
 from vicarious.execution import MAX_TIME, event_panel, save_run
@@ -60,7 +59,7 @@ def add_commands(sub: Any) -> None:
         help="wall-building, improved imitator: its modules read "
         "the nearest loose block alone (WallOptions.nearest_block, beyond the paper)",
     )
-    cmd.add_argument("--out", type=Path, required=True, help="run directory to write")
+    cmd.add_argument("--out", type=output_dir, required=True, help="run directory to write")
     cmd.add_argument("--seed", type=seed, default=0, help="the experiment's root seed (default 0)")
     cmd.add_argument(
         "--run", type=int, default=0, help="which of the experiment's runs (default 0)"
@@ -79,7 +78,7 @@ def add_commands(sub: Any) -> None:
         help="set a field of the task's config after the imitator's own settings, e.g. "
         "--set t0=600 (repeatable; the fields of FullPlanningConfig or WallBuildingConfig)",
     )
-    cmd.add_argument("--gif", type=Path, help="also write the animation with its event log")
+    cmd.add_argument("--gif", type=output_file, help="also write the animation with its event log")
     cmd.add_argument("--every", type=int, default=300, help="GIF: every N-th frame (default 300)")
     cmd.set_defaults(handler=_imitate)
 

@@ -6,6 +6,7 @@ import argparse
 from pathlib import Path
 from typing import Any
 
+from vicarious.cli._args import output_dir, output_file
 from vicarious.demonstration import load_trace
 from vicarious.errors import DataError, VicariousError
 from vicarious.experiments.planning_ch import segments_from_trace
@@ -34,7 +35,7 @@ def add_commands(sub: Any) -> None:
     """Add ``learn`` and ``plan`` to the subparsers ``sub``."""
     learn = sub.add_parser("learn", help="learn STRIPS operators from demonstrations (CH §3.3)")
     learn.add_argument("demos", nargs="+", type=Path, metavar="DEMO", help="recorded demos")
-    learn.add_argument("--out", type=Path, required=True, help="directory for domain.pddl …")
+    learn.add_argument("--out", type=output_dir, required=True, help="directory for domain.pddl …")
     learn.add_argument(
         "--method",
         default="signal",
@@ -53,7 +54,7 @@ def add_commands(sub: Any) -> None:
     )
     plan.add_argument("--max-depth", type=int, default=None, help="plan length bound")
     plan.add_argument("--time-limit", type=float, default=None, help="seconds to give up after")
-    plan.add_argument("--out", type=Path, help="write the plan here as well")
+    plan.add_argument("--out", type=output_file, help="write the plan here as well")
     plan.set_defaults(handler=_plan)
 
 

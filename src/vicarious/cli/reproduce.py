@@ -8,6 +8,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+from vicarious.cli._args import output_dir
 from vicarious.experiments.backends import BACKENDS
 from vicarious.experiments.reproduce import ReproduceOptions, finalize, reproduce
 from vicarious.report.build import write_report
@@ -24,7 +25,7 @@ def add_commands(sub: Any) -> None:
         "each finished task is appended to DIR/tasks.jsonl, so a rerun with the same DIR "
         "continues where an interrupted one stopped. Ends by writing DIR/report/.",
     )
-    rep.add_argument("--out", type=Path, required=True, help="output directory")
+    rep.add_argument("--out", type=output_dir, required=True, help="output directory")
     rep.add_argument("--quick", action="store_true", help="each experiment's small version")
     rep.add_argument(
         "--only", nargs="+", default=[], metavar="EXP", help="run only these experiments"

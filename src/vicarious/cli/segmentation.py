@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from vicarious.cli._args import output_file
 from vicarious.demonstration import load_trace
 from vicarious.errors import DataError, VicariousError
 from vicarious.fileio import atomic_path
@@ -30,7 +31,9 @@ def add_commands(sub: Any) -> None:
         choices=list(INDUCED),
         help="segmenter (default rest-change; tango is CH's faithful one)",
     )
-    seg.add_argument("--plot", type=Path, help="write a PNG of the stream and its boundaries")
+    seg.add_argument(
+        "--plot", type=output_file, help="write a PNG of the stream and its boundaries"
+    )
     seg.set_defaults(handler=_segment)
 
 
