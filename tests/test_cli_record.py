@@ -44,6 +44,27 @@ def test_record_twice_same_seed_identical_files(tmp_path: Path) -> None:
     assert trace.seed == 7 and trace.completed and trace.scenario == "ch-demo1"
 
 
+def test_an_existing_recording_is_kept_unless_forced(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "a"
+    assert main(["record", "ch-demo1", "--seed", "7", "--out", str(out)]) == 0
+    before = _files(out)
+    assert main(["record", "ch-demo1", "--seed", "8", "--out", str(out)]) == 2
+    assert "holds a recording; --force replaces it" in capsys.readouterr().err
+    assert _files(out) == before
+    assert main(["record", "ch-demo1", "--seed", "8", "--out", str(out), "--force"]) == 0
+    assert load_trace(out).seed == 8
+
+
+def test_show_writes_only_a_gif(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    demo = tmp_path / "demo"
+    assert main(["record", "ch-demo1", "--out", str(demo)]) == 0
+    assert main(["show", str(demo), "--out", str(tmp_path / "x.png")]) == 2
+    assert "must end in .gif" in capsys.readouterr().err
+    assert not (tmp_path / "x.png").exists()
+
+
 def test_show_writes_an_annotated_gif(tmp_path: Path) -> None:
     demo = tmp_path / "demo"
     assert main(["record", "gmmh-setup-b", "--out", str(demo)]) == 0

@@ -28,6 +28,9 @@ def add_commands(sub: Any) -> None:
     rec.add_argument("--seed", type=seed, default=0, help="seed of the scene and world (default 0)")
     rec.add_argument("--out", type=output_dir, help="directory to write the demonstration to")
     rec.add_argument("--max-steps", type=int, default=None, help="step cap (default: scenario's)")
+    rec.add_argument(
+        "--force", action="store_true", help="replace a recording already in --out (kept otherwise)"
+    )
     rec.set_defaults(handler=_record)
 
     show = sub.add_parser("show", help="animate a recorded demonstration or imitator run as a GIF")
@@ -61,6 +64,8 @@ def _record(args: argparse.Namespace) -> None:
         return
     if args.scenario is None or args.out is None:
         raise VicariousError("record: give a SCENARIO and --out DIR (or --list)")
+    if (args.out / "meta" / "info.json").exists() and not args.force:
+        raise VicariousError(f"record: {str(args.out)!r} holds a recording; --force replaces it")
     sc = scenario(args.scenario)
     max_steps = sc.max_steps if args.max_steps is None else args.max_steps
     rng, world_seed = scenario_seeds(args.seed)
@@ -83,6 +88,8 @@ def _record(args: argparse.Namespace) -> None:
 
 
 def _show(args: argparse.Namespace) -> None:
+    if args.out.suffix.lower() != ".gif":
+        raise VicariousError(f"show: --out {str(args.out)!r} must end in .gif (it writes a GIF)")
     trace = load_trace(args.demo)
     # An imitator run carries its event log: the plan and the latest events are drawn
     # beside each frame (CH §3.6's failures, backtracks and repairs, as they happen).
