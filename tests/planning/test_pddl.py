@@ -132,6 +132,18 @@ def test_malformed_pddl_names_file_and_line(tmp_path: Path) -> None:
         load_pddl(tmp_path / "missing.pddl", problem)
 
 
+def test_a_problem_of_another_domain_and_an_untyped_object_are_named(tmp_path: Path) -> None:
+    domain, problem = _paths("blocks", 1)
+    other = tmp_path / "other.pddl"
+    other.write_text(problem.read_text().replace("(:domain BLOCKS)", "(:domain gripper)"))
+    with pytest.raises(PDDLError, match=r"other\.pddl: its :domain is 'gripper', but .* 'BLOCKS'"):
+        load_pddl(domain, other)
+    untyped = tmp_path / "untyped.pddl"
+    untyped.write_text(problem.read_text().replace("D B A C - block", "D B A C"))
+    with pytest.raises(PDDLError, match=r"untyped\.pddl: 'object' is not declared"):
+        load_pddl(domain, untyped)
+
+
 def test_unsupported_features_are_named(tmp_path: Path) -> None:
     domain, problem = _paths("blocks", 1)
     neg = tmp_path / "neg.pddl"

@@ -207,6 +207,26 @@ def _read(path: Path) -> str:
         raise PDDLError(f"{path}: not UTF-8 text") from None
 
 
+_DOMAIN_NAME = re.compile(r"\(\s*define\s*\(\s*domain\s+([^\s()]+)", re.IGNORECASE)
+_PROBLEM_DOMAIN = re.compile(r"\(\s*:domain\s+([^\s()]+)", re.IGNORECASE)
+
+
+def _check_domain_names(domain: Path, domain_text: str, problem: Path, problem_text: str) -> None:
+    """A problem names its domain (``(:domain NAME)``); it must be the domain given."""
+    declared, wanted = _DOMAIN_NAME.search(domain_text), _PROBLEM_DOMAIN.search(problem_text)
+    if declared and wanted and declared.group(1).lower() != wanted.group(1).lower():
+        raise PDDLError(
+            f"{problem}: its :domain is {wanted.group(1)!r}, but {domain} defines "
+            f"{declared.group(1)!r}"
+        )
+
+
+def _unknown(path: Path, err: KeyError) -> PDDLError:
+    """A KeyError from the parser: a name it did not find declared."""
+    name = err.args[0] if err.args else err
+    return PDDLError(f"{path}: {name!r} is not declared (an untyped object, or a missing type?)")
+
+
 def _parse(domain: Path, problem: Path) -> Any:
     domain_text, problem_text = _read(domain), _read(problem)
     reader = PDDLReader()
@@ -214,13 +234,18 @@ def _parse(domain: Path, problem: Path) -> Any:
         reader.parse_problem_string(domain_text)
     except pyparsing.ParseBaseException as err:
         raise PDDLError(f"{domain}: line {err.lineno}, column {err.col}: {err.msg}") from None
-    except (SyntaxError, UPException, KeyError, ValueError) as err:
+    except KeyError as err:
+        raise _unknown(domain, err) from None
+    except (SyntaxError, UPException, ValueError) as err:
         raise PDDLError(f"{domain}: {err}") from None
+    _check_domain_names(domain, domain_text, problem, problem_text)
     try:
         return PDDLReader().parse_problem_string(domain_text, problem_text)
     except pyparsing.ParseBaseException as err:
         raise PDDLError(f"{problem}: line {err.lineno}, column {err.col}: {err.msg}") from None
-    except (SyntaxError, UPException, KeyError, ValueError) as err:
+    except KeyError as err:
+        raise _unknown(problem, err) from None
+    except (SyntaxError, UPException, ValueError) as err:
         raise PDDLError(f"{problem}: {err}") from None
 
 
