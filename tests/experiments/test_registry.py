@@ -35,6 +35,9 @@ def test_quick_run_writes_the_schema(name: str, tmp_path: Path) -> None:
     assert written["config"]["quick"] is True
     records = (tmp_path / name / "records.jsonl").read_text().splitlines()
     assert all({"condition", "seed"} <= set(json.loads(line)) for line in records)
+    again = run_experiment(exp, make_config(exp, quick=True), None)
+    # Same seed, same metrics, byte for byte.
+    assert json.dumps(again["metrics"]) == json.dumps(written["metrics"])
 
 
 #: Experiments whose quick flag changes only config fields (segmentation's also shortens

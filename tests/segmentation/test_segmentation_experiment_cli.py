@@ -21,7 +21,8 @@ def test_quick_experiment_shape() -> None:
         for method in ("tango", "rest-change", "normal-change", *BASELINES):
             m = result.metrics[name][method]
             assert set(m["exact"]) == {"precision", "recall"} == set(m["pm2"])
-            assert {"f1_exact", "f1_pm2", "f1_1pct", "time_s"} <= set(m)
+            assert {"f1_exact", "f1_pm2", "f1_1pct"} <= set(m) and "time_s" not in m
+    assert all(r["time_s"] >= 0.0 for r in result.records)  # the clock, in the records
     assert "PROXY" in result.metrics["proxies"]["arm"]
     assert "REAL" in result.metrics["proxies"]["motion"]
     assert result.paper_values["tango"]["khepera"]["exact"]["precision"] == 1.0

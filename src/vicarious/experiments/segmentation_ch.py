@@ -166,7 +166,8 @@ def _summarise(rows: list[dict[str, Any]]) -> dict[str, Any]:
         if key != "1pct":
             out[key] = {"precision": round(100 * p, 2), "recall": round(100 * rec, 2)}
     out.update(f1_exact=f1["exact"], f1_pm2=f1["pm2"], f1_1pct=f1["1pct"])
-    out["time_s"] = round(sum(r["time_s"] for r in rows), 4)
+    # The segmenters' wall times stay in the records (``time_s``): metrics are the same
+    # bit for bit for the same seed, and a clock is not.
     out["n_pred"], out["n_true"] = n_pred, n_true
     return out
 
