@@ -332,7 +332,9 @@ def test_report_shows_every_spec_9_number_in_a_table(quick_report: Path) -> None
 
 def test_report_has_deviations_verdicts_stats_and_figures(quick_report: Path) -> None:
     text = (quick_report / "report" / "REPORT.md").read_text()
-    assert text.index("## Deviations from the papers") < text.index("## Overview")
+    # The verdicts lead; the general deviations close the report.
+    assert text.index("## Overview") < text.index("## Deviations from the papers")
+    assert text.index("## vl-curves") < text.index("## Deviations from the papers")
     assert "Khepera" in text and "proxies" in text and "pauses one frame" in text
     assert "QUICK RUN" in text and "bootstrap" in text
     sections = re.split(r"^## ", text, flags=re.M)

@@ -16,6 +16,8 @@ from vicarious.cli import main
 _PROBE = (
     "<script>window.addEventListener('load',function(){"
     "var r=[].map.call(document.images,function(i){return i.complete&&i.naturalWidth>0});"
+    "var t=document.querySelector('table');var h=t?t.previousElementSibling:null;"
+    "r={images:r,firstTable:h?h.textContent:null};"
     "var d=document.createElement('pre');d.id='imgcheck';d.textContent=JSON.stringify(r);"
     "document.body.appendChild(d);});</script>"
 )
@@ -57,5 +59,7 @@ def test_every_figure_loads_in_headless_chromium(tmp_path: Path) -> None:
     dom = subprocess.run(cmd, capture_output=True, text=True, timeout=120, check=False).stdout
     match = re.search(r'<pre id="imgcheck">([^<]*)</pre>', dom)
     assert match, f"the probe did not run; chromium printed: {dom[:300]}"
-    loaded = json.loads(match.group(1))
+    found = json.loads(match.group(1))
+    loaded = found["images"]
     assert len(loaded) == expected and all(loaded), loaded
+    assert found["firstTable"] == "Overview"  # the verdict table is the first on the page

@@ -76,9 +76,9 @@ def render_markdown(report: Report, path: Path) -> Path:
     """Write ``REPORT.md``; the figures are the PNG files beside it."""
     out: list[str] = [f"# {_TITLE}", ""]
     out += [f"{line}\n" for line in _intro(report)]
-    out += ["## Deviations from the papers", ""]
-    out += [f"- **{title}.** {text}" for title, text in DEVIATIONS]
-    out += ["", "## Overview", "", "| experiment | reproduces | verdict | root seeds | task time |"]
+    # The verdicts first: a reader sees in one screen what holds; the general deviations
+    # from the papers come after the experiments.
+    out += ["## Overview", "", "| experiment | reproduces | verdict | root seeds | task time |"]
     out += ["|---|---|---|---|---|"] + ["| " + " | ".join(r) + " |" for r in _overview(report)]
     out += ["", "## Paper numbers no experiment here reproduces", ""]
     out += ["| result | quantity | paper | ours |", "|---|---|---|---|"]
@@ -95,6 +95,8 @@ def render_markdown(report: Report, path: Path) -> Path:
         out += ["| " + " | ".join(c.replace("|", "/") for c in _cells(r)) + " |" for r in s.rows]
         out += ["", f"**Verdict: {s.verdict.level}** — {s.verdict.reason}.", ""]
         out += [f"![{f.name}]({f.name})" for f in s.figures]
+    out += ["", "## Deviations from the papers", ""]
+    out += [f"- **{title}.** {text}" for title, text in DEVIATIONS]
     atomic_write_text(path, "\n".join(out) + "\n")
     return path
 
@@ -135,9 +137,7 @@ def render_html(report: Report, path: Path) -> Path:
     for i, line in enumerate(_intro(report)):
         cls = " class='banner'" if report.quick and i == 0 else ""
         parts.append(f"<p{cls}>{e(line)}</p>")
-    parts.append("<h2>Deviations from the papers</h2><ul>")
-    parts += [f"<li><b>{e(t)}.</b> {e(x)}</li>" for t, x in DEVIATIONS]
-    parts.append("</ul><h2>Overview</h2>")
+    parts.append("<h2>Overview</h2>")
     parts.append(
         _table(
             ("experiment", "reproduces", "verdict", "root seeds", "task time"), _overview(report)
@@ -162,6 +162,8 @@ def render_html(report: Report, path: Path) -> Path:
             f"{e(s.verdict.reason)}.</p>"
         )
         parts += [_image(f) for f in s.figures]
-    parts.append("</body></html>")
+    parts.append("<h2>Deviations from the papers</h2><ul>")
+    parts += [f"<li><b>{e(t)}.</b> {e(x)}</li>" for t, x in DEVIATIONS]
+    parts.append("</ul></body></html>")
     atomic_write_text(path, "\n".join(parts) + "\n")
     return path
