@@ -9,9 +9,32 @@ from pathlib import Path
 
 import pytest
 
-from vicarious.cli import main
+from vicarious.cli import COMMANDS, main
 from vicarious.experiments import EXPERIMENTS, make_config
 from vicarious.experiments.results import run_experiment
+
+
+def test_help_and_version_import_none_of_the_library() -> None:
+    probe = (
+        "import sys, contextlib, io\n"
+        "from vicarious.cli import main\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        "    assert main(['--help']) == 0 and main(['--version']) == 0\n"
+        "heavy = ('numpy', 'matplotlib', 'unified_planning', 'scipy', 'pyarrow')\n"
+        "print(sorted(m for m in heavy if m in sys.modules))\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", probe], capture_output=True, text=True, check=True, timeout=60
+    )
+    assert done.stdout.strip() == "[]", done.stdout  # start-up pays for nothing else
+
+
+@pytest.mark.parametrize("command", sorted(COMMANDS))
+def test_every_command_is_defined_by_its_module(
+    command: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main([command, "--help"]) == 0
+    assert f"usage: vicarious {command}" in capsys.readouterr().out
 
 
 def test_list_names_every_experiment(capsys: pytest.CaptureFixture[str]) -> None:

@@ -3,36 +3,42 @@
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 from collections.abc import Sequence
 from typing import NoReturn
 
 from vicarious import __version__
-from vicarious.cli import (
-    demonstrations,
-    experiments,
-    foraging,
-    imitation,
-    planning,
-    reproduce,
-    segmentation,
-)
-from vicarious.errors import VicariousError
-from vicarious.planning import PlanningError
-from vicarious.reactive import ReactiveError
-from vicarious.segmentation import SegmentationError
 
-__all__ = ["COMMAND_GROUPS", "main"]
+__all__ = ["COMMANDS", "main"]
 
-#: Modules that add commands; each has ``add_commands(subparsers)`` and sets ``handler``.
-COMMAND_GROUPS = (
-    experiments,
-    demonstrations,
-    foraging,
-    segmentation,
-    planning,
-    imitation,
-    reproduce,
+#: Every command: the module (under ``vicarious.cli``) whose ``add_commands(subparsers)``
+#: defines it, and its one-line help. A command's module, and what it imports, loads
+#: only when that command runs: ``vicarious --help`` and ``--version`` import nothing
+#: of the library.
+COMMANDS: dict[str, tuple[str, str]] = {
+    "list": ("experiments", "list the registered experiments and what each reproduces"),
+    "run": ("experiments", "run one experiment and write DIR/EXPERIMENT/results.json"),
+    "demo": ("experiments", "robots in each arena, every demonstrator recorded"),
+    "record": ("demonstrations", "record a demonstration to DIR (Parquet + meta/info.json)"),
+    "show": ("demonstrations", "animate a recorded demonstration or imitator run as a GIF"),
+    "forage": ("foraging", "GMMH: train experience files, recall with them"),
+    "segment": ("segmentation", "cut a demonstration (DIR) or a CSV stream into steps"),
+    "learn": ("planning", "learn STRIPS operators from demonstrations (CH §3.3)"),
+    "plan": ("planning", "plan for a STRIPS PDDL task by goal regression"),
+    "imitate": ("imitation", "run a CH imitator once and keep the run (draw it with `show`)"),
+    "reproduce": ("reproduce", "run every experiment (resumable) and write DIR/report/index.html"),
+    "report": ("reproduce", "write DIR/report/index.html and REPORT.md from a reproduce run"),
+}
+#: The bad-input exception families, by module: the project's, and the three
+#: stand-alone libraries' own (they import nothing of the project). They are looked up
+#: among the modules already loaded, so that catching them imports nothing: a module
+#: that raised one is loaded.
+_FAMILIES = (
+    ("vicarious.errors", "VicariousError"),
+    ("vicarious.planning.strips", "PlanningError"),
+    ("vicarious.segmentation._checks", "SegmentationError"),
+    ("vicarious.reactive.errors", "ReactiveError"),
 )
 
 
@@ -44,16 +50,35 @@ class _OneLineParser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
-def _parser() -> argparse.ArgumentParser:
+def _command(argv: Sequence[str]) -> str | None:
+    """The command named on the line: its first word that is not an option."""
+    return next((word for word in argv if not word.startswith("-")), None)
+
+
+def _parser(command: str | None) -> argparse.ArgumentParser:
+    """The parser, with ``command``'s module loaded and every other command a name only."""
     parser = _OneLineParser(
         prog="vicarious",
         description="Robots that learn by watching: the CH and GMMH reproductions.",
     )
     parser.add_argument("--version", action="version", version=f"vicarious {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for group in COMMAND_GROUPS:
-        group.add_commands(sub)
+    wanted = COMMANDS[command][0] if command in COMMANDS else None
+    for name, (module, text) in COMMANDS.items():
+        if module != wanted:
+            sub.add_parser(name, help=text)
+    if wanted is not None:
+        importlib.import_module(f"vicarious.cli.{wanted}").add_commands(sub)
     return parser
+
+
+def _bad_input(exc: BaseException) -> bool:
+    """Whether ``exc`` is of one of the bad-input families (``_FAMILIES``)."""
+    for module, name in _FAMILIES:
+        family = getattr(sys.modules.get(module), name, None)
+        if isinstance(family, type) and isinstance(exc, family):
+            return True
+    return False
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -62,26 +87,28 @@ def main(argv: Sequence[str] | None = None) -> int:
     Bad input exits with status 2 and one line on stderr; a command may return another
     status (``vicarious plan`` returns 1 when there is no plan).
     """
+    words = list(sys.argv[1:] if argv is None else argv)
     try:
-        args = _parser().parse_args(argv)
+        args = _parser(_command(words)).parse_args(words)
     except SystemExit as exc:  # --help, --version, or a usage error already printed
         return exc.code if isinstance(exc.code, int) else 2
     try:
         status: int | None = args.handler(args)
-    except (VicariousError, PlanningError, SegmentationError, ReactiveError) as exc:
-        # The three stand-alone libraries have exception families of their own (they import
-        # nothing of the project); at the command line all bad input looks the same.
-        print(f"vicarious: error: {exc}", file=sys.stderr)
-        return 2
-    except OSError as exc:
-        # A path that cannot be read or written (an existing file where a folder must go,
-        # no permission, a full disk): the file and the reason, not a traceback.
-        where = f" {exc.filename!r}" if exc.filename is not None else ""
-        print(f"vicarious: error: cannot use{where}: {exc.strerror or exc}", file=sys.stderr)
-        return 2
     except KeyboardInterrupt:
         print("vicarious: interrupted", file=sys.stderr)
         return 130
+    except Exception as exc:
+        if _bad_input(exc):
+            # At the command line all bad input looks the same, whatever its family.
+            print(f"vicarious: error: {exc}", file=sys.stderr)
+            return 2
+        if isinstance(exc, OSError):
+            # A path that cannot be read or written (an existing file where a folder
+            # must go, no permission, a full disk): the file and the reason.
+            where = f" {exc.filename!r}" if exc.filename is not None else ""
+            print(f"vicarious: error: cannot use{where}: {exc.strerror or exc}", file=sys.stderr)
+            return 2
+        raise
     return status or 0
 
 

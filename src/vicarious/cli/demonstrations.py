@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from vicarious.behaviours import SCENARIOS, scenario, scenario_seeds
+from vicarious.cli import COMMANDS
 from vicarious.cli._args import output_dir, output_file, seed
 from vicarious.demonstration import FPS, animate, annotation, load_trace, record, save_trace
 from vicarious.errors import VicariousError
@@ -22,7 +23,7 @@ MAX_SHOWN = 1000
 
 def add_commands(sub: Any) -> None:
     """Add ``record`` and ``show`` to the subparsers ``sub``."""
-    rec = sub.add_parser("record", help="record a demonstration to DIR (Parquet + meta/info.json)")
+    rec = sub.add_parser("record", help=COMMANDS["record"][1])
     rec.add_argument("scenario", nargs="?", help="scenario name (see `vicarious record --list`)")
     rec.add_argument("--list", action="store_true", help="list the scenarios and exit")
     rec.add_argument("--seed", type=seed, default=0, help="seed of the scene and world (default 0)")
@@ -33,7 +34,7 @@ def add_commands(sub: Any) -> None:
     )
     rec.set_defaults(handler=_record)
 
-    show = sub.add_parser("show", help="animate a recorded demonstration or imitator run as a GIF")
+    show = sub.add_parser("show", help=COMMANDS["show"][1])
     show.add_argument(
         "demo", type=Path, help="a directory written by `vicarious record` or `vicarious imitate`"
     )

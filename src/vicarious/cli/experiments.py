@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from vicarious.cli import COMMANDS
 from vicarious.cli._args import config_setting, output_dir, seed
 from vicarious.errors import VicariousError
 from vicarious.experiments import EXPERIMENTS, make_config, run_experiment
@@ -21,10 +22,10 @@ __all__ = ["add_commands"]
 
 def add_commands(sub: Any) -> None:
     """Add ``list``, ``run`` and ``demo`` to the subparsers ``sub``."""
-    lst = sub.add_parser("list", help="list the registered experiments and what each reproduces")
+    lst = sub.add_parser("list", help=COMMANDS["list"][1])
     lst.set_defaults(handler=_list)
 
-    run = sub.add_parser("run", help="run one experiment and write DIR/EXPERIMENT/results.json")
+    run = sub.add_parser("run", help=COMMANDS["run"][1])
     run.add_argument("experiment", help="experiment name (see `vicarious list`)")
     run.add_argument("--quick", action="store_true", help="a small version, for a quick look")
     run.add_argument("--seed", type=seed, default=None, help="root seed (default: the config's)")
@@ -44,7 +45,7 @@ def add_commands(sub: Any) -> None:
     run.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     run.set_defaults(handler=_run)
 
-    demo = sub.add_parser("demo", help="robots in each arena, every demonstrator recorded")
+    demo = sub.add_parser("demo", help=COMMANDS["demo"][1])
     demo.add_argument(
         "--out", type=output_dir, default=Path("runs/demo"), help="default: runs/demo"
     )

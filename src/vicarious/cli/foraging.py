@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 
 from vicarious.behaviours import Behaviour
+from vicarious.cli import COMMANDS
 from vicarious.cli._args import output_dir, seed
 from vicarious.errors import ConfigError
 from vicarious.foraging import (
@@ -29,7 +30,7 @@ __all__ = ["add_commands"]
 
 def add_commands(sub: Any) -> None:
     """Add ``forage train`` and ``forage recall`` to the subparsers ``sub``."""
-    forage = sub.add_parser("forage", help="GMMH: train experience files, recall with them")
+    forage = sub.add_parser("forage", help=COMMANDS["forage"][1])
     fsub = forage.add_subparsers(dest="forage_command", required=True, metavar="STEP")
 
     train = fsub.add_parser("train", help="record N training episodes as experience files")

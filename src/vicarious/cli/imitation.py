@@ -7,6 +7,7 @@ import dataclasses
 import sys
 from typing import Any
 
+from vicarious.cli import COMMANDS
 from vicarious.cli._args import config_setting, output_dir, output_file, seed
 from vicarious.demonstration import animate, annotation
 from vicarious.errors import ConfigError
@@ -31,7 +32,7 @@ def add_commands(sub: Any) -> None:
     """Add ``imitate`` to the subparsers ``sub``."""
     cmd = sub.add_parser(
         "imitate",
-        help="run a CH imitator once and keep the run (draw it with `show`)",
+        help=COMMANDS["imitate"][1],
     )
     cmd.add_argument(
         "--task",

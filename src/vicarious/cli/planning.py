@@ -6,6 +6,7 @@ import argparse
 from pathlib import Path
 from typing import Any
 
+from vicarious.cli import COMMANDS
 from vicarious.cli._args import output_dir, output_file
 from vicarious.demonstration import load_trace
 from vicarious.errors import DataError, VicariousError
@@ -33,7 +34,7 @@ METHODS = tuple(SEGMENTERS)
 
 def add_commands(sub: Any) -> None:
     """Add ``learn`` and ``plan`` to the subparsers ``sub``."""
-    learn = sub.add_parser("learn", help="learn STRIPS operators from demonstrations (CH §3.3)")
+    learn = sub.add_parser("learn", help=COMMANDS["learn"][1])
     learn.add_argument("demos", nargs="+", type=Path, metavar="DEMO", help="recorded demos")
     learn.add_argument("--out", type=output_dir, required=True, help="directory for domain.pddl …")
     learn.add_argument(
@@ -44,7 +45,7 @@ def add_commands(sub: Any) -> None:
     )
     learn.set_defaults(handler=_learn)
 
-    plan = sub.add_parser("plan", help="plan for a STRIPS PDDL task by goal regression")
+    plan = sub.add_parser("plan", help=COMMANDS["plan"][1])
     plan.add_argument("domain", type=Path, help="the PDDL domain")
     plan.add_argument("problem", type=Path, help="the PDDL problem")
     plan.add_argument(

@@ -8,6 +8,7 @@ import time
 from pathlib import Path
 from typing import Any
 
+from vicarious.cli import COMMANDS
 from vicarious.cli._args import output_dir
 from vicarious.experiments.backends import BACKENDS
 from vicarious.experiments.reproduce import ReproduceOptions, finalize, reproduce
@@ -20,7 +21,7 @@ def add_commands(sub: Any) -> None:
     """Add ``reproduce`` and ``report`` to the subparsers ``sub``."""
     rep = sub.add_parser(
         "reproduce",
-        help="run every experiment (resumable) and write DIR/report/index.html",
+        help=COMMANDS["reproduce"][1],
         description="Run every registered experiment (or those named with --only) as tasks; "
         "each finished task is appended to DIR/tasks.jsonl, so a rerun with the same DIR "
         "continues where an interrupted one stopped. Ends by writing DIR/report/.",
@@ -51,9 +52,7 @@ def add_commands(sub: Any) -> None:
     rep.add_argument("--no-progress", action="store_true", help="no progress bars on stderr")
     rep.set_defaults(handler=_reproduce)
 
-    report = sub.add_parser(
-        "report", help="write DIR/report/index.html and REPORT.md from a reproduce run"
-    )
+    report = sub.add_parser("report", help=COMMANDS["report"][1])
     report.add_argument("dir", type=Path, help="the --out directory of `vicarious reproduce`")
     report.set_defaults(handler=_report)
 

@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from vicarious.cli import COMMANDS
 from vicarious.cli._args import output_file
 from vicarious.demonstration import load_trace
 from vicarious.errors import DataError, VicariousError
@@ -23,7 +24,7 @@ Stream = tuple[npt.NDArray[np.float64], npt.NDArray[np.int64] | None, list[str]]
 
 def add_commands(sub: Any) -> None:
     """Add ``segment`` to the subparsers ``sub``."""
-    seg = sub.add_parser("segment", help="cut a demonstration (DIR) or a CSV stream into steps")
+    seg = sub.add_parser("segment", help=COMMANDS["segment"][1])
     seg.add_argument("source", type=Path, help="a directory from `vicarious record`, or a CSV")
     seg.add_argument(
         "--method",
