@@ -125,13 +125,15 @@ def _read_manifest(out: Path) -> dict[str, Any] | None:
         if (out / STORE_NAME).exists():
             raise DataError(
                 f"{out} has {STORE_NAME} but no {MANIFEST_NAME}: not a run of this version; "
-                "start fresh with --fresh or choose another --out"
+                "start over with `vicarious reproduce --fresh` or choose another --out"
             )
         return None
     try:
         data: dict[str, Any] = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError) as exc:
-        raise DataError(f"{path}: unreadable ({exc}); start fresh with --fresh") from exc
+        raise DataError(
+            f"{path}: unreadable ({exc}); start over with `vicarious reproduce --fresh`"
+        ) from exc
     return data
 
 

@@ -71,7 +71,8 @@ class TaskStore:
                 if not last:
                     raise DataError(
                         f"{self.path}: line {number} is corrupt ({exc}) and is not the last "
-                        "line, so it is not an interrupted write; start fresh with --fresh"
+                        "line, so it is not an interrupted write; start over with "
+                        "`vicarious reproduce --fresh`"
                     ) from exc
                 complete = False
                 ident = None

@@ -469,7 +469,7 @@ def _ops_verdict(doc: Doc) -> Verdict:
     return Verdict(
         _level(rows + plans),
         f"{sum(rows)}/{len(rows)} learned operator rows as in Figure 7; "
-        f"{sum(plans)}/{len(plans)} plans on the learned operators as spec §7 "
+        f"{sum(plans)}/{len(plans)} plans on the learned operators as CH §4.4 describes them "
         "(plan 2 from the empty state)",
     )
 

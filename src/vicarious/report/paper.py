@@ -81,8 +81,8 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
     ),
     (
         "The teacher's decision tree is ours (GMMH Table 1)",
-        "GMMH names the 10 states but gives no tree; spec §3 writes one (thresholds 50 and "
-        "120 mm to food). The score's 'correct' steps are judged by this tree.",
+        "GMMH names the 10 states but gives no tree; we write one (docs/behaviours.md; "
+        "thresholds 50 and 120 mm to food). The score's 'correct' steps are judged by this tree.",
     ),
     (
         "IR obstacle reflex in the travelling behaviours (GMMH)",
@@ -129,7 +129,7 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "CH deletes the effects that did not come true when 'most but not all' did. Our "
         "imitator deletes them only when more than half came true; a step that got nowhere "
         "is retried with its module still learning. Timeouts: 600 s, halved by each new "
-        "effect (spec §7).",
+        "effect (docs/execution.md).",
     ),
     (
         "Demonstrator two's blocked scene",
