@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import numpy as np
+from numbers import Integral
 
 __all__ = [
     "ActionError",
@@ -44,6 +44,7 @@ def check_seed(seed: object, where: str) -> int:
     Raises:
         ConfigError: naming ``where`` and the bad value.
     """
-    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
+    # numpy's integer types register as numbers.Integral, so no numpy import is needed.
+    if isinstance(seed, bool) or not isinstance(seed, Integral) or int(seed) < 0:
         raise ConfigError(f"{where}: seed must be a whole number ≥ 0, got {seed!r}")
     return int(seed)

@@ -126,7 +126,9 @@ def test_malformed_pddl_names_file_and_line(tmp_path: Path) -> None:
             "(holding ?x)))\n\n  (:action put-down", "(holdin ?x)))\n\n  (:action put-down"
         )
     )
-    with pytest.raises(PDDLError, match=r"typo\.pddl: .*holdin.*line: 2\d"):
+    with pytest.raises(
+        PDDLError, match=r"typo\.pddl: line 2\d: predicate 'holdin' is not declared"
+    ):
         load_pddl(typo, problem)
     with pytest.raises(PDDLError, match="cannot read"):
         load_pddl(tmp_path / "missing.pddl", problem)
@@ -136,7 +138,7 @@ def test_a_problem_of_another_domain_and_an_untyped_object_are_named(tmp_path: P
     domain, problem = _paths("blocks", 1)
     other = tmp_path / "other.pddl"
     other.write_text(problem.read_text().replace("(:domain BLOCKS)", "(:domain gripper)"))
-    with pytest.raises(PDDLError, match=r"other\.pddl: its :domain is 'gripper', but .* 'BLOCKS'"):
+    with pytest.raises(PDDLError, match=r"other\.pddl: its :domain is 'gripper', but .* 'blocks'"):
         load_pddl(domain, other)
     untyped = tmp_path / "untyped.pddl"
     untyped.write_text(problem.read_text().replace("D B A C - block", "D B A C"))

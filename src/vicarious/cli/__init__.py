@@ -25,7 +25,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "forage": ("foraging", "GMMH: train experience files, recall with them"),
     "segment": ("segmentation", "cut a demonstration (DIR) or a CSV stream into steps"),
     "learn": ("planning", "learn STRIPS operators from demonstrations (CH §3.3)"),
-    "plan": ("planning", "plan for a STRIPS PDDL task by goal regression"),
+    "plan": ("plan", "plan for a STRIPS PDDL task by goal regression"),
     "imitate": ("imitation", "run a CH imitator once and keep the run (draw it with `show`)"),
     "reproduce": ("reproduce", "run every experiment (resumable) and write DIR/report/index.html"),
     "report": ("reproduce", "write DIR/report/index.html and REPORT.md from a reproduce run"),

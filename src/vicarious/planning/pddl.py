@@ -8,22 +8,18 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import pyparsing
-import unified_planning.model as upm
-from unified_planning.engines import CompilationKind
-from unified_planning.engines.compilers import Grounder
-from unified_planning.engines.plan_validator import SequentialPlanValidator
-from unified_planning.engines.results import ValidationResultStatus
-from unified_planning.exceptions import UPException
-from unified_planning.io import PDDLReader, PDDLWriter
-from unified_planning.plans import ActionInstance, SequentialPlan
-
+from vicarious.planning.reader import read_strips
 from vicarious.planning.strips import Operator, PDDLError, PlanningError, State, Task
+
+# unified-planning is imported where it is used (export, validation): reading a task
+# for the planner does without it (``planning.reader``), and so ``vicarious plan``
+# starts without its engines.
 
 __all__ = [
     "PDDLTask",
     "export_pddl",
     "load_pddl",
+    "load_pddl_unified_planning",
     "parse_plan_text",
     "plan_text",
     "sanitise",
@@ -53,13 +49,24 @@ class PDDLTask:
 
     Attributes:
         task: The grounded task our planners search.
-        problem: The (lifted) unified-planning problem, for its validator.
+        problem: The (lifted) unified-planning problem, for its validator; None for a
+            task read from files until ``validate`` first needs it.
         actions: Each operator's name → (unified-planning action, its object arguments).
+        source: The (domain, problem) files a read task came from.
     """
 
     task: Task
     problem: Any
     actions: dict[str, tuple[Any, tuple[Any, ...]]]
+    source: tuple[Path, Path] | None = None
+
+    def _unified_planning(self) -> tuple[Any, dict[str, tuple[Any, tuple[Any, ...]]]]:
+        """The problem and actions for the validator, read with unified-planning once."""
+        if self.problem is None and self.source is not None:
+            other = load_pddl_unified_planning(*self.source)
+            object.__setattr__(self, "problem", other.problem)
+            object.__setattr__(self, "actions", other.actions)
+        return self.problem, self.actions
 
     def validate(self, plan: Iterable[Operator | str]) -> bool:
         """Whether unified-planning's sequential validator accepts ``plan``.
@@ -67,15 +74,20 @@ class PDDLTask:
         Raises:
             PlanningError: for a step that names no operator of the task.
         """
+        from unified_planning.engines.plan_validator import SequentialPlanValidator
+        from unified_planning.engines.results import ValidationResultStatus
+        from unified_planning.plans import ActionInstance, SequentialPlan
+
+        problem, actions = self._unified_planning()
         steps = []
         for step in plan:
             name = step.name if isinstance(step, Operator) else step
             try:
-                action, args = self.actions[name]
+                action, args = actions[name]
             except KeyError:
                 raise PlanningError(f"{self.task.name}: no action called {name!r}") from None
             steps.append(ActionInstance(action, args))
-        result = SequentialPlanValidator().validate(self.problem, SequentialPlan(steps))
+        result = SequentialPlanValidator().validate(problem, SequentialPlan(steps))
         return bool(result.status == ValidationResultStatus.VALID)
 
     def operators_for(self, names: Iterable[str]) -> list[Operator]:
@@ -137,6 +149,9 @@ def export_pddl(
     Raises:
         PlanningError: when two names sanitise to the same identifier.
     """
+    import unified_planning.model as upm
+    from unified_planning.io import PDDLWriter
+
     init_set, goal_set = frozenset(init), frozenset(goal)
     names: dict[str, str] = {}
     for cond in sorted(init_set | goal_set | frozenset().union(*(o.conditions for o in operators))):
@@ -207,20 +222,6 @@ def _read(path: Path) -> str:
         raise PDDLError(f"{path}: not UTF-8 text") from None
 
 
-_DOMAIN_NAME = re.compile(r"\(\s*define\s*\(\s*domain\s+([^\s()]+)", re.IGNORECASE)
-_PROBLEM_DOMAIN = re.compile(r"\(\s*:domain\s+([^\s()]+)", re.IGNORECASE)
-
-
-def _check_domain_names(domain: Path, domain_text: str, problem: Path, problem_text: str) -> None:
-    """A problem names its domain (``(:domain NAME)``); it must be the domain given."""
-    declared, wanted = _DOMAIN_NAME.search(domain_text), _PROBLEM_DOMAIN.search(problem_text)
-    if declared and wanted and declared.group(1).lower() != wanted.group(1).lower():
-        raise PDDLError(
-            f"{problem}: its :domain is {wanted.group(1)!r}, but {domain} defines "
-            f"{declared.group(1)!r}"
-        )
-
-
 def _unknown(path: Path, err: KeyError) -> PDDLError:
     """A KeyError from the parser: a name it did not find declared."""
     name = err.args[0] if err.args else err
@@ -228,6 +229,10 @@ def _unknown(path: Path, err: KeyError) -> PDDLError:
 
 
 def _parse(domain: Path, problem: Path) -> Any:
+    import pyparsing
+    from unified_planning.exceptions import UPException
+    from unified_planning.io import PDDLReader
+
     domain_text, problem_text = _read(domain), _read(problem)
     reader = PDDLReader()
     try:
@@ -238,7 +243,6 @@ def _parse(domain: Path, problem: Path) -> Any:
         raise _unknown(domain, err) from None
     except (SyntaxError, UPException, ValueError) as err:
         raise PDDLError(f"{domain}: {err}") from None
-    _check_domain_names(domain, domain_text, problem, problem_text)
     try:
         return PDDLReader().parse_problem_string(domain_text, problem_text)
     except pyparsing.ParseBaseException as err:
@@ -271,7 +275,26 @@ def load_pddl(domain: str | Path, problem: str | Path) -> PDDLTask:
     """Read a STRIPS domain and problem and ground them into a ``Task``.
 
     Operators are named ``action arg1 arg2 …`` (PDDL is case-insensitive: lower case)
-    and kept in unified-planning's grounding order; facts are ``predicate arg …``.
+    and kept in unified-planning's grounding order; facts are ``predicate arg …``. The
+    files are read without unified-planning (``planning.reader``); the task's
+    ``validate`` reads them with it when first called.
+
+    Raises:
+        PDDLError: for an unreadable or malformed file (naming the file and the line),
+            an undeclared name, a problem of another domain, or a feature beyond STRIPS
+            with typing (naming the feature).
+        PlanningError: for an empty goal.
+    """
+    domain, problem = Path(domain), Path(problem)
+    task = read_strips(domain, _read(domain), problem, _read(problem))
+    return PDDLTask(task, None, {}, source=(domain, problem))
+
+
+def load_pddl_unified_planning(domain: str | Path, problem: str | Path) -> PDDLTask:
+    """``load_pddl`` through unified-planning's reader and grounder (its validator's form).
+
+    The same task as ``load_pddl`` (tests/planning/test_reader.py), with the lifted
+    problem and each operator's action for unified-planning's validator.
 
     Raises:
         PDDLError: for an unreadable or malformed file (naming the file and, when the
@@ -279,6 +302,11 @@ def load_pddl(domain: str | Path, problem: str | Path) -> PDDLTask:
             (naming the feature).
         PlanningError: for an empty goal.
     """
+    from unified_planning.engines import CompilationKind
+    from unified_planning.engines.compilers import Grounder
+    from unified_planning.exceptions import UPException
+    from unified_planning.plans import ActionInstance
+
     domain, problem = Path(domain), Path(problem)
     lifted = _parse(domain, problem)
     extra = set(lifted.kind.features) - SUPPORTED_FEATURES
