@@ -117,13 +117,13 @@ def _imitate(args: argparse.Namespace) -> None:
             config = ch_plans(config)
         config = dataclasses.replace(config, **settings)  # type: ignore[arg-type]
         outcome, trace = record_imitator_run(config, args.run)
-        what = f"{args.imitator} imitator, {len(outcome.plans)} plans"
+        what = f"{args.imitator} imitator"
         done = "reached the goal"
     path = save_run(trace, outcome.log, args.out)
     status = done if outcome.success else "gave up"
     print(
         f"{args.task} run {args.run} (seed {args.seed}): {status} after {outcome.time:.0f} s "
-        f"simulated, {what}, {len(outcome.log.of('step-failed'))} failed steps"
+        f"simulated, {what}: {outcome.log.summary()}"
     )
     print(f"wrote {path.parent.parent} ({len(trace)} frames)")
     if args.gif is not None:

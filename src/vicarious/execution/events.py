@@ -47,6 +47,12 @@ class EventLog:
         """The plans made, as operator names, in order."""
         return [tuple(e.detail["plan"]) for e in self.of("plan")]
 
+    def summary(self) -> str:
+        """The run in one phrase, as every command prints it: plans, steps, failures."""
+        plans, started = len(self.of("plan")), len(self.of("step-started"))
+        failed = len(self.of("step-failed"))
+        return f"{plans} plans, {started} steps attempted, {failed} failed"
+
     def to_json(self) -> list[dict[str, Any]]:
         """JSON-ready events."""
         return [asdict(e) for e in self.events]

@@ -209,7 +209,7 @@ def _imitator_pass(out: Path, seed: int, traces: dict[str, Trace], max_time: flo
     plans = " | ".join(" ".join(p) for p in distinct_plans(outcome.plans)[:4])
     return [
         f"CH imitator: {status} after {outcome.time:.0f} s simulated, "
-        f"{len(outcome.log.of('step-started'))} steps attempted -> imitator.gif "
+        f"{outcome.log.summary()} -> imitator.gif "
         f"(vicarious show {out / 'imitator'} --out FILE.gif redraws it)",
         f"  plans: {plans}",
     ]
