@@ -19,6 +19,7 @@ from vicarious.execution import (
     load_events,
     save_run,
 )
+from vicarious.execution.recording import REPAIR_LEGEND
 from vicarious.experiments.full_planning import FullPlanningConfig, record_imitator_run
 
 
@@ -72,6 +73,28 @@ def test_a_run_directory_round_trips_and_draws_its_events(
     assert any(line.startswith("plan: ") for line in lines)
     assert any("step-started" in line for line in lines)
     assert load_events(tmp_path) is None
+
+
+def test_repair_marks_are_counted_and_explained() -> None:
+    log = EventLog()
+    log.add(0.0, 0, "plan", plan=["Op0", "Op3*******", "Op1*"])
+    log.add(1.0, 0, "step-failed", operator="Op3*******", effects=["Clear-Green"])
+    panel = event_panel(log, lambda trace, t: [])
+    lines = [line for line in panel(_OneFrame(), 0) if line]  # type: ignore[arg-type]
+    assert lines[0] == "plan: [Op0] Op3*7 Op1*"  # the step under way in brackets
+    assert "step-failed Op3*7 -Clear-Green" in lines[-2] and lines[-1] == REPAIR_LEGEND
+    plain = EventLog()
+    plain.add(0.0, 0, "plan", plan=["Op0"])
+    assert REPAIR_LEGEND not in event_panel(plain, lambda trace, t: [])(_OneFrame(), 0)  # type: ignore[arg-type]
+
+
+class _OneFrame:
+    """The two things ``event_panel`` reads of a trace, for one frame."""
+
+    frame_index = (0,)
+
+    def label_at(self, t: int) -> str:
+        return "Op0"
 
 
 @pytest.mark.parametrize(

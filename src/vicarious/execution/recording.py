@@ -128,14 +128,27 @@ def load_events(directory: str | Path) -> EventLog | None:
     return log
 
 
+def _short(name: object) -> str:
+    """An operator's name with its repair marks counted: ``Op3*******`` is ``Op3*7``."""
+    text = str(name)
+    base = text.rstrip("*")
+    marks = len(text) - len(base)
+    return base if marks == 0 else f"{base}*" if marks == 1 else f"{base}*{marks}"
+
+
+#: The panel's key to the repair marks (CH §3.6: a repaired operator is a new copy).
+REPAIR_LEGEND = "*N: the N-th repaired copy of an operator"
+
+
 def _describe(event: Event) -> str:
     detail = event.detail
     if "plan" in detail:
-        what = " ".join(str(n) for n in detail["plan"])
+        what = " ".join(_short(n) for n in detail["plan"])
     elif "effects" in detail:
-        what = f"{detail.get('operator', '')} -{','.join(str(e) for e in detail['effects'])}"
+        effects = ",".join(str(e) for e in detail["effects"])
+        what = f"{_short(detail.get('operator', ''))} -{effects}"
     else:
-        what = str(detail.get("operator", ""))
+        what = _short(detail.get("operator", ""))
     return f"{event.time:6.0f} {event.kind} {what}".rstrip()
 
 
@@ -150,9 +163,11 @@ def event_panel(
         plans = [e for e in seen if e.kind == "plan"]
         plan = [str(n) for n in plans[-1].detail["plan"]] if plans else []
         step = trace.label_at(t)
-        shown = " ".join(f"[{n}]" if n == step else n for n in plan) or "(none)"
-        out = [*base(trace, t), "", f"plan: {shown}", "events:"]
+        shown = " ".join(f"[{_short(n)}]" if n == step else _short(n) for n in plan)
+        out = [*base(trace, t), "", f"plan: {shown or '(none)'}", "events:"]
         out += [f" {_describe(e)}" for e in seen[-recent:]] or [" (none yet)"]
+        if any("*" in line for line in out):
+            out += ["", REPAIR_LEGEND]
         return out
 
     return lines

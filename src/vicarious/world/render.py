@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 import imageio.v3 as iio
 import numpy as np
 import numpy.typing as npt
-from PIL import Image, ImageDraw
+from PIL import Image, ImageDraw, ImageFont
 
 from vicarious.errors import ConfigError
 from vicarious.fileio import atomic_path
@@ -177,19 +177,47 @@ def compose_panels(
     return np.asarray(sheet, dtype=np.uint8)
 
 
+#: Text size and line height of the side panel, pixels (a FreeType font: the bitmap
+#: default runs words together at this size).
+_PANEL_TEXT = 13
+_PANEL_LINE = 17
+
+
+def _wrapped(line: str, font: ImageFont.FreeTypeFont | ImageFont.ImageFont, room: int) -> list[str]:
+    """``line`` broken at spaces into pieces no wider than ``room`` pixels (indent kept)."""
+    if font.getlength(line) <= room:
+        return [line]
+    indent = line[: len(line) - len(line.lstrip())] + "  "
+    out: list[str] = []
+    current = ""
+    for word in line.split(" "):
+        trial = f"{current} {word}" if current else word
+        if current and font.getlength(trial) > room:
+            out.append(current)
+            current = indent + word
+        else:
+            current = trial
+    return [*out, current]
+
+
 def with_side_panel(
-    frame: npt.NDArray[np.uint8], lines: Sequence[str], *, width: int = 260
+    frame: npt.NDArray[np.uint8], lines: Sequence[str], *, width: int = 300
 ) -> npt.NDArray[np.uint8]:
-    """``frame`` with a white panel of text ``lines`` on its right (for annotated animations)."""
+    """``frame`` with a white panel of text ``lines`` on its right (for annotated animations).
+
+    Long lines wrap at spaces; what does not fit below is cut with "…".
+    """
     image = Image.fromarray(frame)
     sheet = Image.new("RGB", (image.width + width, image.height), "white")
     sheet.paste(image, (0, 0))
     draw = ImageDraw.Draw(sheet)
+    font = ImageFont.load_default(size=_PANEL_TEXT)
+    room = width - 16
     y = 6
-    for line in lines:
-        if y > image.height - 12:
-            draw.text((image.width + 8, y), "…", fill=(80, 80, 80))
+    for line in (piece for raw in lines for piece in _wrapped(raw, font, room)):
+        if y > image.height - _PANEL_LINE - 4:
+            draw.text((image.width + 8, y), "…", fill=(80, 80, 80), font=font)
             break
-        draw.text((image.width + 8, y), line, fill=(20, 20, 20))
-        y += 13
+        draw.text((image.width + 8, y), line, fill=(20, 20, 20), font=font)
+        y += _PANEL_LINE
     return np.asarray(sheet, dtype=np.uint8)
