@@ -90,6 +90,24 @@ def test_corrupt_middle_line_is_refused(cheap_run: Path, tmp_path: Path) -> None
         TaskStore(tmp_path)
 
 
+def test_report_says_when_it_rewrites_an_unreadable_results_json(
+    cheap_run: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    for name in (MANIFEST_NAME, STORE_NAME):
+        (tmp_path / name).write_text((cheap_run / name).read_text())
+    assert main(["report", str(tmp_path)]) == 0
+    good = read(tmp_path, "world-crossing")
+    target = tmp_path / "results" / "world-crossing" / "seed-0" / "results.json"
+    target.write_text("{torn")
+    capsys.readouterr()
+    assert main(["report", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert f"{target}: could not be read; written anew from the task store" in out
+    assert read(tmp_path, "world-crossing") == good
+    assert main(["report", str(tmp_path)]) == 0
+    assert "could not be read" not in capsys.readouterr().out  # a good file is no news
+
+
 def test_other_version_is_refused_until_fresh(
     cheap_run: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -82,6 +82,9 @@ def _reproduce(args: argparse.Namespace) -> None:
 
 def _report(args: argparse.Namespace) -> None:
     entries = finalize(args.dir)
+    for entry in entries:
+        if entry.rebuilt and entry.path is not None:
+            print(f"{entry.path}: could not be read; written anew from the task store")
     missing = [e for e in entries if e.path is None]
     if missing:
         print(

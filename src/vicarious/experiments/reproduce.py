@@ -89,6 +89,8 @@ class Finalized:
         path: Its ``results.json`` when every task is done, else None.
         runtime_s: Its tasks' seconds, summed.
         notes: Why it was not collected, if it was not.
+        rebuilt: Its earlier ``results.json`` could not be read and was written anew
+            from the task store (which is what results are made from).
     """
 
     experiment: str
@@ -98,6 +100,7 @@ class Finalized:
     path: Path | None = None
     runtime_s: float = 0.0
     notes: list[str] = field(default_factory=list)
+    rebuilt: bool = False
 
 
 def plan_jobs(names: Sequence[str], quick: bool, seeds: int) -> list[Job]:
@@ -256,6 +259,12 @@ def reproduce(options: ReproduceOptions) -> tuple[list[Finalized], list[str]]:
 
 def _write(out: Path, entry: Finalized, document: dict[str, Any], result: Any) -> Path:
     target = out / "results" / entry.experiment / f"seed-{entry.root_seed}"
+    earlier = target / "results.json"
+    if earlier.exists():
+        try:
+            json.loads(earlier.read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            entry.rebuilt = True
     return write_results(target, document, result)
 
 
