@@ -15,6 +15,7 @@ from vicarious.experiments import EXPERIMENTS, make_config
 from vicarious.experiments.results import run_experiment
 from vicarious.report import Row, compare, verdict
 from vicarious.report.model import difference
+from vicarious.report.paper import DEVIATION_SCOPE, DEVIATIONS, deviations_of
 
 #: Every number spec §9 reports, as the report prints it in the paper column.
 SPEC_9 = [
@@ -170,6 +171,14 @@ def test_the_priming_beside_is_shown_but_not_judged() -> None:
     labels = [r.label for r in compare(doc)]
     assert "beside, action priming: average distance from red, cm (with −1 signal)" in labels
     assert verdict(doc).level == "not"  # judged on CH's priming alone
+
+
+def test_every_scoped_deviation_exists_and_names_registered_experiments() -> None:
+    titles = {title for title, _ in DEVIATIONS}
+    assert set(DEVIATION_SCOPE) <= titles
+    assert all(name in EXPERIMENTS for names in DEVIATION_SCOPE.values() for name in names)
+    everyone = deviations_of(None)
+    assert everyone and all(title not in DEVIATION_SCOPE for title, _ in everyone)
 
 
 def _negative(low: float, high: float, touches: tuple[float, float]) -> dict[str, Any]:
@@ -332,9 +341,15 @@ def test_report_shows_every_spec_9_number_in_a_table(quick_report: Path) -> None
 
 def test_report_has_deviations_verdicts_stats_and_figures(quick_report: Path) -> None:
     text = (quick_report / "report" / "REPORT.md").read_text()
-    # The verdicts lead; the general deviations close the report.
+    # The verdicts lead; each experiment's own deviations follow it; the general ones
+    # close the report.
     assert text.index("## Overview") < text.index("## Deviations from the papers")
-    assert text.index("## vl-curves") < text.index("## Deviations from the papers")
+    vl = text.index("## vl-curves")
+    own = text.index("**Vicarious learning: the module's input, features and control rate", vl)
+    assert own < text.index("\n## ", vl + 1) < text.index("## Deviations from the papers")
+    general = text[text.index("## Deviations from the papers") :]
+    assert "A simulated world, not the real robots" in general
+    assert "Our concrete form of vicarious priming" not in general
     assert "Khepera" in text and "proxies" in text and "pauses one frame" in text
     assert "QUICK RUN" in text and "bootstrap" in text
     sections = re.split(r"^## ", text, flags=re.M)

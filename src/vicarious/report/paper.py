@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["DEVIATIONS", "NOT_RUN", "PAPER_SUMMARIES", "NotRun"]
+__all__ = ["DEVIATIONS", "DEVIATION_SCOPE", "NOT_RUN", "PAPER_SUMMARIES", "NotRun", "deviations_of"]
 
 #: Every departure from the papers that changes results (spec §1-§8 [P] and the docs).
 DEVIATIONS: tuple[tuple[str, str], ...] = (
@@ -256,6 +256,52 @@ for _k, (_arena, _n) in {
         "The score rises with the number of training episodes (Figure "
         f"{_k + 1}); see the table for the paper's values.",
     )
+
+#: The experiments each deviation concerns, by its title; a deviation not named here
+#: concerns them all, and the report lists it at its end.
+_FORAGE = tuple(f"forage-series{k}" for k in range(1, 5))
+DEVIATION_SCOPE: dict[str, tuple[str, ...]] = {
+    "Arm and sailboat data are proxies (CH Fig. 2)": ("segmentation",),
+    "Khepera streams come from our own wall-building demonstrator (CH Fig. 2)": ("segmentation",),
+    "Our demonstrator pauses one frame at each +1 signal": ("segmentation", "demonstrators"),
+    "Beyond the paper: real smart-watch recordings (segmentation)": ("segmentation",),
+    "Vicarious learning: the module's input, features and control rate (CH Figs. 3-4)": (
+        "vl-curves",
+        "negative-signal",
+    ),
+    "Our concrete form of vicarious priming": (
+        "vl-curves",
+        "negative-signal",
+        "full-planning",
+        "wall-building",
+    ),
+    "ε-greedy exploration with ε = 0.1": (
+        "vl-curves",
+        "negative-signal",
+        "full-planning",
+        "wall-building",
+    ),
+    "The teacher's speeds are calibrated (GMMH)": (*_FORAGE, "demonstrators"),
+    "The teacher's decision tree is ours (GMMH Table 1)": _FORAGE,
+    "IR obstacle reflex in the travelling behaviours (GMMH)": _FORAGE,
+    "A fixed distance scale in the GMMH state vector": _FORAGE,
+    "Recall scenes and 'collected'": _FORAGE,
+    "Training setups, and spatial variety beside them (GMMH §5, §7)": _FORAGE,
+    "Segmentation: TANGO adapted, one-to-one matching": ("segmentation",),
+    "The imitator's modules and their input (CH §4.4)": ("full-planning",),
+    "Repair only on a telling failure (CH §3.6)": ("full-planning",),
+    "Demonstrator two's blocked scene": ("full-planning", "ch-planning-operators"),
+    "Beyond the paper: full planning's improved imitators, beside CH's": ("full-planning",),
+    "Wall building: our descriptives, sensor and stopping rule (CH §4.3)": ("wall-building",),
+    "Beyond the paper: an improved wall builder, beside CH's": ("wall-building",),
+}
+
+
+def deviations_of(experiment: str | None) -> list[tuple[str, str]]:
+    """The deviations that concern ``experiment``; None: those that concern every one."""
+    if experiment is None:
+        return [(t, x) for t, x in DEVIATIONS if t not in DEVIATION_SCOPE]
+    return [(t, x) for t, x in DEVIATIONS if experiment in DEVIATION_SCOPE.get(t, ())]
 
 
 @dataclass(frozen=True)

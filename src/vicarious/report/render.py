@@ -13,7 +13,7 @@ from vicarious.experiments.stats import BOOTSTRAP_RESAMPLES
 from vicarious.fileio import atomic_write_text
 from vicarious.report.criteria import Row
 from vicarious.report.model import Report, Section, difference
-from vicarious.report.paper import DEVIATIONS
+from vicarious.report.paper import deviations_of
 
 __all__ = ["fmt", "render_html", "render_markdown"]
 
@@ -95,8 +95,12 @@ def render_markdown(report: Report, path: Path) -> Path:
         out += ["| " + " | ".join(c.replace("|", "/") for c in _cells(r)) + " |" for r in s.rows]
         out += ["", f"**Verdict: {s.verdict.level}** — {s.verdict.reason}.", ""]
         out += [f"![{f.name}]({f.name})" for f in s.figures]
+        own = deviations_of(s.name)
+        if own:
+            out += ["", "**Where this reproduction departs from the paper.**", ""]
+            out += [f"- **{title}.** {text}" for title, text in own]
     out += ["", "## Deviations from the papers", ""]
-    out += [f"- **{title}.** {text}" for title, text in DEVIATIONS]
+    out += [f"- **{title}.** {text}" for title, text in deviations_of(None)]
     atomic_write_text(path, "\n".join(out) + "\n")
     return path
 
@@ -162,8 +166,13 @@ def render_html(report: Report, path: Path) -> Path:
             f"{e(s.verdict.reason)}.</p>"
         )
         parts += [_image(f) for f in s.figures]
+        own = deviations_of(s.name)
+        if own:
+            parts.append("<p><b>Where this reproduction departs from the paper.</b></p><ul>")
+            parts += [f"<li><b>{e(t)}.</b> {e(x)}</li>" for t, x in own]
+            parts.append("</ul>")
     parts.append("<h2>Deviations from the papers</h2><ul>")
-    parts += [f"<li><b>{e(t)}.</b> {e(x)}</li>" for t, x in DEVIATIONS]
+    parts += [f"<li><b>{e(t)}.</b> {e(x)}</li>" for t, x in deviations_of(None)]
     parts.append("</ul></body></html>")
     atomic_write_text(path, "\n".join(parts) + "\n")
     return path
