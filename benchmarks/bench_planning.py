@@ -5,6 +5,10 @@ from __future__ import annotations
 import logging
 import math
 import re
+import shutil
+import subprocess
+import sys
+import tempfile
 import time
 from pathlib import Path
 from typing import Any
@@ -90,6 +94,39 @@ def _ours(task: Any, name: str, cap: float, repeats: int = 1) -> dict[str, Any]:
     }
 
 
+def _process_seconds(cmd: list[str], cwd: Path, repeats: int) -> float:
+    """Best wall time of ``repeats`` runs of ``cmd`` as a whole process."""
+    best = math.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        subprocess.run(cmd, cwd=cwd, capture_output=True, check=True, timeout=600)
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def _whole_processes(domain: Path, problem: Path, repeats: int) -> dict[str, float]:
+    """``vicarious plan`` against pyperplan's BFS and its GBF with h_FF, as commands.
+
+    Start-up, parsing and grounding count, as a user meets them. pyperplan writes its
+    plan beside the problem, so both run on copies in a scratch folder.
+    """
+    with tempfile.TemporaryDirectory() as scratch:
+        where = Path(scratch)
+        shutil.copy(domain, where / "domain.pddl")
+        shutil.copy(problem, where / "problem.pddl")
+        files = ["domain.pddl", "problem.pddl"]
+        py = [sys.executable, "-m"]
+        return {
+            "vicarious_plan_s": _process_seconds(
+                [*py, "vicarious", "plan", *files], where, repeats
+            ),
+            "pyperplan_bfs_s": _process_seconds([*py, "pyperplan", "-s", "bfs", *files], where, 1),
+            "pyperplan_gbf_hff_s": _process_seconds(
+                [*py, "pyperplan", "-s", "gbf", "-H", "hff", *files], where, repeats
+            ),
+        }
+
+
 def run(quick: bool) -> dict[str, Any]:
     """Every task: our strong search, IDA*, the faithful DFID and pyperplan's BFS."""
     cap = QUICK_CAP_S if quick else TIME_CAP_S
@@ -104,6 +141,7 @@ def run(quick: bool) -> dict[str, Any]:
             row[name] = _ours(task, name, cap)
         bfs_s, ours_s = row["pyperplan_bfs"]["seconds"], row[STRONGEST]["seconds"]
         row["time_ratio_ours_over_bfs"] = ours_s / bfs_s if bfs_s > 0 else None
+        row["whole_process"] = _whole_processes(dom, prob, REPEATS)
         rows.append(row)
         print(
             f"{row['task']:<15} {STRONGEST} {ours_s:8.4f} s len {row[STRONGEST]['length']} "
@@ -114,6 +152,7 @@ def run(quick: bool) -> dict[str, Any]:
             flush=True,
         )
     strong = [r[STRONGEST] for r in rows]
+    whole = [r["whole_process"] for r in rows]
     return {
         "strongest": STRONGEST,
         "time_cap_s": cap,
@@ -131,6 +170,14 @@ def run(quick: bool) -> dict[str, Any]:
             r["time_ratio_ours_over_bfs"] is not None and r["time_ratio_ours_over_bfs"] <= 1.0
             for r in rows
         ),
+        "whole_process_timing": f"each command as a process, best of {REPEATS} "
+        "(pyperplan's BFS: one run)",
+        "whole_process_no_slower_than_bfs_on_every_task": all(
+            w["vicarious_plan_s"] <= w["pyperplan_bfs_s"] for w in whole
+        ),
+        "whole_process_total_s": {key: round(sum(w[key] for w in whole), 3) for key in whole[0]},
+        "whole_process_total_no_slower_than_gbf_hff": sum(w["vicarious_plan_s"] for w in whole)
+        <= sum(w["pyperplan_gbf_hff_s"] for w in whole),
     }
 
 
