@@ -59,17 +59,23 @@ def _intro(report: Report) -> list[str]:
     return lines
 
 
+#: The overview's columns: one line per experiment, its headline beside the paper's.
+_OVERVIEW = ("experiment", "reproduces", "headline", "paper", "ours", "verdict", "root seeds")
+
+
+def _headline(section: Section) -> Row | None:
+    """The first row of ``section`` with both the paper's value and ours."""
+    return next((r for r in section.rows if r.paper is not None and r.ours is not None), None)
+
+
 def _overview(report: Report) -> list[list[str]]:
-    return [
-        [
-            s.name,
-            s.paper or "—",
-            s.verdict.level,
-            ", ".join(map(str, s.seeds)),
-            f"{s.runtime_s:.1f} s",
-        ]
-        for s in report.sections
-    ]
+    rows = []
+    for s in report.sections:
+        head = _headline(s)
+        label, paper, ours = ("—", "—", "—") if head is None else _cells(head)[:3]
+        seeds = ", ".join(map(str, s.seeds))
+        rows.append([s.name, s.paper or "—", label, paper, ours, s.verdict.level, seeds])
+    return rows
 
 
 def render_markdown(report: Report, path: Path) -> Path:
@@ -78,8 +84,8 @@ def render_markdown(report: Report, path: Path) -> Path:
     out += [f"{line}\n" for line in _intro(report)]
     # The verdicts first: a reader sees in one screen what holds; the general deviations
     # from the papers come after the experiments.
-    out += ["## Overview", "", "| experiment | reproduces | verdict | root seeds | task time |"]
-    out += ["|---|---|---|---|---|"] + ["| " + " | ".join(r) + " |" for r in _overview(report)]
+    out += ["## Overview", "", "| " + " | ".join(_OVERVIEW) + " |", "|" + "---|" * len(_OVERVIEW)]
+    out += ["| " + " | ".join(c.replace("|", "/") for c in r) + " |" for r in _overview(report)]
     out += ["", "## Paper numbers no experiment here reproduces", ""]
     out += ["| result | quantity | paper | ours |", "|---|---|---|---|"]
     out += [f"| {g} | {q} | {p} | {w} |" for g, q, p, w in report.not_run]
@@ -105,11 +111,19 @@ def render_markdown(report: Report, path: Path) -> Path:
     return path
 
 
-def _table(head: tuple[str, ...] | list[str], rows: list[list[str]]) -> str:
+def _table(
+    head: tuple[str, ...] | list[str], rows: list[list[str]], verdict_column: int | None = None
+) -> str:
+    """An HTML table; the cells of ``verdict_column`` are coloured by their level."""
+
+    def cell(k: int, text: str) -> str:
+        if k == verdict_column:
+            level = html.escape(text.split(maxsplit=1)[0] if text else "")
+            return f"<td class='{level}'><b>{html.escape(text)}</b></td>"
+        return f"<td>{html.escape(text)}</td>"
+
     th = "".join(f"<th>{html.escape(h)}</th>" for h in head)
-    body = "".join(
-        "<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r) + "</tr>" for r in rows
-    )
+    body = "".join("<tr>" + "".join(cell(k, c) for k, c in enumerate(r)) + "</tr>" for r in rows)
     return f"<table><thead><tr>{th}</tr></thead><tbody>{body}</tbody></table>"
 
 
@@ -142,11 +156,7 @@ def render_html(report: Report, path: Path) -> Path:
         cls = " class='banner'" if report.quick and i == 0 else ""
         parts.append(f"<p{cls}>{e(line)}</p>")
     parts.append("<h2>Overview</h2>")
-    parts.append(
-        _table(
-            ("experiment", "reproduces", "verdict", "root seeds", "task time"), _overview(report)
-        )
-    )
+    parts.append(_table(_OVERVIEW, _overview(report), verdict_column=_OVERVIEW.index("verdict")))
     parts.append("<h2>Paper numbers no experiment here reproduces</h2>")
     parts.append(_table(("result", "quantity", "paper", "ours"), [list(r) for r in report.not_run]))
     for s in report.sections:
