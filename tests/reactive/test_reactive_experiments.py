@@ -63,9 +63,12 @@ def test_vl_curves_quick_is_deterministic_and_draws(tmp_path: Path) -> None:
     assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_negative_signal_quick() -> None:
+def test_negative_signal_quick(tmp_path: Path) -> None:
     exp = EXPERIMENTS["negative-signal"]
     res = exp.run(make_config(exp, quick=True))
+    figure = tmp_path / "negative_signal.png"
+    res.figures["negative_signal.png"](str(figure))  # CH Fig. 4 redrawn beside ours
+    assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert set(res.metrics["avg_distance_cm"]) == {"without", "with"}
     assert res.paper_values["avg_distance_cm"] == {"without": 33.83, "with": 84.30}
     assert res.paper_values["touches"] == {"without": 3.2, "with": 1.6}

@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Self
 
 import numpy as np
+from matplotlib.figure import Figure
 
 from vicarious.errors import ConfigError
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
@@ -19,6 +21,7 @@ from vicarious.experiments.vl_curves import (
     make_env,
     make_imitator,
 )
+from vicarious.fileio import atomic_path
 
 __all__ = [
     "CONDITIONS",
@@ -178,6 +181,52 @@ def _measured(
     return out
 
 
+def _figure(metrics: dict[str, Any]) -> Callable[[str], None]:
+    """CH Figure 4 redrawn: distance from red and touches, without and with the −1 signal,
+    ours (mean, 95 % interval) beside the paper's, on the same axes."""
+
+    def write(path: str) -> None:
+        fig = Figure(figsize=(8.0, 3.4))
+        axes = fig.subplots(1, 2)
+        for ax, (key, label) in zip(
+            axes,
+            (("avg_distance_cm", "distance from red, cm"), ("touches", "red touches")),
+            strict=True,
+        ):
+            xs = np.arange(len(CONDITIONS))
+            ours = [metrics[key][c] for c in CONDITIONS]
+            means = [o["mean"] for o in ours]
+            err = [
+                [m - o["ci_low"] for m, o in zip(means, ours, strict=True)],
+                [o["ci_high"] - m for m, o in zip(means, ours, strict=True)],
+            ]
+            ax.bar(
+                xs - 0.18,
+                means,
+                0.36,
+                yerr=err,
+                capsize=4,
+                label="ours (95 % CI)",
+                color="tab:blue",
+            )
+            ax.bar(
+                xs + 0.18,
+                [PAPER_VALUES[key][c] for c in CONDITIONS],
+                0.36,
+                label="CH Figure 4",
+                color="tab:red",
+            )
+            ax.set_xticks(xs, [f"{c} −1 signal" for c in CONDITIONS])
+            ax.set_ylabel(label)
+        axes[0].legend(fontsize="small", loc="upper left")
+        fig.suptitle("The negative signal (CH Figure 4), over 7 episodes", fontsize=10)
+        fig.tight_layout()
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format="png", dpi=110)
+
+    return write
+
+
 def collect(config: NegativeSignalConfig, records: list[dict[str, Any]]) -> ExperimentResult:
     """Both conditions' distances and touches with 95 % intervals, from every run's record."""
     keys = tasks(config)
@@ -196,7 +245,12 @@ def collect(config: NegativeSignalConfig, records: list[dict[str, Any]]) -> Expe
     beside = beside_priming(config.priming, config.beside)
     if beside is not None:
         metrics["beside"] = {"priming": beside, **_measured(records, stats_rng, f"/{beside}")}
-    return ExperimentResult(metrics=metrics, paper_values=PAPER_VALUES, records=list(records))
+    return ExperimentResult(
+        metrics=metrics,
+        paper_values=PAPER_VALUES,
+        records=list(records),
+        figures={"negative_signal.png": _figure(metrics)},
+    )
 
 
 def run(config: NegativeSignalConfig) -> ExperimentResult:
