@@ -351,7 +351,8 @@ def test_a_retry_in_the_same_state_reuses_the_plan(monkeypatch: pytest.MonkeyPat
 
 @pytest.mark.slow
 def test_ch_plans_makes_spec_7s_plans_in_every_run_of_seed_0() -> None:
-    # docs/execution.md: the imitator that makes CH's plans, on the experiment's default seed.
+    # The imitator that makes CH's plans, on the experiment's default seed
+    # (docs/decisions/execution-trials.md).
     config = ch_plans(FullPlanningConfig(beside_improved=False, beside_ch_plans=False))
     m = run(config).metrics
     assert m["succeeded"] == m["runs"] == 10

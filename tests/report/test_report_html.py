@@ -24,11 +24,11 @@ _PROBE = (
 
 
 def _chromium() -> str:
-    """The Chromium binary on PATH; the test is skipped without one (a test installs
-    nothing: `.ci/run` installs the browser as a set-up step of its own)."""
+    """The Chromium binary on PATH; without one the test is skipped (`.ci/run` sets the
+    browser up as a step of its own, outside the tests)."""
     found = shutil.which("chromium") or shutil.which("chromium-browser")
     if not found:
-        pytest.skip("no chromium on PATH (`apt-get install chromium` to run this test)")
+        pytest.skip("no chromium on PATH: this test loads the report in a real browser")
     return found
 
 

@@ -45,7 +45,7 @@ def add_commands(sub: Any) -> None:
         choices=("faithful", "improved", "ch-plans"),
         default="faithful",
         help="CH's imitator, the improved one of the task, or (full-planning) the one that "
-        "makes CH's plans (docs/execution.md; default faithful)",
+        "makes CH's plans (docs/decisions/execution-trials.md; default faithful)",
     )
     cmd.add_argument(
         "--watched",

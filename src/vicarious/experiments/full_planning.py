@@ -174,7 +174,9 @@ class FullPlanningConfig:
 
 
 def improved(config: FullPlanningConfig) -> FullPlanningConfig:
-    """``config`` with the improved imitator (measured beside CH's, docs/execution.md).
+    """``config`` with the improved imitator, measured beside CH's.
+
+    The measurements are in docs/decisions/execution-trials.md.
 
     The gripper's load guarded (``guard="gripper"``), no random grasp or release
     while carrying (``safe_exploration``) and each module primed for the primitive the
@@ -193,7 +195,9 @@ CH_PLANS_T0 = 2400.0
 
 
 def ch_plans(config: FullPlanningConfig) -> FullPlanningConfig:
-    """``config`` with the imitator that makes CH's sequence of plans (docs/execution.md).
+    """``config`` with the imitator that makes CH's sequence of plans.
+
+    The measurements are in docs/decisions/execution-trials.md.
 
     The improved imitator's three parts (``improved``), and eight more, all beyond the
     paper: the imitator perceives ``Hand-Empty``; a module works the gripper only in a

@@ -138,7 +138,7 @@ class WallOptions:
     nearest_block: bool = False
     """The modules read the nearest loose block alone instead of every loose block
     (``WallSensor(nearest=True)``): far faster walls, but fewer finished after one
-    watched cycle (docs/execution.md), so not part of ``IMPROVED``."""
+    watched cycle (docs/decisions/execution-trials.md), so not part of ``IMPROVED``."""
     greedy_for: float = 0.0
     """Seconds of each attempt in which the module chooses greedily before it explores
     (``StepRules.greedy_for``; 0: CH, exploring throughout)."""
