@@ -45,6 +45,13 @@ def test_reading_a_task_loads_no_unified_planning() -> None:
     assert done.stdout.strip() == "[]"
 
 
+def test_a_goal_without_a_condition_is_named(tmp_path: Path) -> None:
+    problem = tmp_path / "p.pddl"
+    problem.write_text("(define (problem p) (:domain blocks) (:objects a - block)\n(:goal))")
+    with pytest.raises(PDDLError, match=r"p\.pddl: line 2: \(:goal …\) takes one condition"):
+        load_pddl(DATA / "blocks" / "domain.pddl", problem)
+
+
 @pytest.mark.parametrize(
     ("text", "says"),
     [

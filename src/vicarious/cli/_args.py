@@ -27,15 +27,16 @@ def seed(text: str) -> int:
     return value
 
 
-def _writable_place(path: Path) -> None:
-    """Raise ``ArgumentTypeError`` unless ``path`` can be made: its nearest existing
-    ancestor is a folder this process may write into."""
-    for parent in path.absolute().parents:
-        if parent.exists():
-            if not parent.is_dir():
-                raise argparse.ArgumentTypeError(f"{str(path)!r}: {str(parent)!r} is a file")
-            if not os.access(parent, os.W_OK | os.X_OK):
-                raise argparse.ArgumentTypeError(f"{str(path)!r}: cannot write in {str(parent)!r}")
+def _writable_place(path: Path, text: str) -> None:
+    """Raise ``ArgumentTypeError`` unless the nearest of ``path`` and its ancestors that
+    exists is a folder this process may write into (so ``path`` can be made there)."""
+    here = path.absolute()
+    for place in (here, *here.parents):
+        if place.exists():
+            if not place.is_dir():
+                raise argparse.ArgumentTypeError(f"{text!r}: {str(place)!r} is a file")
+            if not os.access(place, os.W_OK | os.X_OK):
+                raise argparse.ArgumentTypeError(f"{text!r}: cannot write in {str(place)!r}")
             return
 
 
@@ -49,7 +50,7 @@ def output_file(text: str) -> Path:
         raise argparse.ArgumentTypeError(f"{text!r} is a folder; give the file to write")
     if path.exists() and not os.access(path, os.W_OK):
         raise argparse.ArgumentTypeError(f"{text!r} cannot be written")
-    _writable_place(path)
+    _writable_place(path.parent, text)
     return path
 
 
@@ -61,11 +62,7 @@ def output_dir(text: str) -> Path:
     path = Path(text)
     if path.exists() and not path.is_dir():
         raise argparse.ArgumentTypeError(f"{text!r} is a file; give a folder to write into")
-    if path.is_dir():
-        if not os.access(path, os.W_OK | os.X_OK):
-            raise argparse.ArgumentTypeError(f"cannot write in {text!r}")
-        return path
-    _writable_place(path)
+    _writable_place(path, text)
     return path
 
 

@@ -268,6 +268,10 @@ def read_strips(domain_path: Path, domain_text: str, problem_path: Path, problem
                     continue
                 init.append(_atom(item, domain, problem_path))
         elif head == ":goal":
+            if len(section.items) != 2:
+                raise PDDLError(
+                    f"{problem_path}: line {section.line}: (:goal …) takes one condition"
+                )
             for atom in _atoms(section.items[1], problem_path, beyond, effect=False):
                 goal.append(_atom(atom, domain, problem_path))
     if beyond:
