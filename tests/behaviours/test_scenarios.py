@@ -25,9 +25,14 @@ def test_ch_streams_carry_the_step_boundaries(name: str) -> None:
     changes = [t for t in range(1, len(trace)) if labels[t] != labels[t - 1]]
     assert list(trace.boundaries()) == changes
     assert len(trace.boundaries()) == len(sc.demonstrator().labels) - 1
-    # The demonstrator stands still on the frame it signals.
+    # Signalling does not stop the demonstrator (spec §3): on the frame it signals it
+    # already acts for the next step, so the actions change there, one frame before
+    # the states' segments do, and no still frame marks the boundary.
     signalled = np.flatnonzero(trace.signal == 1)
-    assert np.all(stream[signalled] == 0.0)
+    inner = signalled[signalled < len(trace) - 1]
+    assert list(trace.action_boundaries()) == list(inner)
+    assert list(trace.action_boundaries() + 1) == list(trace.boundaries())
+    assert not np.any(np.all(stream[inner] == 0.0, axis=1))
 
 
 def test_setup_b_stops_after_pick_up() -> None:

@@ -49,10 +49,12 @@ class Scripted:
     def decide(self, world: World) -> Decision:
         t = self.frame
         self.frame += 1
-        arm = 1.0 if t == 20 else -1.0 if t == 35 else 0.0
-        fingers = 1.0 if t == 0 else -1.0 if t == 36 else 0.0
+        # Each gripper command is held until its move completes (spec §1): close over
+        # frames 0-4 standing still, raise over 20-29, lower over 35-44, open over 45-49.
+        arm = 1.0 if 20 <= t < 30 else -1.0 if 35 <= t < 45 else 0.0
+        fingers = 1.0 if t < 5 else -1.0 if 45 <= t < 50 else 0.0
         turn = 0.02 * math.sin(t / 6.0)
-        mine = Action(0.04 - turn, 0.04 + turn, arm, fingers) if t > 0 else Action(0, 0, 0, 1)
+        mine = Action(0.04 - turn, 0.04 + turn, arm, fingers) if t >= 5 else Action(0, 0, 0, 1)
         signal = POSITIVE if (t + 1) % 15 == 0 else NEGATIVE if t in NEGATIVE_FRAMES else NO_SIGNAL
         return Decision(
             actions=(Action(-0.02, 0.02), mine),

@@ -55,9 +55,9 @@ def test_frames_are_states_before_each_decision(config: WorldConfig, trace: Trac
         hot = np.array([name in conditions(world, 1) for name in condition_vocabulary()])
         np.testing.assert_array_equal(trace.conditions[t], hot)
         world.step([tuple(a) for a in trace.action[t]])
-    # The block was grasped after frame 0 and put down after frame 36.
-    assert trace.robot_held[0, 1] == -1 and trace.robot_held[1, 1] == 0
-    assert trace.robot_held[36, 1] == 0 and trace.robot_held[37, 1] == -1
+    # The fingers closed on the block over frames 0-4 and opened over 45-49.
+    assert trace.robot_held[4, 1] == -1 and trace.robot_held[5, 1] == 0
+    assert trace.robot_held[49, 1] == 0 and trace.robot_held[50, 1] == -1
 
 
 def test_same_seed_same_trace_and_file(make_trace: Callable[..., Trace], tmp_path: Path) -> None:

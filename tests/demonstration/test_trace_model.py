@@ -58,7 +58,7 @@ def test_khepera_stream_is_the_demonstrators_commands(trace: Trace) -> None:
     assert stream.shape == (60, 4) and stream.dtype == np.float64
     np.testing.assert_array_equal(stream, trace.action[:, 1, :])
     np.testing.assert_array_equal(stream[0], [0.0, 0.0, 0.0, 1.0])
-    assert stream[20, 2] == 1.0 and stream[35, 2] == -1.0 and stream[36, 3] == -1.0
+    assert stream[20, 2] == 1.0 and stream[35, 2] == -1.0 and stream[45, 3] == -1.0
     turn = 0.02 * np.sin(7 / 6.0)
     np.testing.assert_allclose(stream[7, :2], [0.04 - turn, 0.04 + turn], rtol=0, atol=1e-15)
 
@@ -132,7 +132,7 @@ def test_held_object_and_holder_must_agree(trace: Trace) -> None:
     # Frame 5: robot 1 holds object 0. Say object 0 is free: the two disagree.
     assert trace.robot_held[5, 1] == 0
     err = _bad(
-        trace, "robot_held", 1, object_held_by=_edit(trace.object_held_by, (slice(1, 10), 0), -1)
+        trace, "robot_held", 5, object_held_by=_edit(trace.object_held_by, (slice(1, 10), 0), -1)
     )
     assert err.index == (1,)
     fingers = _edit(trace.robot_fingers, (50, 1), int(Fingers.HOLDING))

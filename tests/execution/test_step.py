@@ -86,7 +86,8 @@ def test_a_release_that_does_not_finish_the_step_ends_it_when_the_change_is_fina
     (failed,) = log.of("step-failed")
     assert failed.detail["settled"] == ["Hand-Empty"]
     assert failed.detail["suspects"] == ["Near-Green"]
-    assert took == pytest.approx(0.2)  # the one release primitive
+    # The one release primitive: lower the arm, then open the fingers, each in full.
+    assert took == pytest.approx(WC.ARM_TRAVEL_TIME + WC.FINGER_TRAVEL_TIME)
     assert world.robots[0].held == -1
 
 

@@ -141,10 +141,12 @@ def test_collected_food_leaves_the_view():
     )
     config = WorldConfig(arena, (robot,), objects, motor_noise=0.0, ir=False, camera=True)
     world = World(config, seed=0)
-    world.step([Action(fingers=1.0)])
+    for _ in range(round(constants.FINGER_TRAVEL_TIME / constants.DT)):
+        world.step([Action(fingers=1.0)])
     for _ in range(4):
         world.step([Action(0.05, 0.05)])
-    world.step([Action(fingers=-1.0)])
+    for _ in range(round(constants.FINGER_TRAVEL_TIME / constants.DT)):
+        world.step([Action(fingers=-1.0)])
     assert world.objects[0].collected
     for _ in range(PERIOD):
         world.step([Action()])

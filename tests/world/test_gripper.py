@@ -31,6 +31,17 @@ RAISE = Action(arm=1.0)
 LOWER = Action(arm=-1.0)
 
 
+def hold(world: World, action: Action, robot: int = 0) -> int:
+    """Hold a gripper command until its move completes (spec §1); the steps it took."""
+    others = [IDLE] * len(world.robots)
+    others[robot] = action
+    for steps in range(1, 100):
+        world.step(others)
+        if not world.robots[robot].gripper_moving:
+            return steps
+    raise AssertionError("the gripper move never completed")
+
+
 def world_with(obj: ObjectSpec | None = None, *, x=0.2, y=0.25, theta=0.0, home=None) -> World:
     arena = Arena("test", (Room(0.0, 0.0, 0.5, 0.5, home),))
     objects = (obj,) if obj is not None else ()
@@ -77,20 +88,20 @@ def test_barrier_stays_whole_for_an_object_outside_the_claw_box(forward, lateral
 
 def test_barrier_needs_the_arm_down():
     world = world_with(block_at(G))
-    world.step([RAISE])
+    hold(world, RAISE)
     assert world.robots[0].arm is Arm.UP
     assert world.robots[0].barrier == -1
-    world.step([LOWER])
+    hold(world, LOWER)
     assert world.robots[0].arm is Arm.DOWN
     assert world.robots[0].barrier == 0
 
 
 def test_barrier_needs_the_fingers_open():
     world = world_with(block_at(G, kind=Kind.FOOD, food_type=FoodType.POISONOUS))
-    world.step([CLOSE])
+    hold(world, CLOSE)
     assert world.robots[0].fingers is Fingers.CLOSED
     assert world.robots[0].barrier == -1
-    world.step([OPEN])
+    hold(world, OPEN)
     assert world.robots[0].fingers is Fingers.OPEN
     assert world.robots[0].barrier == 0
 
@@ -100,7 +111,7 @@ def test_barrier_needs_the_fingers_open():
 )
 def test_closing_on_a_liftable_object_holds_it_and_it_moves_with_the_robot(kind, food_type):
     world = world_with(block_at(G, kind=kind, food_type=food_type))
-    world.step([CLOSE])
+    hold(world, CLOSE)
     r, o = world.robots[0], world.objects[0]
     assert r.fingers is Fingers.HOLDING
     assert r.held == 0
@@ -116,17 +127,17 @@ def test_closing_on_a_liftable_object_holds_it_and_it_moves_with_the_robot(kind,
 
 def test_raising_carries_the_object_and_opening_releases_it_in_front():
     world = world_with(block_at(G))
-    world.step([CLOSE])
-    world.step([RAISE])
+    hold(world, CLOSE)
+    hold(world, RAISE)
     r, o = world.robots[0], world.objects[0]
     assert (r.arm, r.fingers, r.held) == (Arm.UP, Fingers.HOLDING, 0)
     for _ in range(10):
         world.step([Action(0.05, 0.05)])
     assert r.x == pytest.approx(0.25, abs=1e-12)
     assert (o.x, o.y) == pytest.approx(r.grasp_point, abs=1e-12)
-    world.step([LOWER])
+    hold(world, LOWER)
     assert r.held == 0  # lowering alone does not let go
-    world.step([OPEN])
+    hold(world, OPEN)
     assert (r.fingers, r.held, o.held_by) == (Fingers.OPEN, -1, -1)
     assert o.active
     assert (o.x, o.y) == pytest.approx((0.25 + G, 0.25), abs=1e-12)
@@ -143,7 +154,7 @@ def test_raising_carries_the_object_and_opening_releases_it_in_front():
 def test_closing_on_a_non_liftable_food_just_closes(food_type):
     world = world_with(block_at(G, kind=Kind.FOOD, food_type=food_type))
     before = (world.objects[0].x, world.objects[0].y)
-    world.step([CLOSE])
+    hold(world, CLOSE)
     r, o = world.robots[0], world.objects[0]
     assert (r.fingers, r.held) == (Fingers.CLOSED, -1)
     assert o.held_by == -1
@@ -153,28 +164,28 @@ def test_closing_on_a_non_liftable_food_just_closes(food_type):
 
 def test_closing_on_nothing_or_with_the_arm_up_just_closes():
     world = world_with()
-    world.step([CLOSE])
+    hold(world, CLOSE)
     assert (world.robots[0].fingers, world.robots[0].held) == (Fingers.CLOSED, -1)
     world = world_with(block_at(G))
-    world.step([RAISE])
-    world.step([CLOSE])
+    hold(world, RAISE)
+    hold(world, CLOSE)
     assert (world.robots[0].fingers, world.robots[0].held) == (Fingers.CLOSED, -1)
     assert world.objects[0].held_by == -1
 
 
 def test_idle_commands_leave_the_gripper_as_it_is():
     world = world_with(block_at(G))
-    world.step([CLOSE])
+    hold(world, CLOSE)
     for _ in range(3):
         world.step([IDLE])
     assert world.robots[0].fingers is Fingers.HOLDING
-    world.step([CLOSE])  # closing again changes nothing
+    hold(world, CLOSE)  # closing again changes nothing
     assert world.robots[0].held == 0
 
 
 def test_held_object_does_not_pass_through_a_wall():
     world = world_with(block_at(G))
-    world.step([CLOSE])
+    hold(world, CLOSE)
     for _ in range(40):
         world.step([Action(0.1, 0.1)])
     o = world.objects[0]
@@ -193,15 +204,15 @@ def home_world(kind: Kind, food_type: FoodType | None):
 
 def test_food_released_inside_the_home_is_collected():
     world = home_world(Kind.FOOD, FoodType.LIFTABLE)
-    world.step([CLOSE])
-    world.step([RAISE])
+    hold(world, CLOSE)
+    hold(world, RAISE)
     for _ in range(10):
         world.step([Action(0.05, 0.05)])  # 5 cm towards the home: grasp point at y=0.105
     assert not world.arena.rooms[0].home.contains(*world.robots[0].grasp_point)
     for _ in range(9):
         world.step([Action(0.05, 0.05)])  # grasp point at y=0.06, inside the ellipse
     assert world.arena.rooms[0].home.contains(*world.robots[0].grasp_point)
-    world.step([OPEN])
+    hold(world, OPEN)
     o = world.objects[0]
     assert o.collected
     assert not o.active
@@ -210,18 +221,18 @@ def test_food_released_inside_the_home_is_collected():
 
 def test_food_released_outside_the_home_is_not_collected():
     world = home_world(Kind.FOOD, FoodType.LIFTABLE)
-    world.step([CLOSE])
-    world.step([OPEN])
+    hold(world, CLOSE)
+    hold(world, OPEN)
     assert world.objects[0].held_by == -1
     assert not world.objects[0].collected
 
 
 def test_a_block_released_in_the_home_is_not_collected():
     world = home_world(Kind.BLOCK, None)
-    world.step([CLOSE])
+    hold(world, CLOSE)
     for _ in range(19):
         world.step([Action(0.05, 0.05)])
-    world.step([OPEN])
+    hold(world, OPEN)
     assert world.objects[0].held_by == -1
     assert not world.objects[0].collected
 
@@ -259,6 +270,73 @@ def _pinned_block_world(along_wall: bool, *, gap: float) -> World:
 def test_the_fingers_need_room_on_both_sides_of_a_block(along_wall, gap, held):
     world = _pinned_block_world(along_wall, gap=gap)
     assert world.robots[0].barrier == 0  # the claw is over the block either way
-    world.step([CLOSE])
+    hold(world, CLOSE)
     assert (world.robots[0].held == 0) is held
     assert world.robots[0].fingers is (Fingers.HOLDING if held else Fingers.CLOSED)
+
+
+ARM_STEPS = round(constants.ARM_TRAVEL_TIME / constants.DT)
+FINGER_STEPS = round(constants.FINGER_TRAVEL_TIME / constants.DT)
+
+
+def test_an_arm_move_takes_its_travel_time_and_the_state_changes_when_it_completes():
+    world = world_with()
+    r = world.robots[0]
+    for k in range(ARM_STEPS - 1):
+        world.step([RAISE])
+        assert r.arm is Arm.DOWN, k  # part-way up: the state reached is still DOWN
+        assert r.arm_travel == pytest.approx((k + 1) / ARM_STEPS)
+    world.step([RAISE])
+    assert (r.arm, r.arm_travel) == (Arm.UP, 0.0)
+    world.step([RAISE])  # toward the state already reached: nothing
+    assert (r.arm, r.arm_travel) == (Arm.UP, 0.0)
+    assert hold(world, LOWER) == ARM_STEPS
+
+
+def test_a_finger_move_takes_its_travel_time_and_a_half_speed_twice_as_long():
+    assert hold(world_with(block_at(G)), CLOSE) == FINGER_STEPS
+    world = world_with(block_at(G))
+    assert hold(world, Action(fingers=0.5)) == 2 * FINGER_STEPS
+    assert world.robots[0].held == 0
+
+
+def test_a_move_let_go_part_way_stays_and_a_reverse_command_undoes_it():
+    world = world_with()
+    r = world.robots[0]
+    for _ in range(4):
+        world.step([RAISE])
+    for _ in range(3):
+        world.step([IDLE])
+    assert r.arm_travel == pytest.approx(0.4)
+    for _ in range(2):
+        world.step([LOWER])
+    assert (r.arm, r.arm_travel) == (Arm.DOWN, pytest.approx(0.2))
+    assert hold(world, LOWER) == 2
+    assert (r.arm, r.arm_travel) == (Arm.DOWN, 0.0)
+
+
+def test_the_fingers_wait_while_the_arm_moves():
+    world = world_with(block_at(G))
+    hold(world, CLOSE)
+    hold(world, RAISE)
+    r = world.robots[0]
+    both = Action(arm=-1.0, fingers=-1.0)
+    for _ in range(ARM_STEPS):
+        world.step([both])
+        assert r.finger_travel == 0.0
+    assert (r.arm, r.held) == (Arm.DOWN, 0)  # lowered, still holding
+    assert hold(world, both) == FINGER_STEPS
+    assert (r.fingers, r.held) == (Fingers.OPEN, -1)
+
+
+def test_a_state_part_way_through_a_move_round_trips():
+    world = world_with(block_at(G))
+    for _ in range(3):
+        world.step([CLOSE])
+    state = world.get_state()
+    twin = world_with(block_at(G))
+    twin.set_state(state)
+    assert twin.robots[0].finger_travel == world.robots[0].finger_travel > 0.0
+    hold(world, CLOSE)
+    hold(twin, CLOSE)
+    assert twin.get_state()["robots"].tolist() == world.get_state()["robots"].tolist()

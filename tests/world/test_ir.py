@@ -103,7 +103,8 @@ def test_an_object_in_front_is_seen_and_stops_being_seen_when_held():
     assert before[FRONT_L] > 0.0
     assert before[FRONT_R] > 0.0
     assert before[REAR_L] == before[REAR_R] == 0.0
-    world.step([Action(fingers=1.0)])
+    for _ in range(round(constants.FINGER_TRAVEL_TIME / constants.DT)):
+        world.step([Action(fingers=1.0)])
     assert world.robots[0].held == 0
     assert world.robots[0].ir == (0.0,) * 8
 

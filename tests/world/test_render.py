@@ -98,7 +98,8 @@ def test_render_follows_the_world_as_it_steps():
 def test_a_held_object_is_drawn_at_the_grasp_point():
     g = constants.GRASP_DISTANCE
     world = make(robot_xy=(0.1, 0.2), objects=(ObjectSpec(Colour.YELLOW, 0.1 + g, 0.2),))
-    world.step([Action(fingers=1.0)])
+    for _ in range(round(constants.FINGER_TRAVEL_TIME / constants.DT)):
+        world.step([Action(fingers=1.0)])
     world.step([Action(0.1, 0.1)])
     image = world.render(scale=SCALE)
     assert pixel(image, 0.11 + g, 0.2 + 0.006) == COLOUR_RGB[Colour.YELLOW]

@@ -62,8 +62,11 @@ def actions(n_steps: int, seed: int = 7) -> list[list[Action]]:
         step = []
         for _ in range(3):
             left, right = rng.uniform(-0.06, 0.1, size=2)
-            fingers = 1.0 if t == 2 else (-1.0 if t == 25 else 0.0)
-            arm = 1.0 if t == 4 else (-1.0 if t == 22 else 0.0)
+            # Each gripper command is held until its move completes (spec §1).
+            fingers = 1.0 if 2 <= t < 7 else (-1.0 if 34 <= t < 39 else 0.0)
+            arm = 1.0 if 7 <= t < 17 else (-1.0 if 22 <= t < 32 else 0.0)
+            if t < 7:  # stand still while the fingers close on what is in the claw
+                left = right = 0.0
             step.append(Action(float(left), float(right), arm, fingers))
         script.append(step)
     return script
@@ -191,7 +194,7 @@ def test_state_arrays_have_documented_shapes():
     world = World(scene(), seed=0)
     s = world.get_state()
     n, m = 3, 4
-    assert s["robots"].shape == (n, 7)
+    assert s["robots"].shape == (n, 9)
     assert s["ir"].shape == (n, 8)
     assert s["objects"].shape == (m, 4)
     assert s["touching"].shape == (n, m)

@@ -29,8 +29,9 @@ class Decision:
         label: The current plan step (CH) or the shouted behaviour (GMMH); at a
             positive signal, the step that has just ended.
         signal: ``POSITIVE`` on the frame where a plan step is seen complete (the
-            next step starts on the following frame), ``NEGATIVE`` on every frame
-            in a state to avoid, else ``NO_SIGNAL``.
+            frame's action is already the next step's: signalling does not stop the
+            demonstrator), ``NEGATIVE`` on every frame in a state to avoid, else
+            ``NO_SIGNAL``.
         done: The demonstration is over: this frame is its last.
     """
 

@@ -76,6 +76,14 @@ class PlanDemonstrator:
     def _actions(self, world: World, own: Action) -> tuple[Action, ...]:
         return tuple(own if i == self.robot else IDLE for i in range(len(world.robots)))
 
+    def _start_next(self, world: World) -> Action:
+        """The first action of the next step, started now; IDLE if it is already finished."""
+        self._behaviour = self.steps[self._index].make(world)
+        self._frames = 1
+        if self._behaviour.finished(world):
+            return IDLE
+        return self._behaviour.act(world)
+
     def decide(self, world: World) -> Decision:
         """Run the current step; signal +1 on the frame its end condition is seen."""
         if self._index >= len(self.steps) or self.failed:
@@ -89,7 +97,11 @@ class PlanDemonstrator:
             self._index += 1
             self._behaviour = None
             done = self._index >= len(self.steps)
-            return Decision(self._actions(world, IDLE), step.label, POSITIVE, done=done)
+            # Signalling does not stop the demonstrator (spec §3, revised): the next
+            # step acts on the signal's frame, so no still frame marks the boundary in
+            # the action stream. A next step already finished waits for its own frame.
+            action = IDLE if done else self._start_next(world)
+            return Decision(self._actions(world, action), step.label, POSITIVE, done=done)
         self._frames += 1
         if self._frames > STEP_TIMEOUT:
             self.failed = True

@@ -15,6 +15,7 @@ from vicarious.demonstration.trace import FPS, Trace
 from vicarious.errors import ConfigError, DataError
 from vicarious.perception import condition_vocabulary, conditions
 from vicarious.world import Action, World, WorldConfig, config_to_dict
+from vicarious.world.state import ROBOT_FIELDS
 
 __all__ = ["RecordingWorld", "record"]
 
@@ -109,7 +110,7 @@ def record(
     n, m = len(world.robots), len(world.objects)
     if isinstance(robot, bool) or not isinstance(robot, int) or not 0 <= robot < n:
         raise ConfigError(f"record: demonstrator robot {robot!r} is not one of the {n} robots")
-    robots = np.empty((max_steps, n, 7))
+    robots = np.empty((max_steps, n, ROBOT_FIELDS))
     objects = np.empty((max_steps, m, 4))
     action = np.empty((max_steps, n, 4))
     signal = np.empty(max_steps, dtype=np.int8)
@@ -185,7 +186,7 @@ def _assemble(
     config: WorldConfig,
     episode_index: int,
 ) -> Trace:
-    """A Trace from per-frame ``get_state`` rows (robots (T, n, 7), objects (T, m, 4))."""
+    """A Trace from per-frame ``get_state`` rows: robots (T, n, ROBOT_FIELDS), objects (T, m, 4)."""
     frames = np.arange(len(robots), dtype=np.int64)
     return Trace(
         frame_index=frames,

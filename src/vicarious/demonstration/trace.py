@@ -121,9 +121,24 @@ class Trace:
         return row % length
 
     def boundaries(self) -> npt.NDArray[np.int64]:
-        """Frames where a new segment starts: t + 1 for each +1 signal at t, below T (CH §3.1.1)."""
+        """Frames where a new segment's states start: t + 1 for each +1 signal at t, below T.
+
+        CH §3.1.1: the signal at t says the step is complete in frame t's state, so
+        that state ends the step's segment (its operator's effects are read there).
+        """
         starts = np.flatnonzero(self.signal == 1) + 1
         return starts[starts < len(self)].astype(np.int64)
+
+    def action_boundaries(self) -> npt.NDArray[np.int64]:
+        """Frames where a new segment's actions start in ``khepera_stream``: each +1 signal's.
+
+        The demonstrator does not stop to signal (spec §3): the action of the signal's
+        frame is the next step's first, one frame before ``boundaries()``. This is the
+        truth an induced segmenter of the action stream is scored against; add 1 to
+        its boundaries to cut the states.
+        """
+        starts = np.flatnonzero(self.signal == 1)
+        return starts[(starts > 0) & (starts < len(self) - 1)].astype(np.int64)
 
     def label_at(self, t: SupportsIndex) -> str:
         """The label of frame ``t``."""
@@ -148,7 +163,8 @@ class Trace:
             t: The frame.
             world: A world of this trace's scene to reuse (faster in a loop); by
                 default a new one is built. IR readings and the optical barrier are
-                not recorded and are left as they were.
+                not recorded and are left as they were; a gripper part-way through
+                a move is put at the state it last reached.
 
         Raises:
             ConfigError: if ``world`` has other numbers of robots or objects.
@@ -166,6 +182,7 @@ class Trace:
             robot.arm = Arm(int(self.robot_arm[row, i]))
             robot.fingers = Fingers(int(self.robot_fingers[row, i]))
             robot.held = int(self.robot_held[row, i])
+            robot.arm_travel = robot.finger_travel = 0.0
         for j, obj in enumerate(world.objects):
             obj.x, obj.y = (float(v) for v in self.object_xy[row, j])
             obj.held_by = int(self.object_held_by[row, j])

@@ -30,6 +30,9 @@ __all__ = [
 DECISION_STEPS = 10
 TURN_STEPS = 3
 _TURN = WC.MAX_TURN_RATE * WC.AXLE_LENGTH / 2.0
+#: World steps a gripper command is held at most: a full arm move at speed 1 is
+#: ``ARM_TRAVEL_TIME`` / ``DT`` steps, and it ends as soon as the move completes.
+_GRIPPER_MOVE_STEPS = round(max(WC.ARM_TRAVEL_TIME, WC.FINGER_TRAVEL_TIME) / WC.DT) + 1
 #: Motor primitives of the operator modules (spec §6 [P]: the VL actions plus grasp and
 #: release).
 PRIMITIVES = ("forward", "turn-left", "turn-right", "grasp", "release")
@@ -67,16 +70,24 @@ def execute_primitive(
             if until is not None and until(world):
                 return k + 1
         return steps
-    # grasp: close, then raise; release: lower, then open (the world applies arm first).
+    # grasp: close, then raise; release: lower, then open. Each command is held until
+    # its move completes (spec §1: the gripper moves at a finite speed), or at once
+    # when it has nothing to do (the arm already up, say).
     first, second = (
         (Action(fingers=1.0), Action(arm=1.0))
         if primitive == 3
         else (Action(arm=-1.0), Action(fingers=-1.0))
     )
+    me = world.robots[robot]
+    taken = 0
     for action in (first, second):
         idle[robot] = action
-        world.step(idle)
-    return 2
+        for _ in range(_GRIPPER_MOVE_STEPS):
+            world.step(idle)
+            taken += 1
+            if not me.gripper_moving:
+                break
+    return taken
 
 
 @dataclass

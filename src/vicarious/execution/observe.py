@@ -58,7 +58,8 @@ def observed_primitives(trace: Trace, span: range) -> tuple[int, ...]:
     A grasp (close, raise) is shown by a closing or raising gripper command, a release
     (lower, open) by a lowering or opening one, as ``replay.infer_primitives`` reads them.
     """
-    command = trace.action[span.start : span.stop, trace.demonstrator_robot, 2:4]
+    # The last frame's action leads out of the segment (``replay.infer_primitives``).
+    command = trace.action[span.start : span.stop - 1, trace.demonstrator_robot, 2:4]
     shown = list(DRIVE_PRIMITIVES)
     if bool((command > 0.0).any()):
         shown.append(_GRASP)

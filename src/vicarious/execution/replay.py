@@ -43,8 +43,11 @@ def infer_primitives(trace: Trace, span: range) -> list[tuple[int, int]]:
     out: list[tuple[int, int]] = []
     anchor = span[0]
     gripping = 0  # sign of the gripper command under way, so a run counts once
+    last = span[-1]
     for t in span:
-        fingers, arm = float(action[t, 3]), float(action[t, 2])
+        # The action of a segment's last frame leads out of it (the demonstrator does
+        # not stop to signal: it is the next step's), so only motion up to it counts.
+        fingers, arm = (float(action[t, 3]), float(action[t, 2])) if t < last else (0.0, 0.0)
         grip = 1 if fingers > 0 else (-1 if fingers < 0 or arm < 0 else 0)
         if grip not in (0, gripping):
             out.append((t, _GRASP if grip > 0 else _RELEASE))

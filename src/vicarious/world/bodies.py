@@ -91,13 +91,29 @@ class WorldObject:
 class Robot:
     """A differential-drive Khepera with a gripper turret (spec §1).
 
-    The gripper is a discrete state machine: the arm is UP or DOWN, the fingers
-    OPEN, CLOSED or HOLDING an object. ``barrier`` is the optical barrier: the
-    index of the object whose centre lies in the claw box while the arm is down
-    and the fingers open, else -1.
+    The gripper's states are discrete: the arm is UP or DOWN, the fingers OPEN,
+    CLOSED or HOLDING an object. They move at a finite speed (spec §1): ``arm_travel``
+    and ``finger_travel`` are the shares of the move toward the other state done so
+    far, in [0, 1); ``arm`` and ``fingers`` are the states last reached, and change
+    when a move completes. ``barrier`` is the optical barrier: the index of the object
+    whose centre lies in the claw box while the arm is down and the fingers open,
+    else -1.
     """
 
-    __slots__ = ("arm", "barrier", "fingers", "held", "ir", "name", "room", "theta", "x", "y")
+    __slots__ = (
+        "arm",
+        "arm_travel",
+        "barrier",
+        "finger_travel",
+        "fingers",
+        "held",
+        "ir",
+        "name",
+        "room",
+        "theta",
+        "x",
+        "y",
+    )
 
     def __init__(self, x: float, y: float, theta: float, room: int = 0, name: str = "") -> None:
         self.name = name
@@ -107,6 +123,8 @@ class Robot:
         self.theta = theta
         self.arm = Arm.DOWN
         self.fingers = Fingers.OPEN
+        self.arm_travel = 0.0
+        self.finger_travel = 0.0
         self.held = -1
         self.barrier = -1
         self.ir: tuple[float, ...] = (0.0,) * len(C.IR_DIRECTIONS_DEG)
@@ -123,6 +141,11 @@ class Robot:
             self.x + C.GRASP_DISTANCE * math.cos(self.theta),
             self.y + C.GRASP_DISTANCE * math.sin(self.theta),
         )
+
+    @property
+    def gripper_moving(self) -> bool:
+        """Whether the arm or the fingers are part-way through a move."""
+        return self.arm_travel > 0.0 or self.finger_travel > 0.0
 
     @property
     def holding(self) -> bool:

@@ -35,6 +35,11 @@ CLAW_BOX_HALF_WIDTH = 0.015
 #: (our choice: 2 mm). They need room there: a block pressed against a wall or another
 #: block on the side it is gripped from cannot be picked up from that side.
 FINGER_RADIUS = 0.002
+#: Seconds a full arm move (down to up or back) and a full finger move (open to closed
+#: or back) take at speed 1 (spec §1, revised: the Khepera gripper turret moves at a
+#: finite speed, so CH §4.1's "arm and finger speeds" stay non-zero for a move's span).
+ARM_TRAVEL_TIME = 1.0
+FINGER_TRAVEL_TIME = 0.5
 
 # --- objects --------------------------------------------------------------
 #: Object radius in metres: cylinders Ø 25 mm (our choice).

@@ -99,6 +99,21 @@ def fingers_fit(
     return True
 
 
+#: A move whose travel is this close to 1 has completed (ten 0.1 s steps of speed 1 sum
+#: to 0.9999999999999999 in floating point).
+_DONE = 1.0 - 1e-9
+
+
+def _travel(done: float, command: float, toward: float, seconds: float) -> float:
+    """The share of a move done after one step of ``command`` (``toward`` its sign of progress).
+
+    A command toward the other state advances the move by |command| × DT / ``seconds``;
+    one back toward the state last reached undoes it, down to 0.
+    """
+    done += command * toward * C.DT / seconds
+    return done if done > 1.0 - _DONE else 0.0
+
+
 def apply_gripper(
     index: int,
     robot: Robot,
@@ -108,12 +123,32 @@ def apply_gripper(
     candidates: Sequence[int],
     room: Room,
 ) -> None:
-    """Run the gripper state machine for one step: arm first, then fingers."""
-    if arm < 0.0 and robot.arm is Arm.UP:
-        robot.arm = Arm.DOWN
-    elif arm > 0.0 and robot.arm is Arm.DOWN:
-        robot.arm = Arm.UP
-    if fingers > 0.0 and robot.fingers is Fingers.OPEN:
+    """Run the gripper for one step: the arm first; the fingers only while the arm is still.
+
+    Spec §1 (revised): a full arm move takes ``ARM_TRAVEL_TIME`` and a full finger move
+    ``FINGER_TRAVEL_TIME`` at speed 1, so a command must be held until its move
+    completes; a state (and what comes with it: a grasp, a release) is reached only
+    then. A command toward the state already reached does nothing.
+    """
+    arm_moves = False
+    if arm != 0.0:
+        toward = 1.0 if robot.arm is Arm.DOWN else -1.0
+        if robot.arm_travel > 0.0 or arm * toward > 0.0:
+            arm_moves = True
+            robot.arm_travel = _travel(robot.arm_travel, arm, toward, C.ARM_TRAVEL_TIME)
+            if robot.arm_travel >= _DONE:
+                robot.arm = Arm.UP if robot.arm is Arm.DOWN else Arm.DOWN
+                robot.arm_travel = 0.0
+    if fingers == 0.0 or arm_moves:
+        return
+    toward = 1.0 if robot.fingers is Fingers.OPEN else -1.0
+    if robot.finger_travel == 0.0 and fingers * toward < 0.0:
+        return
+    robot.finger_travel = _travel(robot.finger_travel, fingers, toward, C.FINGER_TRAVEL_TIME)
+    if robot.finger_travel < _DONE:
+        return
+    robot.finger_travel = 0.0
+    if robot.fingers is Fingers.OPEN:
         target = claw_object(robot, objects, candidates)
         if (
             target >= 0
@@ -125,7 +160,7 @@ def apply_gripper(
             objects[target].held_by = index
         else:
             robot.fingers = Fingers.CLOSED
-    elif fingers < 0.0 and robot.fingers is not Fingers.OPEN:
+    else:
         if robot.held >= 0:
             release(robot, objects, candidates, room)
         robot.fingers = Fingers.OPEN

@@ -13,7 +13,11 @@ from vicarious.world.types import Arm, Fingers
 if TYPE_CHECKING:
     from vicarious.world.world import World
 
-__all__ = ["check_state"]
+__all__ = ["ROBOT_FIELDS", "check_state"]
+
+#: Columns of a state's ``robots`` field: x, y, heading, arm, fingers, held object,
+#: barrier object, arm travel, finger travel (version 2: the gripper moves at a speed).
+ROBOT_FIELDS = 9
 
 _FIELDS = (
     "version",
@@ -45,13 +49,13 @@ def check_state(world: World, state: Any) -> None:
     missing = [k for k in _FIELDS if k not in state]
     if missing:
         raise StateError(f"state is missing field(s): {', '.join(missing)}")
-    if state["version"] != 1:
+    if state["version"] != 2:
         raise StateError(f"state field 'version': unsupported version {state['version']!r}")
     n, m = len(world.robots), len(world.objects)
     t = state["t"]
     if not isinstance(t, int | np.integer) or t < 0:
         raise StateError(f"state field 't': must be a non-negative integer, got {t!r}")
-    robots = _array(state, "robots", (n, 7))
+    robots = _array(state, "robots", (n, ROBOT_FIELDS))
     objects = _array(state, "objects", (m, 4))
     ir = _array(state, "ir", (n, len(C.IR_DIRECTIONS_DEG)))
     _array(state, "touching", (n, m))
@@ -74,6 +78,8 @@ def check_state(world: World, state: Any) -> None:
             raise StateError(f"state field 'robots' row {i}: arm value {row[3]} is unknown")
         if int(row[4]) not in {f.value for f in Fingers}:
             raise StateError(f"state field 'robots' row {i}: fingers value {row[4]} is unknown")
+        if not (0.0 <= row[7] < 1.0 and 0.0 <= row[8] < 1.0):
+            raise StateError(f"state field 'robots' row {i}: gripper travel must lie in [0, 1)")
         held = int(row[5])
         if not -1 <= held < m or not -1 <= int(row[6]) < m:
             raise StateError(f"state field 'robots' row {i}: object index out of range")

@@ -25,7 +25,7 @@ from vicarious.world.physics import (
     wrap_angle,
 )
 from vicarious.world.sensors import camera_quantise, ir_distances, ir_response
-from vicarious.world.state import check_state
+from vicarious.world.state import ROBOT_FIELDS, check_state
 from vicarious.world.types import Arm, Fingers, Kind
 
 __all__ = ["CameraView", "World", "WorldState"]
@@ -33,7 +33,7 @@ __all__ = ["CameraView", "World", "WorldState"]
 #: A world state as returned by ``World.get_state()``: plain arrays and the generator state.
 WorldState = dict[str, Any]
 
-_STATE_VERSION = 1
+_STATE_VERSION = 2
 _N_IR = len(C.IR_DIRECTIONS_DEG)
 
 
@@ -233,11 +233,21 @@ class World:
         n, m = len(self.robots), len(self.objects)
         robots = np.array(
             [
-                (r.x, r.y, r.theta, float(r.arm), float(r.fingers), float(r.held), float(r.barrier))
+                (
+                    r.x,
+                    r.y,
+                    r.theta,
+                    float(r.arm),
+                    float(r.fingers),
+                    float(r.held),
+                    float(r.barrier),
+                    r.arm_travel,
+                    r.finger_travel,
+                )
                 for r in self.robots
             ],
             dtype=np.float64,
-        ).reshape(n, 7)
+        ).reshape(n, ROBOT_FIELDS)
         objects = np.array(
             [(o.x, o.y, float(o.held_by), float(o.collected)) for o in self.objects],
             dtype=np.float64,
@@ -275,6 +285,7 @@ class World:
             r.x, r.y, r.theta = float(row[0]), float(row[1]), float(row[2])
             r.arm, r.fingers = Arm(int(row[3])), Fingers(int(row[4]))
             r.held, r.barrier = int(row[5]), int(row[6])
+            r.arm_travel, r.finger_travel = float(row[7]), float(row[8])
         for r, ir in zip(self.robots, state["ir"], strict=True):
             r.ir = tuple(float(v) for v in ir)
         for o, row in zip(self.objects, state["objects"], strict=True):
