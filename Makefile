@@ -31,11 +31,12 @@ lint: $(STAMP)
 test: lint
 	$(PY) -m pytest
 
-# The bench extra (IR-SIM) is installed once; if it cannot be, the benchmark still
-# runs and reports IR-SIM as not installed (and the install is tried again next time).
+# The bench and segment extras (IR-SIM, aeon's ClaSP) are installed once; if they cannot
+# be, the benchmarks still run and report what is missing (and the install is tried
+# again next time).
 $(BENCH_STAMP): $(STAMP)
-	if $(PY) -m pip install --quiet -e '.[bench]'; then touch $(BENCH_STAMP); \
-	else echo "warning: the bench extra did not install; IR-SIM will be skipped" >&2; fi
+	if $(PY) -m pip install --quiet -e '.[bench,segment]'; then touch $(BENCH_STAMP); \
+	else echo "warning: the bench extras did not install; IR-SIM and ClaSP will be skipped" >&2; fi
 
 bench: $(BENCH_STAMP)
 	$(PY) benchmarks/run.py --out benchmarks/results $(BENCH_ARGS)

@@ -1,4 +1,4 @@
-"""Segmentation speed: tango, rest-change and normal-change against ruptures' KernelCPD-linear."""
+"""Segmentation speed: tango and change against ruptures' KernelCPD-linear; ClaSP's time beside."""
 
 from __future__ import annotations
 
@@ -11,7 +11,12 @@ import numpy as np
 import numpy.typing as npt
 import ruptures as rpt
 
-from vicarious.segmentation import NormalChangeSegmenter, RestChangeSegmenter, TangoSegmenter
+from vicarious.segmentation import (
+    ChangeSegmenter,
+    ClaSPSegmenter,
+    SegmentationError,
+    TangoSegmenter,
+)
 
 NAME = "segmentation"
 
@@ -24,8 +29,8 @@ GOAL_RATIO = 4.0
 SEED = 20240604
 
 
-def stream(seed: int = SEED) -> npt.NDArray[np.float64]:
-    """Piecewise-constant 4-D stream, steps of 10-200 samples, Gaussian noise σ 0.1."""
+def clean(seed: int = SEED) -> npt.NDArray[np.float64]:
+    """Piecewise-constant 4-D stream, steps of 10-200 samples, before noise."""
     rng = np.random.default_rng(seed)
     rows = []
     total = 0
@@ -33,7 +38,13 @@ def stream(seed: int = SEED) -> npt.NDArray[np.float64]:
         length = int(rng.integers(10, 201))
         rows.append(np.repeat(rng.normal(0.0, 1.0, (1, DIMS)), length, axis=0))
         total += length
-    x = np.vstack(rows)[:SAMPLES]
+    return np.vstack(rows)[:SAMPLES]
+
+
+def stream(seed: int = SEED) -> npt.NDArray[np.float64]:
+    """``clean`` with Gaussian noise σ 0.1."""
+    x = clean(seed)
+    rng = np.random.default_rng(seed + 1)
     return x + rng.normal(0.0, 0.1, x.shape)
 
 
@@ -57,12 +68,7 @@ def run(quick: bool) -> dict[str, Any]:
 
     timings = {
         "tango": best_time(lambda: TangoSegmenter().fit(x).predict(), repeats),
-        "rest_change": best_time(lambda: RestChangeSegmenter().fit(x).predict(), repeats),
-        # The cheap path, cutting at rests, timed on its own as well.
-        "rest_change_rest_mode": best_time(
-            lambda: RestChangeSegmenter(mode="rest").fit(x).predict(), repeats
-        ),
-        "normal_change": best_time(lambda: NormalChangeSegmenter().fit(x).predict(), repeats),
+        "change": best_time(lambda: ChangeSegmenter().fit(x).predict(), repeats),
         "kernelcpd_linear": best_time(
             lambda: rpt.KernelCPD(kernel="linear", min_size=2).fit(z).predict(pen=pen), repeats
         ),
@@ -71,14 +77,27 @@ def run(quick: bool) -> dict[str, Any]:
     out: dict[str, Any] = {"samples": SAMPLES, "dims": DIMS, "repeats": repeats}
     for name, (best, median) in timings.items():
         out[name] = {"best_s": round(best, 5), "median_s": round(median, 5)}
-    for name in ("tango", "rest_change", "rest_change_rest_mode", "normal_change"):
+    for name in ("tango", "change"):
         best = timings[name][0]
         out[name]["ratio_vs_kernelcpd_linear"] = round(best / ref, 3)
         out[name]["meets_goal"] = best < GOAL_SECONDS and best <= GOAL_RATIO * ref
     out["goal_seconds"], out["goal_ratio"] = GOAL_SECONDS, GOAL_RATIO
-    # A few of this stream's steps lie near 0 and read as rests, but they are not set
-    # apart from the moving steps, so rest-change cuts it by its changes (see docs).
-    fitted = RestChangeSegmenter().fit(x)
-    out["rest_change_mode"] = fitted.mode_
-    out["rest_change_boundaries"] = int(fitted.boundaries_.size)
+    out["change_boundaries"] = int(ChangeSegmenter().fit(x).boundaries_.size)
+    out["true_boundaries"] = int(np.count_nonzero(np.any(np.diff(clean(), axis=0) != 0, axis=1)))
+    # ClaSP (aeon, the segment extra) on the same stream, told the true count: once
+    # compiled (its first call compiles with numba, timed apart), then best of a few.
+    n_true = out["true_boundaries"]
+    try:
+        t0 = time.perf_counter()
+        ClaSPSegmenter(n_boundaries=n_true).fit(x[:500])
+        compile_s = time.perf_counter() - t0
+        clasp = best_time(lambda: ClaSPSegmenter(n_boundaries=n_true).fit(x), 1 if quick else 3)
+        out["clasp"] = {
+            "best_s": round(clasp[0], 3),
+            "median_s": round(clasp[1], 3),
+            "first_call_s": round(compile_s, 1),
+            "ratio_vs_kernelcpd_linear": round(clasp[0] / ref, 1),
+        }
+    except SegmentationError as err:
+        out["clasp"] = f"not run: {err}"
     return out

@@ -20,7 +20,7 @@ def test_induced_segmenter_finds_the_four_steps(
     demo: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     capsys.readouterr()
-    assert main(["learn", str(demo), "--out", str(tmp_path), "--method", "rest-change"]) == 0
+    assert main(["learn", str(demo), "--out", str(tmp_path), "--method", "change"]) == 0
     assert "4 operators" in capsys.readouterr().out
     assert "Op3" in (tmp_path / "operators.md").read_text()
 

@@ -5,7 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from vicarious.segmentation import BASELINES, SEGMENTERS, SegmentationError, f1_within_fraction
+from vicarious.segmentation import (
+    BASELINES,
+    SEGMENTERS,
+    SegmentationError,
+    f1_within_fraction,
+    realdata,
+)
 from vicarious.segmentation.realdata import basic_motions, basic_motions_recordings
 
 
@@ -44,14 +50,12 @@ def test_bad_stream_settings(kwargs: dict[str, int], what: str) -> None:
         basic_motions(**kwargs)
 
 
-def test_normal_change_holds_up_on_real_recordings_where_the_baselines_do_not() -> None:
+def test_change_holds_up_on_real_recordings_where_the_baselines_do_not() -> None:
     # Loose floors; the measured figures are in the segmentation experiment.
     ours, best_baseline = [], []
     for seed in range(3):
         x, truth = basic_motions(seed)
-        ours.append(
-            f1_within_fraction(truth, SEGMENTERS["normal-change"]().fit(x).predict(), len(x))
-        )
+        ours.append(f1_within_fraction(truth, SEGMENTERS["change"]().fit(x).predict(), len(x)))
         best_baseline.append(
             max(
                 f1_within_fraction(truth, SEGMENTERS[b]().fit(x).predict(), len(x))
@@ -60,3 +64,13 @@ def test_normal_change_holds_up_on_real_recordings_where_the_baselines_do_not() 
         )
     assert np.mean(ours) >= 0.7
     assert np.mean(ours) > np.mean(best_baseline) + 0.2
+
+
+def test_the_aeon_series_are_stored_with_their_loaders_change_points() -> None:
+    x, cps = realdata.gun_point()
+    assert x.shape == (1875, 1) and cps.tolist() == [900]
+    y, cps = realdata.electric_devices()
+    assert y.shape == (11532, 1) and cps.tolist() == [1090, 4436, 5712, 7923]
+    # Copies: a caller cannot change the stored series.
+    x[0, 0] = 99.0
+    assert realdata.gun_point()[0][0, 0] != 99.0

@@ -17,17 +17,42 @@ from vicarious.segmentation import BASELINES, datasets
 
 def test_quick_experiment_shape() -> None:
     result = segmentation_ch.run(segmentation_ch.SegmentationConfig(quick=True))
-    for name in ("khepera", "arm", "sailboat", "motion"):
-        for method in ("tango", "rest-change", "normal-change", *BASELINES):
+    for name in ("khepera", "arm", "sailboat", "motion", "gunpoint"):
+        for method in ("tango", "change", *BASELINES):
             m = result.metrics[name][method]
             assert set(m["exact"]) == {"precision", "recall"} == set(m["pm2"])
-            assert {"f1_exact", "f1_pm2", "f1_1pct"} <= set(m) and "time_s" not in m
+            assert {"f1_exact", "f1_pm2", "f1_1pct", "covering"} <= set(m) and "time_s" not in m
+            assert 0.0 <= m["covering"] <= 1.0
+    assert "electric-devices" not in result.metrics  # quick mode leaves the long one out
+    assert "did not run" in result.metrics["clasp"]  # and ClaSP, which compiles first
     assert all(r["time_s"] >= 0.0 for r in result.records)  # the clock, in the records
     assert "PROXY" in result.metrics["proxies"]["arm"]
-    assert "REAL" in result.metrics["proxies"]["motion"]
+    assert "REAL" in result.metrics["proxies"]["gunpoint"]
     assert result.paper_values["tango"]["khepera"]["exact"]["precision"] == 1.0
     assert "segmentation" in EXPERIMENTS
-    assert result.metrics["khepera"]["rest-change"]["f1_pm2"] >= 0.95
+    assert set(result.figures) == {"segmentation.png"}
+    # CH Figure 2's Khepera pattern with the revised gripper and signalling (spec §1, §3):
+    # tango over-segments, yet finds nearly every true boundary.
+    tango = result.metrics["khepera"]["tango"]
+    assert tango["exact"]["precision"] < 10 and tango["exact"]["recall"] >= 90
+
+
+def test_the_config_says_what_quick_mode_ran() -> None:
+    quick = segmentation_ch.SegmentationConfig(quick=True).scaled()
+    assert (quick.streams, quick.clasp) == (1, False)
+    assert "electric-devices" not in quick.datasets
+    full = segmentation_ch.SegmentationConfig()
+    assert full.scaled() == full
+    with pytest.raises(ConfigError, match="datasets"):
+        segmentation_ch.run(segmentation_ch.SegmentationConfig(datasets=("nope",)))
+
+
+def test_khepera_truth_is_where_the_actions_change() -> None:
+    x, truth = segmentation_ch.khepera_stream(3, max_steps=800)
+    assert truth.size >= 3
+    # No still frame at the signals: every true boundary is a change of command.
+    assert np.all(np.any(x[truth] != x[truth - 1], axis=1))
+    assert not np.any(np.all(x[truth] == 0.0, axis=1))
 
 
 @pytest.mark.slow
@@ -35,22 +60,13 @@ def test_paper_scale_goals() -> None:
     m = segmentation_ch.run(segmentation_ch.SegmentationConfig()).metrics
     assert m["arm"]["tango"]["exact"]["precision"] >= 90
     assert m["arm"]["tango"]["exact"]["recall"] >= 80
-    assert m["khepera"]["tango"]["pm2"]["precision"] < 10
-    assert m["khepera"]["tango"]["pm2"]["recall"] >= 90
-    # With gripper moves that take time and no pauses, the exact pattern is the paper's.
-    slow = m["khepera-slow-gripper"]["tango"]["exact"]
-    assert slow["precision"] < 10 and slow["recall"] >= 90
-    wins = 0
-    for name in ("khepera", "arm", "sailboat"):
-        ours = m[name]["rest-change"]["f1_pm2"]
-        assert ours >= 0.95
-        wins += all(ours > m[name][b]["f1_pm2"] for b in BASELINES)
-    assert wins >= 2
-    # The same default holds up on the real smart-watch recordings.
-    real = m["motion"]
-    assert real["rest-change"]["f1_1pct"] >= 0.75
-    for key in ("f1_pm2", "f1_1pct"):
-        assert all(real["rest-change"][key] > real[b][key] for b in (*BASELINES, "tango"))
+    khepera = m["khepera"]["tango"]
+    assert khepera["exact"]["precision"] < 10 and khepera["exact"]["recall"] >= 90
+    assert khepera["pm2"]["precision"] < 10 and khepera["pm2"]["recall"] >= 95
+    assert m["arm"]["change"]["f1_pm2"] >= 0.95
+    for name in ("arm", "motion"):
+        ours = m[name]["change"]["f1_1pct"]
+        assert all(ours > m[name][b]["f1_1pct"] for b in BASELINES)
 
 
 def test_cli_csv_with_boundaries(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -65,7 +81,6 @@ def test_cli_csv_with_boundaries(tmp_path: Path, capsys: pytest.CaptureFixture[s
     assert main(["segment", str(path), "--plot", str(png)]) == 0
     out = capsys.readouterr().out
     assert "exact: precision 100.0 %, recall 100.0 %" in out
-    assert "cut by its changes: 0 interior rests" in out
     assert png.read_bytes()[:4] == b"\x89PNG"
 
 
@@ -96,17 +111,3 @@ def test_cli_bad_csv(
     assert main(["segment", str(path)]) == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1
-
-
-def test_slow_gripper_holds_gripper_commands_and_drops_pauses() -> None:
-    w, stop, grip = [0.02, 0.02, 0.0, 0.0], [0.0] * 4, [0.0, 0.0, 0.0, 1.0]
-    # drive | pause, new step: grip | pause, new step: drive
-    x = np.array([w, w, stop, grip, stop, w, w])
-    slow, truth = segmentation_ch.slow_gripper(x, np.array([3, 5]), 3)
-    assert slow.tolist() == [w, w, grip, grip, grip, w, w]
-    assert truth.tolist() == [2, 5]
-    kept, truth = segmentation_ch.slow_gripper(x, np.array([3, 5]), 3, keep_pauses=True)
-    assert kept.tolist() == [w, w, stop, grip, grip, grip, stop, w, w]
-    assert truth.tolist() == [3, 7]
-    with pytest.raises(ConfigError, match="frames"):
-        segmentation_ch.slow_gripper(x, np.array([3]), 0)

@@ -8,6 +8,7 @@ from ruptures.metrics import precision_recall as rpt_precision_recall
 
 from vicarious.segmentation import (
     SegmentationError,
+    covering,
     f1_score,
     f1_within_fraction,
     matched_pairs,
@@ -68,3 +69,16 @@ def test_agrees_with_ruptures(seed: int) -> None:
 def test_bad_input(true: list[float], pred: list[int], tau: int, message: str) -> None:
     with pytest.raises(SegmentationError, match=message):
         precision_recall(true, pred, tau, 10)
+
+
+def test_covering_is_one_for_the_truth_and_weighs_each_true_segment_by_its_length() -> None:
+    assert covering([30, 60], [30, 60], 100) == 1.0
+    assert covering([], [], 10) == 1.0
+    # One true segment [0, 100) found as two halves: its best overlap is one half.
+    assert covering([], [50], 100) == 0.5
+    # True [0, 50) and [50, 100), nothing found: each overlaps the whole stream by half.
+    assert covering([50], [], 100) == 0.5
+    # A boundary 10 late: [0, 50) best overlaps [0, 60) by 50/60, [50, 100) [60, 100) by 40/50.
+    assert covering([50], [60], 100) == pytest.approx((50 * 50 / 60 + 50 * 40 / 50) / 100)
+    with pytest.raises(SegmentationError, match="out of range"):
+        covering([0], [], 10)

@@ -1,4 +1,4 @@
-"""The segmenters: faithful tango against the spec's formula, rest-change, baselines, errors."""
+"""The segmenters: faithful tango against the spec's formula, baselines, errors."""
 
 from __future__ import annotations
 
@@ -9,13 +9,10 @@ import pytest
 from vicarious.segmentation import (
     INDUCED,
     SEGMENTERS,
-    NormalChangeSegmenter,
-    RestChangeSegmenter,
     SegmentationError,
     SignalSegmenter,
     TangoSegmenter,
     datasets,
-    f1_score,
     make_segmenter,
     starts_from_ends,
 )
@@ -63,25 +60,6 @@ def test_signal_segmenter() -> None:
     assert seg.negative_frames_.tolist() == [4, 5]
     with pytest.raises(SegmentationError, match="-1, 0 or \\+1"):
         SignalSegmenter().fit(np.array([0, 2]))
-
-
-def test_rest_change_uses_rests_and_ignores_turns() -> None:
-    go = np.r_[np.tile([0.03, -0.03, 0, 0], (8, 1)), np.tile([0.04, 0.04, 0, 0], (20, 1))]
-    still = np.zeros((1, 4))
-    grip = np.array([[0, 0, 0, 1.0], [0, 0, 1.0, 0]])
-    X = np.vstack([go, still, grip, still] * 4 + [go])
-    seg = RestChangeSegmenter().fit(X)
-    step = len(go) + 4
-    expected = sorted([step * i + len(go) + 1 for i in range(4)] + [step * i for i in range(1, 5)])
-    assert seg.mode_ == "rest"
-    assert seg.predict().tolist() == expected
-
-
-def test_rest_change_cuts_changes_when_no_rests() -> None:
-    X, truth = datasets.robix_arm(3)
-    seg = RestChangeSegmenter().fit(X)
-    assert seg.mode_ == "change"
-    assert f1_score(truth, seg.predict(), 2, len(X)) >= 0.95
 
 
 @pytest.mark.parametrize("name", INDUCED)
@@ -146,57 +124,3 @@ def test_faithful_tango_over_segments_sailboat_proxy() -> None:
     X, truth = datasets.sailboat(0)
     pred = TangoSegmenter().fit(X).predict()
     assert pred.size > 2 * truth.size
-
-
-def test_the_normal_cost_finds_a_change_of_agitation_the_mean_cost_shatters() -> None:
-    rng = np.random.default_rng(4)
-    # Same mean, ten times the spread from sample 300: walking, then running.
-    x = np.vstack([rng.normal(0, 1, (300, 3)), rng.normal(0, 10, (300, 3))])
-    mean_cuts = RestChangeSegmenter(mode="change", cost="mean").fit(x).predict()
-    normal_cuts = RestChangeSegmenter(mode="change").fit(x).predict()
-    # In noise units the agitated half looks like a string of level changes to the
-    # squared-error cost, cut over and over; the Gaussian cost sees one change.
-    assert mean_cuts.size > 10
-    assert normal_cuts.size == 1 and abs(int(normal_cuts[0]) - 300) <= 2
-    assert np.array_equal(NormalChangeSegmenter().fit(x).predict(), normal_cuts)
-    # A plain change of level is still found by both.
-    y = np.vstack([rng.normal(0, 1, (200, 2)), rng.normal(8, 1, (200, 2))])
-    for seg in (RestChangeSegmenter(mode="change", cost="mean"), NormalChangeSegmenter()):
-        assert [abs(int(c) - 200) <= 1 for c in seg.fit(y).predict()] == [True]
-
-
-def test_rest_change_modes_can_be_forced() -> None:
-    x = np.zeros((60, 2))
-    x[10:25, 0] = 1.0
-    x[30:50, 1] = -1.0
-    seg = RestChangeSegmenter(mode="rest").fit(x)
-    assert seg.mode_ == "rest" and seg.predict().tolist() == [10, 30]
-    assert RestChangeSegmenter(mode="change").fit(x).mode_ == "change"
-    with pytest.raises(SegmentationError, match="mode"):
-        RestChangeSegmenter(mode="sometimes").fit(x)
-    with pytest.raises(SegmentationError, match="cost"):
-        RestChangeSegmenter(cost="l1").fit(x)
-
-
-def test_auto_mode_cuts_at_rests_only_when_stillness_stands_apart() -> None:
-    rng = np.random.default_rng(7)
-    # A robot that stops: commands far above the noise, then exactly still.
-    stops = np.zeros((400, 2))
-    for start in (0, 100, 200, 300):
-        stops[start + 5 : start + 95] = rng.uniform(0.5, 1.0, 2) * rng.choice([-1, 1], 2)
-    stops += rng.normal(0.0, 0.001, stops.shape)
-    seg = RestChangeSegmenter().fit(stops)
-    assert seg.mode_ == "rest" and seg.margin_share_ < 0.1
-    assert seg.predict().tolist() == [5, 105, 205, 305]
-    # A swinging wrist passes through the still band twice a period: many "rests",
-    # but as many samples just outside the band as in it, so they are not steps.
-    t = np.arange(600)
-    swing = np.column_stack([np.sin(t / 2.0), 0.5 * np.sin(t / 2.0 + 0.3)])
-    swing[300:] *= 4.0  # then it swings harder: the one true change
-    swing += rng.normal(0.0, 0.05, swing.shape)
-    seg = RestChangeSegmenter().fit(swing)
-    assert seg.n_rests_ >= 3 and seg.margin_share_ > 0.1
-    assert seg.mode_ == "change" and seg.predict().tolist() == [300]
-    assert RestChangeSegmenter(max_margin_share=1e9).fit(swing).mode_ == "rest"
-    with pytest.raises(SegmentationError, match="max_margin_share"):
-        RestChangeSegmenter(max_margin_share=-1.0).fit(swing)

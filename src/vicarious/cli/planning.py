@@ -55,8 +55,11 @@ def _learn(args: argparse.Namespace) -> None:
             bounds = trace.boundaries()
         else:
             # CH §3.2: with an induced segmenter the end of a segment counts as the signal.
+            # It cuts the actions; the states of a segment run one frame further, to the
+            # state its last action reached (``Trace.action_boundaries``).
             stream = trace.khepera_stream()
-            bounds = SEGMENTERS[args.method]().fit(stream).predict()
+            cuts = SEGMENTERS[args.method]().fit(stream).predict() + 1
+            bounds = cuts[cuts < len(trace)]
         found = segments_from_trace(trace, bounds)
         if k == 0:
             init, goal = trace.conditions_at(0), found[-1][1]

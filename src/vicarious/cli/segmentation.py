@@ -28,9 +28,9 @@ def add_commands(sub: Any) -> None:
     seg.add_argument("source", type=Path, help="a directory from `vicarious record`, or a CSV")
     seg.add_argument(
         "--method",
-        default="rest-change",
+        default="change",
         choices=list(INDUCED),
-        help="segmenter (default rest-change; tango is CH's faithful one)",
+        help="segmenter (default change; tango is CH's faithful one)",
     )
     seg.add_argument(
         "--plot", type=output_file, help="write a PNG of the stream and its boundaries"
@@ -90,7 +90,11 @@ def read_csv_stream(path: Path) -> Stream:
 def _load(source: Path) -> Stream:
     if source.is_dir():
         trace = load_trace(source)
-        return trace.khepera_stream(), trace.boundaries(), ["left", "right", "arm", "fingers"]
+        return (
+            trace.khepera_stream(),
+            trace.action_boundaries(),
+            ["left", "right", "arm", "fingers"],
+        )
     if source.is_file():
         return read_csv_stream(source)
     raise VicariousError(f"segment: {source} is neither a demonstration directory nor a file")
@@ -141,12 +145,6 @@ def _segment(args: argparse.Namespace) -> None:
     except SegmentationError as exc:
         raise VicariousError(f"segment {args.source}: {exc}") from None
     print(f"{args.source}: {len(x)} samples x {x.shape[1]}, method {args.method}")
-    if hasattr(fitted, "mode_"):  # rest-change tells how it read the stream
-        how = "its rests" if fitted.mode_ == "rest" else "its changes"
-        print(
-            f"cut by {how}: {fitted.n_rests_} interior rests, "
-            f"margin share {fitted.margin_share_:.3f} (rests count at ≤ {fitted.max_margin_share})"
-        )
     print(f"boundaries ({pred.size}): {' '.join(str(int(b)) for b in pred)}")
     if truth is not None:
         print(f"true boundaries ({truth.size}): {' '.join(str(int(b)) for b in truth)}")

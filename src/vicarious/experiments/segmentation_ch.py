@@ -1,55 +1,70 @@
 """``segmentation``: CH Figure 2 — the faithful induced segmenter on three streams, and rivals.
 
-The Khepera streams are recorded from our own wall-building demonstrator (CH §4.3,
-labelled by its +1 step signals). The Robix arm and sailboat streams of CH §4.1 were
+The Khepera streams are recorded from our own wall-building demonstrator (CH §4.3),
+whose gripper moves at a finite speed and which does not stop to signal (spec §1, §3),
+labelled by its +1 step signals. The Robix arm and sailboat streams of CH §4.1 were
 never published: ``vicarious.segmentation.datasets`` generates PROXIES for them, and
-every result on them is marked as such. One more data set goes beyond the paper:
-``motion``, REAL smart-watch recordings made by others (BasicMotions, UEA archive; see
-``vicarious.segmentation.realdata``), to show how each segmenter holds up on sensor
-data nobody here generated. And one is a COUNTERFACTUAL, ``khepera-slow-gripper``:
-the same Khepera streams as a robot whose gripper moves take time and which does not
-pause at its signals would have made them (``slow_gripper``), to measure why the
-faithful segmenter's exact recall on Khepera falls short of the paper's.
+every result on them is marked as such. Three more data sets go beyond the paper, REAL
+recordings made by others (``vicarious.segmentation.realdata``), to show how each
+segmenter holds up on data nobody here generated: ``motion`` (BasicMotions smart-watch
+bouts joined end to end), and ``gunpoint`` and ``electric-devices``, the two series of
+repeated patterns that ship with aeon. ClaSP (aeon) runs beside on every stream when the
+``segment`` extra is installed; it alone is told the true number of boundaries.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import importlib.util
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Self
 
 import numpy as np
 import numpy.typing as npt
+from matplotlib.figure import Figure
 
 from vicarious.behaviours import scenario, scenario_seeds
 from vicarious.demonstration import record
 from vicarious.errors import ConfigError
 from vicarious.experiments.base import Experiment, ExperimentResult, register
-from vicarious.segmentation import INDUCED, SEGMENTERS, datasets, matched_pairs, realdata
+from vicarious.fileio import atomic_path
+from vicarious.segmentation import (
+    INDUCED,
+    SEGMENTERS,
+    ClaSPSegmenter,
+    SegmentationError,
+    covering,
+    datasets,
+    matched_pairs,
+    realdata,
+)
 
 __all__ = [
     "DATASETS",
-    "GRIPPER_FRAMES",
     "PAPER_FIGURE_2",
+    "SINGLE_SERIES",
     "SegmentationConfig",
+    "clasp_available",
     "khepera_stream",
     "run",
-    "slow_gripper",
 ]
 
 #: The data sets of CH §4.1 in Figure 2's order, and whether ours is a proxy; then the
-#: real sensor recordings of BasicMotions (beyond the paper).
+#: REAL recordings beyond the paper.
 DATASETS = {
     "arm": True,
     "khepera": False,
     "sailboat": True,
     "motion": False,
-    "khepera-slow-gripper": False,
+    "gunpoint": False,
+    "electric-devices": False,
 }
-#: Frames each arm or finger command lasts in ``khepera-slow-gripper`` (half a second; in
-#: our world a gripper move takes one frame).
-GRIPPER_FRAMES = 5
+#: The real series that exist once (no seed draws another): one stream each.
+SINGLE_SERIES = ("gunpoint", "electric-devices")
+#: ClaSP's window on the aeon series: the period length their loaders annotate.
+_ANNOTATED_PERIOD = {"gunpoint": 10, "electric-devices": 10}
 #: CH Figure 2 (spec §9): the faithful segmenter's precision and recall in %.
 PAPER_FIGURE_2 = {
     "arm": {
@@ -83,6 +98,10 @@ class SegmentationConfig:
     """Streams per data set (the paper had one of each)."""
     methods: tuple[str, ...] = INDUCED
     """Segmenters to run (``vicarious.segmentation.SEGMENTERS`` names); ``tango`` is CH's."""
+    clasp: bool = True
+    """Run aeon's ClaSP beside, told the true count (skipped, and said so, without aeon)."""
+    datasets: tuple[str, ...] = tuple(DATASETS)
+    """The data sets to run."""
 
     @property
     def n_streams(self) -> int:
@@ -90,8 +109,16 @@ class SegmentationConfig:
         return 1 if self.quick else self.streams
 
     def scaled(self) -> Self:
-        """The config after the quick flag: the fields hold what the run used."""
-        return dataclasses.replace(self, streams=self.n_streams)
+        """The config after the quick flag: the fields hold what the run used.
+
+        Quick mode runs one stream per data set, without ElectricDevices (11,532 samples:
+        ruptures' Pelt takes minutes on it) and without ClaSP (its first call compiles
+        for about a minute).
+        """
+        if not self.quick:
+            return self
+        kept = tuple(d for d in self.datasets if d != "electric-devices")
+        return dataclasses.replace(self, streams=1, clasp=False, datasets=kept)
 
 
 def khepera_stream(seed: int, max_steps: int | None = None) -> Stream:
@@ -104,46 +131,58 @@ def khepera_stream(seed: int, max_steps: int | None = None) -> Stream:
     rng, world_seed = scenario_seeds(seed)
     steps = sc.max_steps if max_steps is None else max_steps
     trace = record(sc.scene(rng), sc.demonstrator(), seed=world_seed, max_steps=steps)
-    return trace.khepera_stream(), trace.boundaries()
-
-
-def slow_gripper(
-    x: npt.NDArray[np.float64],
-    truth: npt.NDArray[np.int64],
-    frames: int,
-    *,
-    keep_pauses: bool = False,
-) -> Stream:
-    """A COUNTERFACTUAL Khepera stream: gripper moves last ``frames`` frames, no pauses.
-
-    Two things set our demonstrator's stream apart from what CH's simulator recorded:
-    a gripper move takes one frame here (an arm or finger command is a one-frame
-    impulse), and the demonstrator stands still for one frame at each +1 signal. This
-    holds every frame with an arm or finger command ``frames`` times and drops the
-    still frames (every speed exactly 0); each true boundary moves with its sample.
-    ``keep_pauses`` keeps the still frames, changing the gripper alone.
-    """
-    if frames < 1:
-        raise ConfigError(f"slow_gripper: frames must be ≥ 1, got {frames}")
-    gripping = np.abs(x[:, 2:]).sum(axis=1) > 0
-    still = np.all(x == 0.0, axis=1)
-    moving = np.ones_like(still) if keep_pauses else ~still
-    repeats = np.where(gripping, frames, 1) * moving
-    starts = np.concatenate([[0], np.cumsum(repeats)[:-1]])
-    return np.repeat(x, repeats, axis=0), np.unique(starts[truth]).astype(np.int64)
+    return trace.khepera_stream(), trace.action_boundaries()
 
 
 def _stream(name: str, seed: int, quick: bool) -> Stream:
     if name == "khepera":
         return khepera_stream(seed, _QUICK_SAMPLES if quick else None)
-    if name == "khepera-slow-gripper":
-        x, truth = khepera_stream(seed, _QUICK_SAMPLES if quick else None)
-        return slow_gripper(x, truth, GRIPPER_FRAMES)
     if name == "arm":
         return datasets.robix_arm(seed)
     if name == "motion":
         return realdata.basic_motions(seed, recordings=6 if quick else 12)
+    if name == "gunpoint":
+        return realdata.gun_point()
+    if name == "electric-devices":
+        return realdata.electric_devices()
     return datasets.sailboat(seed, hours=1.0 if quick else 3.0)
+
+
+def clasp_available() -> bool:
+    """Whether aeon (the ``segment`` extra) can be imported, so that ClaSP can run."""
+    return importlib.util.find_spec("aeon") is not None
+
+
+def _record(
+    name: str, method: str, seed: int, x: npt.NDArray[np.float64], truth: npt.NDArray[np.int64]
+) -> dict[str, Any]:
+    """Fit ``method`` on one stream and score it against ``truth``."""
+    t0 = time.perf_counter()
+    if method == "clasp":
+        period = _ANNOTATED_PERIOD.get(name)
+        clasp = ClaSPSegmenter(n_boundaries=max(int(truth.size), 1), period_length=period)
+        pred = clasp.fit(x).predict()
+    else:
+        pred = SEGMENTERS[method]().fit(x).predict()
+    elapsed = time.perf_counter() - t0
+    n_samples = len(x)
+    rec: dict[str, Any] = {
+        "condition": f"{name}/{method}",
+        "dataset": name,
+        "method": method,
+        "seed": seed,
+        "proxy": DATASETS[name],
+        "n_samples": n_samples,
+        "n_true": int(truth.size),
+        "n_pred": int(pred.size),
+        "covering": covering(truth, pred, n_samples),
+        "predicted": pred.tolist(),
+        "truth": truth.tolist(),
+        "time_s": elapsed,
+    }
+    for key, tau in (("exact", 0), ("pm2", 2), ("1pct", int(0.01 * n_samples))):
+        rec[f"hits_{key}"] = len(matched_pairs(truth, pred, tau, n_samples))
+    return rec
 
 
 def _score(counts: dict[str, int], n_pred: int, n_true: int) -> tuple[float, float, float]:
@@ -166,6 +205,8 @@ def _summarise(rows: list[dict[str, Any]]) -> dict[str, Any]:
         if key != "1pct":
             out[key] = {"precision": round(100 * p, 2), "recall": round(100 * rec, 2)}
     out.update(f1_exact=f1["exact"], f1_pm2=f1["pm2"], f1_1pct=f1["1pct"])
+    # Covering is a per-stream score: its mean over the streams.
+    out["covering"] = round(float(np.mean([r["covering"] for r in rows])), 4)
     # The segmenters' wall times stay in the records (``time_s``): metrics are the same
     # bit for bit for the same seed, and a clock is not.
     out["n_pred"], out["n_true"] = n_pred, n_true
@@ -179,38 +220,40 @@ def run(config: SegmentationConfig) -> ExperimentResult:
         raise ConfigError(f"segmentation: methods must be among {list(INDUCED)}, got {unknown}")
     if config.streams < 1:
         raise ConfigError(f"segmentation: streams must be ≥ 1, got {config.streams}")
+    bad = [d for d in config.datasets if d not in DATASETS]
+    if bad or not config.datasets:
+        raise ConfigError(f"segmentation: datasets must be among {list(DATASETS)}, got {bad}")
+    config = config.scaled()
+    with_clasp = config.clasp and clasp_available()
+    methods = (*config.methods, "clasp") if with_clasp else config.methods
     records: list[dict[str, Any]] = []
-    for name, proxy in DATASETS.items():
-        for k in range(config.n_streams):
+    shown: dict[str, npt.NDArray[np.float64]] = {}
+    for name in config.datasets:
+        streams = 1 if name in SINGLE_SERIES else config.n_streams
+        for k in range(streams):
             x, truth = _stream(name, config.seed + k, config.quick)
-            n_samples = len(x)
-            for method in config.methods:
-                t0 = time.perf_counter()
-                pred = SEGMENTERS[method]().fit(x).predict()
-                elapsed = time.perf_counter() - t0
-                rec: dict[str, Any] = {
-                    "condition": f"{name}/{method}",
-                    "dataset": name,
-                    "method": method,
-                    "seed": config.seed + k,
-                    "proxy": proxy,
-                    "n_samples": n_samples,
-                    "n_true": int(truth.size),
-                    "n_pred": int(pred.size),
-                    "time_s": elapsed,
-                }
-                for key, tau in (("exact", 0), ("pm2", 2), ("1pct", int(0.01 * n_samples))):
-                    rec[f"hits_{key}"] = len(matched_pairs(truth, pred, tau, n_samples))
-                records.append(rec)
+            if k == 0:
+                shown[name] = x
+            for method in methods:
+                try:
+                    records.append(_record(name, method, config.seed + k, x, truth))
+                except SegmentationError as err:
+                    raise ConfigError(f"segmentation: {name}/{method}: {err}") from None
     metrics: dict[str, Any] = {
         name: {
             method: _summarise(
                 [r for r in records if r["dataset"] == name and r["method"] == method]
             )
-            for method in config.methods
+            for method in methods
         }
-        for name in DATASETS
+        for name in config.datasets
     }
+    metrics["clasp"] = (
+        "ClaSP (aeon) ran beside, told the true number of boundaries"
+        if with_clasp
+        else "ClaSP did not run: "
+        + ("aeon is not installed (the segment extra)" if config.clasp else "switched off")
+    )
     metrics["proxies"] = {
         "arm": "PROXY: generated by vicarious.segmentation.datasets.robix_arm; CH's data "
         "was not published",
@@ -219,23 +262,82 @@ def run(config: SegmentationConfig) -> ExperimentResult:
         "khepera": "recorded from our ch-wall demonstrator, labelled by its step signals",
         "motion": "REAL: BasicMotions smart-watch recordings (UEA archive), bouts of "
         "different activities joined end to end; the joins are the true boundaries",
-        "khepera-slow-gripper": "COUNTERFACTUAL: the khepera streams with every gripper "
-        f"command held {GRIPPER_FRAMES} frames and the still frame at each signal dropped",
+        "gunpoint": "REAL: aeon's GunPoint segmentation series (UCR GunPoint grouped by "
+        "class); its loader's change point",
+        "electric-devices": "REAL: aeon's ElectricDevices segmentation series (UCR "
+        "ElectricDevices grouped by class); its loader's change points",
     }
     paper = {
         "tango": PAPER_FIGURE_2,
         "note": "CH Figure 2, the paper's induced segmenter only; arm and sailboat here are "
         "proxies for the paper's unpublished data",
     }
-    return ExperimentResult(metrics=metrics, paper_values=paper, records=records)
+    first = {r["condition"]: r for r in records if r["seed"] == config.seed}
+    return ExperimentResult(
+        metrics=metrics,
+        paper_values=paper,
+        records=records,
+        figures={"segmentation.png": _figure(shown, first)},
+    )
+
+
+#: The segmenters whose boundaries the figure draws, with their colours.
+_DRAWN = {"change": "tab:blue", "clasp": "tab:green"}
+
+
+def _figure(
+    streams: dict[str, npt.NDArray[np.float64]], first: dict[str, dict[str, Any]]
+) -> Callable[[str], None]:
+    """One stream per data set, z-scored, with its true boundaries (black) and those that
+    ``change`` and ClaSP found (ticks above and below)."""
+
+    def write(path: str) -> None:
+        fig = Figure(figsize=(10.0, 1.7 * len(streams)))
+        axes = fig.subplots(len(streams), 1, squeeze=False)[:, 0]
+        for ax, (name, x) in zip(axes, streams.items(), strict=True):
+            std = x.std(axis=0)
+            z = (x - x.mean(axis=0)) / np.where(std > 0, std, 1.0)
+            for d in range(min(z.shape[1], 4)):
+                ax.plot(z[:, d], lw=0.6, alpha=0.8)
+            low, high = ax.get_ylim()
+            truth = first.get(f"{name}/change", {}).get("truth", [])
+            for b in truth:
+                ax.axvline(b, color="black", lw=1.0, ls="--")
+            for k, (method, colour) in enumerate(_DRAWN.items()):
+                rec = first.get(f"{name}/{method}")
+                if rec is None:
+                    continue
+                y = high if k == 0 else low
+                ax.plot(
+                    rec["predicted"],
+                    [y] * len(rec["predicted"]),
+                    "v" if k == 0 else "^",
+                    color=colour,
+                    ms=5,
+                    label=f"{method}: {rec['n_pred']} found",
+                    ls="",
+                )
+            tag = " (PROXY)" if DATASETS[name] else ""
+            ax.set_title(
+                f"{name}{tag}: {len(truth)} true boundaries (dashed)", fontsize=9, loc="left"
+            )
+            ax.set_xlim(0, len(z))
+            ax.set_yticks([])
+            ax.legend(fontsize="x-small", loc="upper right", ncols=2)
+        axes[-1].set_xlabel("sample")
+        fig.tight_layout()
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, dpi=90, format="png")
+
+    return write
 
 
 EXPERIMENT = register(
     Experiment(
         name="segmentation",
         paper="CH §4.1 Figure 2 (induced segmentation: precision/recall, exact and ±2)",
-        summary="Faithful TANGO segmenter, our rest-change segmenter and ruptures baselines "
-        "on Khepera, arm (proxy) and sailboat (proxy) streams.",
+        summary="Faithful TANGO segmenter, our change segmenter, ruptures baselines and "
+        "ClaSP on Khepera, arm (proxy), sailboat (proxy) and three real data sets.",
         config_type=SegmentationConfig,
         run=run,
     )

@@ -184,52 +184,39 @@ def _seg_rows(doc: Doc) -> list[Row]:
                         None if ours is None else ours[match][what],
                     )
                 )
-    # Why Khepera's exact recall falls short: the same streams with slow gripper moves
-    # and no pauses, beside the paper's Khepera values.
-    slow = doc["metrics"].get("khepera-slow-gripper", {}).get("tango")
-    if slow is not None:
-        for what in ("precision", "recall"):
+    # Beyond the paper: every segmenter on every data set, F1 at ±2 and ±1 % and covering.
+    for name, by_method in doc["metrics"].items():
+        if not isinstance(by_method, dict) or name == "proxies":
+            continue
+        tag = " (PROXY)" if name in ("arm", "sailboat") else ""
+        for method, ours in by_method.items():
+            if method == "tango" and name in ("arm", "khepera", "sailboat"):
+                continue
             rows.append(
                 Row(
-                    f"counterfactual: khepera, slow gripper and no pauses, exact: {what} %",
-                    paper.get("khepera", {}).get("exact", {}).get(what),
-                    slow["exact"][what],
+                    f"beyond: {method} on {name}{tag}, F1 ±2 / ±1 % / covering",
+                    None,
+                    f"{ours['f1_pm2']:.2f} / {ours['f1_1pct']:.2f} / {ours['covering']:.2f}",
                 )
             )
-    for name in ("arm", "khepera", "sailboat"):
-        best = doc["metrics"].get(name, {}).get("rest-change")
-        if best is not None:
-            rows.append(Row(f"beyond: rest-change on {name}, F1 ±2", None, best["f1_pm2"]))
-    # Real smart-watch data (BasicMotions): no paper value, every method side by side.
-    for method, ours in doc["metrics"].get("motion", {}).items():
-        rows.append(
-            Row(
-                f"beyond: {method} on motion (REAL), F1 ±2 / ±1 %",
-                None,
-                f"{ours['f1_pm2']:.2f} / {ours['f1_1pct']:.2f}",
-            )
-        )
     return rows
 
 
 def _seg_verdict(doc: Doc) -> Verdict:
     m = doc["metrics"]
     arm, khep = m["arm"]["tango"]["exact"], m["khepera"]["tango"]["exact"]
+    khep2 = m["khepera"]["tango"]["pm2"]
     arm_ok = arm["precision"] >= 90 and arm["recall"] >= 80
     khep_ok = khep["precision"] < 10 and khep["recall"] >= 90
-    why = ""
-    slow = m.get("khepera-slow-gripper", {}).get("tango")
-    if slow is not None and not khep_ok:
-        why = (
-            f"; on the same streams with gripper moves that take time and no pause at the "
-            f"signals, exact P {slow['exact']['precision']:.1f} / R {slow['exact']['recall']:.1f}"
-        )
+    khep2_ok = khep2["precision"] < 10 and khep2["recall"] >= 95
     return Verdict(
-        _level([arm_ok, khep_ok]),
+        _level([arm_ok, khep_ok, khep2_ok]),
         f"arm (proxy) exact P {arm['precision']:.1f} / R {arm['recall']:.1f} "
         f"({'meets' if arm_ok else 'misses'} P ≥ 90, R ≥ 80); Khepera exact P "
         f"{khep['precision']:.1f} / R {khep['recall']:.1f} "
-        f"({'meets' if khep_ok else 'misses'} P < 10, R ≥ 90: the paper's over-segmentation)" + why,
+        f"({'meets' if khep_ok else 'misses'} P < 10, R ≥ 90) and ±2 P "
+        f"{khep2['precision']:.1f} / R {khep2['recall']:.1f} "
+        f"({'meets' if khep2_ok else 'misses'} P < 10, R ≥ 95): the paper's over-segmentation",
     )
 
 

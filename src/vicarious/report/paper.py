@@ -28,25 +28,21 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "labelled by its +1 step signals, not from CH's robot.",
     ),
     (
-        "Our demonstrator pauses one frame at each +1 signal",
-        "On the frame it sees a plan step complete it stands still and signals +1; the next "
-        "step starts on the next frame. This makes the true boundaries crisp in the action "
-        "stream, which the CH demonstrator may not have done. Our rest-change segmenter "
-        "relies on these rests (without them its Khepera F1 at ±2 falls to 0.38). Tango's "
-        "exact recall on Khepera falls short of the paper's for two reasons together: these "
-        "pauses, and gripper moves that take one frame (the pick-up and drop steps are then "
-        "shorter than its window of 4). The experiment's khepera-slow-gripper streams (a "
-        "counterfactual: each gripper command held 5 frames, the still frames dropped) "
-        "measure it: there tango's exact precision and recall follow the paper's pattern "
-        "(see the report's counterfactual rows).",
+        "Our gripper moves take time and our demonstrator does not stop to signal",
+        "The arm takes 1.0 s and the fingers 0.5 s to move (spec §1, our choice after the "
+        "Khepera gripper turret), so a pick-up or a drop spans 15 samples of non-zero arm "
+        "and finger speeds, as CH §4.1's stream records them. On the frame it sees a plan "
+        "step complete the demonstrator signals +1 and already acts for the next step, so "
+        "no still frame marks a boundary in the action stream (spec §3).",
     ),
     (
-        "Beyond the paper: real smart-watch recordings (segmentation)",
-        "A fourth data set, motion, is REAL: BasicMotions (UEA archive), bouts of standing, "
-        "walking, running and badminton joined end to end. It has no paper value; it shows "
-        "which segmenters hold up on sensor data nobody here generated. rest-change, in its "
-        "one default configuration, does: its still-band margin test sends these recordings "
-        "to its change mode. tango and the ruptures baselines do not.",
+        "Beyond the paper: real recordings (segmentation)",
+        "Three data sets are REAL, recorded by others: motion (BasicMotions smart-watch bouts "
+        "of standing, walking, running and badminton, joined end to end), and GunPoint and "
+        "ElectricDevices, the two segmentation series that ship with aeon. They have no "
+        "paper value; they show which segmenters hold up on data nobody here generated. "
+        "ClaSP (aeon) runs beside when the segment extra is installed, told the true number "
+        "of boundaries, which no other segmenter is.",
     ),
     (
         "Vicarious learning: the module's input, features and control rate (CH Figs. 3-4)",
@@ -263,8 +259,11 @@ _FORAGE = tuple(f"forage-series{k}" for k in range(1, 5))
 DEVIATION_SCOPE: dict[str, tuple[str, ...]] = {
     "Arm and sailboat data are proxies (CH Fig. 2)": ("segmentation",),
     "Khepera streams come from our own wall-building demonstrator (CH Fig. 2)": ("segmentation",),
-    "Our demonstrator pauses one frame at each +1 signal": ("segmentation", "demonstrators"),
-    "Beyond the paper: real smart-watch recordings (segmentation)": ("segmentation",),
+    "Our gripper moves take time and our demonstrator does not stop to signal": (
+        "segmentation",
+        "demonstrators",
+    ),
+    "Beyond the paper: real recordings (segmentation)": ("segmentation",),
     "Vicarious learning: the module's input, features and control rate (CH Figs. 3-4)": (
         "vl-curves",
         "negative-signal",

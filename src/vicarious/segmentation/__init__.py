@@ -13,13 +13,15 @@ from vicarious.segmentation.baselines import (
     WindowSegmenter,
     starts_from_ends,
 )
+from vicarious.segmentation.change import ChangeSegmenter
+from vicarious.segmentation.clasp import ClaSPSegmenter, first_component
 from vicarious.segmentation.metrics import (
+    covering,
     f1_score,
     f1_within_fraction,
     matched_pairs,
     precision_recall,
 )
-from vicarious.segmentation.restchange import NormalChangeSegmenter, RestChangeSegmenter
 from vicarious.segmentation.signal import SignalSegmenter
 from vicarious.segmentation.tango import TangoSegmenter
 
@@ -28,19 +30,21 @@ __all__ = [
     "INDUCED",
     "SEGMENTERS",
     "BottomUpSegmenter",
+    "ChangeSegmenter",
+    "ClaSPSegmenter",
     "KernelLinearSegmenter",
     "KernelRbfSegmenter",
-    "NormalChangeSegmenter",
     "PeltSegmenter",
-    "RestChangeSegmenter",
     "RupturesSegmenter",
     "SegmentationError",
     "SignalSegmenter",
     "TangoSegmenter",
     "WindowSegmenter",
+    "covering",
     "datasets",
     "f1_score",
     "f1_within_fraction",
+    "first_component",
     "make_segmenter",
     "matched_pairs",
     "metrics",
@@ -53,15 +57,15 @@ __all__ = [
 SEGMENTERS: dict[str, type] = {
     "signal": SignalSegmenter,
     "tango": TangoSegmenter,
-    "rest-change": RestChangeSegmenter,
-    "normal-change": NormalChangeSegmenter,
+    "change": ChangeSegmenter,
     "kernel-linear": KernelLinearSegmenter,
     "kernel-rbf": KernelRbfSegmenter,
     "pelt": PeltSegmenter,
     "bottomup": BottomUpSegmenter,
     "window": WindowSegmenter,
 }
-#: The segmenters that induce boundaries from the action stream alone.
+#: The segmenters that induce boundaries from the action stream alone, never told how
+#: many there are. ClaSP (``ClaSPSegmenter``, aeon) must be told; it runs beside them.
 INDUCED = tuple(name for name in SEGMENTERS if name != "signal")
 #: The ruptures baselines.
 BASELINES = ("kernel-linear", "kernel-rbf", "pelt", "bottomup", "window")

@@ -66,6 +66,7 @@ class RupturesSegmenter:
     def __init__(self, *, penalty_factor: float | None = None, min_size: int = 2) -> None:
         self.penalty_factor = penalty_factor
         self.min_size = min_size
+        self._n_samples = 0
 
     def _algorithm(self) -> Any:
         raise NotImplementedError
@@ -83,6 +84,7 @@ class RupturesSegmenter:
         if not math.isfinite(float(factor)) or factor <= 0:
             raise SegmentationError(f"{type(self).__name__}: penalty_factor must be > 0")
         self.penalty_ = float(factor) * per * math.log(n_samples)
+        self._n_samples = n_samples
         ends = self._algorithm().fit(_zscore(data)).predict(pen=self.penalty_)
         self.boundaries_ = starts_from_ends(ends, n_samples)
         return self
@@ -109,11 +111,19 @@ class KernelRbfSegmenter(RupturesSegmenter):
         return rpt.KernelCPD(kernel="rbf", min_size=self.min_size)
 
 
+#: Longest stream ``PeltSegmenter`` searches at every sample; beyond it the candidate grid
+#: thins so that it has at most this many points (ruptures' Pelt is pure Python and
+#: O(n²) when boundaries are few: 11,532 samples at ``jump=1`` took over 5 minutes).
+PELT_FULL_GRID = 2000
+
+
 class PeltSegmenter(RupturesSegmenter):
-    """ruptures ``Pelt(model="l2")`` with ``jump=1``, so that boundaries can fall anywhere."""
+    """ruptures ``Pelt(model="l2")``; ``jump=1`` (boundaries anywhere) up to ``PELT_FULL_GRID``
+    samples, a grid of that many candidates beyond."""
 
     def _algorithm(self) -> Any:
-        return rpt.Pelt(model="l2", min_size=self.min_size, jump=1)
+        jump = max(1, -(-self._n_samples // PELT_FULL_GRID))
+        return rpt.Pelt(model="l2", min_size=self.min_size, jump=jump)
 
 
 class BottomUpSegmenter(RupturesSegmenter):

@@ -1,4 +1,4 @@
-"""Our induced segmenter: rests delimit steps; a stream that never rests is cut where it changes."""
+"""Our induced segmenter: a stream is cut where its mean or its agitation changes (CH §3.1 [B])."""
 
 from __future__ import annotations
 
@@ -11,12 +11,9 @@ import numpy.typing as npt
 
 from vicarious.segmentation._checks import SegmentationError, check_stream
 
-__all__ = ["COSTS", "MODES", "NormalChangeSegmenter", "RestChangeSegmenter", "noise_scale"]
+__all__ = ["COSTS", "ChangeSegmenter", "noise_scale"]
 
-#: How a stream is cut: by its rests when it rests often enough and stillness stands apart
-#: from movement ("auto"), or always one way.
-MODES = ("auto", "rest", "change")
-#: Segment costs of the change mode: squared error about the mean (a change of level), or
+#: Segment costs: squared error about the mean (a change of level), or
 #: the Gaussian cost of mean and variance (a change of level or of agitation).
 COSTS = ("mean", "normal")
 #: 1.4826 × MAD estimates a Gaussian σ; first differences of white noise have σ√2.
@@ -39,129 +36,81 @@ def noise_scale(x: npt.NDArray[np.float64], floor: float) -> npt.NDArray[np.floa
     return scale
 
 
-class RestChangeSegmenter:
-    """Cut an action stream at the ends of its rests, or else at its changes of regime.
+class ChangeSegmenter:
+    """Cut a stream where its statistics change: Gaussian cost, BIC penalty, no count given.
 
-    A plan step ends when its goal is reached (CH §3.1); a demonstrator that stops
-    there leaves a rest, a stretch where every dimension is still. So:
+    Every choice is scale-free, so that the defaults hold for data of any rate, length
+    and unit (nothing in it knows our 10 Hz robot streams):
 
-    1. Each dimension is divided by its noise σ (``noise_scale``), so that "still" and
-       "a jump" mean the same in every unit.
-    2. A sample is *at rest* when every standardised |x| ≤ ``rest_level``. The rests
-       delimit the steps when the stream rests at least ``min_rests`` times between
-       movements *and* stillness is a state of its own: a robot or a crew that stops
-       leaves a gap between still and moving, while a body-worn sensor only passes
-       through the still band on its way between swings. So at most
-       ``max_margin_share`` times as many samples may lie in the margin just above
-       the band, rest_level < max |x| ≤ 2 rest_level, as inside it. Then a new
-       segment starts where movement resumes after a rest. Changes of regime inside
-       a movement (turning, slowing down) are not cut: they are how a step is
-       carried out, not where it ends.
-    3. Any other stream is cut where its statistics change: binary segmentation with
-       a BIC penalty, ``penalty_factor`` × the parameters per boundary × log
-       n_samples, in noise units (d the dimensions that vary). The default cost,
-       ``"normal"``, is Gaussian in mean *and* variance (each dimension's variance
-       floored at its noise variance; 2d + 1 parameters): a change of agitation
-       (walking to running) counts as well as a change of level. ``"mean"`` is the
+    1. Each dimension is divided by its noise σ (``noise_scale``: the MAD of first
+       differences, floored at ``scale_floor`` × its spread), so that a jump means the
+       same in every unit. A dimension that never changes is ignored.
+    2. Binary segmentation splits a segment at the point of largest gain while the gain
+       beats the BIC penalty, ``penalty_factor`` × the parameters per boundary × log
+       n_samples. The default cost, ``"normal"``, is Gaussian in mean *and* variance
+       (each dimension's variance floored at its noise variance; 2d + 1 parameters for
+       the d dimensions that vary): a change of agitation (walking to running) counts
+       as well as a change of level (a gripper starting to move). ``"mean"`` is the
        squared error about the mean (d + 1 parameters).
+    3. A segment has at least ``min_size`` samples: 2, the fewest that have a variance.
 
-    Segments shorter than ``min_size`` are merged into the one before. The number of
-    boundaries is never given. Expects speeds, commands or sensor readings whose 0 means
-    still, as in CH §4.1.
+    The number of boundaries is never given. It reads no rests: a demonstrator that
+    stood still to signal would write its labels into the stream (spec §3).
 
     Args:
-        rest_level: Still-band half-width in noise σ.
-        min_rests: Interior rests needed to segment by rests.
-        penalty_factor: Multiplier of the BIC penalty of the change-point mode.
+        penalty_factor: Multiplier of the BIC penalty.
         min_size: Shortest segment, samples.
         scale_floor: Floor of a dimension's noise σ as a share of its largest deviation.
-        mode: ``"auto"`` (rests if there are ``min_rests`` and stillness stands apart,
-            else changes), ``"rest"`` or ``"change"``.
-        cost: Change-mode cost, ``"normal"`` or ``"mean"`` (see 3).
-        max_margin_share: Most samples in the margin above the still band, as a share
-            of those inside it, for the rests to delimit steps (see 2).
+        cost: ``"normal"`` or ``"mean"`` (see 2).
 
     Attributes:
         scale_: Noise σ per dimension.
-        mode_: ``"rest"`` or ``"change"``, how the stream was cut.
-        n_rests_: Interior rests found.
-        margin_share_: Samples in the margin above the still band per sample inside it.
+        penalty_: The penalty a split had to beat.
         boundaries_: Starts of new segments, int64.
     """
 
     def __init__(
         self,
         *,
-        rest_level: float = 4.0,
-        min_rests: int = 3,
         penalty_factor: float = 1.0,
         min_size: int = 2,
         scale_floor: float = 0.01,
-        mode: str = "auto",
         cost: str = "normal",
-        max_margin_share: float = 0.1,
     ) -> None:
-        self.rest_level = rest_level
-        self.min_rests = min_rests
         self.penalty_factor = penalty_factor
         self.min_size = min_size
         self.scale_floor = scale_floor
-        self.mode = mode
         self.cost = cost
-        self.max_margin_share = max_margin_share
 
     def _check(self) -> None:
-        if self.mode not in MODES:
-            raise SegmentationError(f"rest-change: mode must be one of {MODES}, got {self.mode!r}")
         if self.cost not in COSTS:
-            raise SegmentationError(f"rest-change: cost must be one of {COSTS}, got {self.cost!r}")
-        for name in ("min_rests", "min_size"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
-                raise SegmentationError(f"rest-change: {name} must be a whole number ≥ 1")
-        for name in ("rest_level", "penalty_factor", "scale_floor", "max_margin_share"):
-            value = float(getattr(self, name))
-            if not math.isfinite(value) or value < 0:
-                raise SegmentationError(f"rest-change: {name} must be finite and ≥ 0")
+            raise SegmentationError(f"change: cost must be one of {COSTS}, got {self.cost!r}")
+        value = self.min_size
+        if isinstance(value, bool) or not isinstance(value, int | np.integer) or value < 1:
+            raise SegmentationError("change: min_size must be a whole number ≥ 1")
+        for name in ("penalty_factor", "scale_floor"):
+            number = float(getattr(self, name))
+            if not math.isfinite(number) or number < 0:
+                raise SegmentationError(f"change: {name} must be finite and ≥ 0")
 
-    def fit(self, x: Any) -> RestChangeSegmenter:
-        """Standardise, look for rests, cut; return self.
+    def fit(self, x: Any) -> ChangeSegmenter:
+        """Standardise and cut; return self.
 
         Raises:
             SegmentationError: for a bad stream or bad settings.
         """
         self._check()
-        data = check_stream(x, "rest-change")
+        data = check_stream(x, "change")
         n_samples = data.shape[0]
         scale = noise_scale(data, float(self.scale_floor))
         active = scale > 0
-        z = np.zeros_like(data)
-        z[:, active] = data[:, active] / scale[active]
-        level = float(self.rest_level)
-        magnitude = np.abs(z).max(axis=1)
-        rest = magnitude <= level
-        margin = int(np.count_nonzero((magnitude > level) & (magnitude <= 2.0 * level)))
-        self.margin_share_ = margin / max(int(rest.sum()), 1)
-        # A movement resumes at t when t moves and t - 1 rests.
-        onsets = np.flatnonzero(~rest[1:] & rest[:-1]) + 1
-        first_move = np.flatnonzero(~rest)
-        interior = int(np.sum(onsets > first_move[0])) if first_move.size else 0
+        z = data[:, active] / scale[active]
+        d = max(int(active.sum()), 1)
+        params = 2 * d + 1 if self.cost == "normal" else d + 1
         self.scale_ = scale
-        self.n_rests_ = interior
-        if self.mode == "auto":
-            by_rests = interior >= self.min_rests and self.margin_share_ <= self.max_margin_share
-        else:
-            by_rests = self.mode == "rest"
-        if by_rests:
-            self.mode_ = "rest"
-            cuts = onsets
-        else:
-            self.mode_ = "change"
-            d = max(int(active.sum()), 1)
-            params = 2 * d + 1 if self.cost == "normal" else d + 1
-            penalty = float(self.penalty_factor) * params * math.log(n_samples)
-            gain = _normal_gain if self.cost == "normal" else _mean_gain
-            cuts = _binary_segmentation(z[:, active], penalty, int(self.min_size), gain)
+        self.penalty_ = float(self.penalty_factor) * params * math.log(n_samples)
+        gain = _normal_gain if self.cost == "normal" else _mean_gain
+        cuts = _binary_segmentation(z, self.penalty_, int(self.min_size), gain)
         self.boundaries_ = _enforce_min_size(cuts, n_samples, int(self.min_size))
         return self
 
@@ -272,37 +221,3 @@ def _enforce_min_size(
             kept.append(c)
             last = c
     return np.array(kept, dtype=np.int64)
-
-
-class NormalChangeSegmenter(RestChangeSegmenter):
-    """``rest-change`` held in the change mode, for streams known never to rest (IMUs).
-
-    ``rest-change``'s margin test already sends such streams to the change mode; this
-    setting skips the test and keeps segments to at least 5 samples (half a second at
-    10 Hz). The same noise standardisation, Gaussian cost and BIC penalty.
-    """
-
-    # Explicit keyword settings with their defaults, as every learner here has
-    # (architecture: scikit-learn's estimator shape), rather than **kwargs.
-    def __init__(
-        self,
-        *,
-        rest_level: float = 4.0,
-        min_rests: int = 3,
-        penalty_factor: float = 1.0,
-        min_size: int = 5,
-        scale_floor: float = 0.01,
-        mode: str = "change",
-        cost: str = "normal",
-        max_margin_share: float = 0.1,
-    ) -> None:
-        super().__init__(
-            rest_level=rest_level,
-            min_rests=min_rests,
-            penalty_factor=penalty_factor,
-            min_size=min_size,
-            scale_floor=scale_floor,
-            mode=mode,
-            cost=cost,
-            max_margin_share=max_margin_share,
-        )

@@ -9,7 +9,7 @@ import numpy as np
 
 from vicarious.segmentation._checks import SegmentationError, check_boundaries
 
-__all__ = ["f1_score", "f1_within_fraction", "matched_pairs", "precision_recall"]
+__all__ = ["covering", "f1_score", "f1_within_fraction", "matched_pairs", "precision_recall"]
 
 
 def _check_tau(tau: int) -> int:
@@ -77,3 +77,32 @@ def f1_within_fraction(true: Any, pred: Any, n_samples: int, fraction: float = 0
     if not 0.0 <= fraction < 1.0 or math.isnan(fraction):
         raise SegmentationError(f"fraction must be in [0, 1), got {fraction!r}")
     return f1_score(true, pred, int(fraction * n_samples), n_samples)
+
+
+def covering(true: Any, pred: Any, n_samples: int) -> float:
+    """How well the predicted segments cover the true ones, in [0, 1] (1: the same).
+
+    The covering metric of change-point evaluation (van den Burg & Williams 2020, after
+    Arbelaez et al. 2011): each true segment's best Jaccard overlap with a predicted
+    segment, weighted by its length. Unlike F1 it needs no tolerance, and it credits
+    a boundary placed near the truth by how little it moves the segments.
+
+    Raises:
+        SegmentationError: for boundaries out of range.
+    """
+    t = check_boundaries(true, n_samples, "true boundaries")
+    p = check_boundaries(pred, n_samples, "predicted boundaries")
+    true_edges = np.concatenate([[0], t, [n_samples]])
+    pred_edges = np.concatenate([[0], p, [n_samples]])
+    total = 0.0
+    for a, b in zip(true_edges[:-1].tolist(), true_edges[1:].tolist(), strict=True):
+        # The predicted segments that overlap [a, b): from the one holding a to the one
+        # holding b - 1.
+        first = int(np.searchsorted(pred_edges, a, side="right")) - 1
+        last = int(np.searchsorted(pred_edges, b - 1, side="right")) - 1
+        best = 0.0
+        for k in range(first, last + 1):
+            c, d = int(pred_edges[k]), int(pred_edges[k + 1])
+            best = max(best, (min(b, d) - max(a, c)) / (max(b, d) - min(a, c)))
+        total += (b - a) * best
+    return total / n_samples

@@ -1,4 +1,4 @@
-"""A REAL multivariate sensor data set for segmenters: BasicMotions (UEA archive).
+"""REAL data sets for segmenters: BasicMotions (UEA archive), GunPoint and ElectricDevices.
 
 Everything else the segmentation experiment measures on is our own: streams from our
 simulated demonstrator, and generated proxies for CH's unpublished data. BasicMotions
@@ -13,6 +13,17 @@ A stream is a sequence of recordings, each of a different activity from the one 
 and cut to a random length, joined end to end: its true boundaries are the joins. The
 signals are real; the joins are the one constructed thing (the usual construction of
 activity-segmentation benchmarks), and every result on them says so.
+
+GunPoint and ElectricDevices are the two time-series segmentation problems that ship
+inside aeon (``aeon.datasets.load_gun_point_segmentation`` and
+``load_electric_devices_segmentation``, aeon 1.6.0, BSD-3-Clause): series of the UCR
+archive's GunPoint and ElectricDevices classification sets grouped by class and joined,
+with the joins as the change points that the loaders return (GunPoint 1,875 samples, one
+change point; ElectricDevices 11,532 samples, four). They are univariate series of
+repeated patterns, the regime ClaSP was built for. The values are stored unchanged, with
+the loaders' change points and annotated period length (10), in
+``data/gun_point_segmentation.npz`` and ``data/electric_devices_segmentation.npz``
+(sha256 of aeon's CSV files: GunPoint ``08d6b47b…``, ElectricDevices ``f4c69c88…``).
 """
 
 from __future__ import annotations
@@ -25,7 +36,14 @@ import numpy.typing as npt
 
 from vicarious.segmentation._checks import SegmentationError
 
-__all__ = ["BASIC_MOTIONS_CHANNELS", "basic_motions", "basic_motions_recordings"]
+__all__ = [
+    "BASIC_MOTIONS_CHANNELS",
+    "SERIES",
+    "basic_motions",
+    "basic_motions_recordings",
+    "electric_devices",
+    "gun_point",
+]
 
 #: The six channels of a BasicMotions recording.
 BASIC_MOTIONS_CHANNELS = ("acc_x", "acc_y", "acc_z", "gyro_x", "gyro_y", "gyro_z")
@@ -94,3 +112,36 @@ def basic_motions(seed: int, *, recordings: int = 12, min_length: int = 50) -> S
         parts.append(data[j, :, start : start + n].T)
     starts = np.cumsum([len(p) for p in parts])[:-1]
     return np.vstack(parts), starts.astype(np.int64)
+
+
+#: The univariate segmentation series bundled with aeon, by name, and their files.
+SERIES = {
+    "gunpoint": "gun_point_segmentation.npz",
+    "electric-devices": "electric_devices_segmentation.npz",
+}
+
+
+@cache
+def _load_series(name: str) -> Stream:
+    path = resources.files("vicarious.segmentation") / "data" / SERIES[name]
+    try:
+        with resources.as_file(path) as file, np.load(file, allow_pickle=False) as data:
+            series = np.asarray(data["series"], dtype=np.float64)[:, None]
+            change_points = np.asarray(data["change_points"], dtype=np.int64)
+    except (OSError, KeyError, ValueError) as exc:
+        raise SegmentationError(f"{path}: cannot read the {name} series ({exc})") from exc
+    series.flags.writeable = False
+    change_points.flags.writeable = False
+    return series, change_points
+
+
+def gun_point() -> Stream:
+    """REAL: aeon's GunPoint segmentation series, (1875, 1), and its one change point."""
+    x, cps = _load_series("gunpoint")
+    return x.copy(), cps.copy()
+
+
+def electric_devices() -> Stream:
+    """REAL: aeon's ElectricDevices segmentation series, (11532, 1), and its four change points."""
+    x, cps = _load_series("electric-devices")
+    return x.copy(), cps.copy()
