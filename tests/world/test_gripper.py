@@ -315,18 +315,20 @@ def test_a_move_let_go_part_way_stays_and_a_reverse_command_undoes_it():
     assert (r.arm, r.arm_travel) == (Arm.DOWN, 0.0)
 
 
-def test_the_fingers_wait_while_the_arm_moves():
+def test_arm_and_fingers_move_at_once():
     world = world_with(block_at(G))
     hold(world, CLOSE)
     hold(world, RAISE)
     r = world.robots[0]
     both = Action(arm=-1.0, fingers=-1.0)
-    for _ in range(ARM_STEPS):
+    for _ in range(FINGER_STEPS):
         world.step([both])
-        assert r.finger_travel == 0.0
-    assert (r.arm, r.held) == (Arm.DOWN, 0)  # lowered, still holding
-    assert hold(world, both) == FINGER_STEPS
-    assert (r.fingers, r.held) == (Fingers.OPEN, -1)
+    # The fingers have opened and let go while the arm is still on its way down.
+    assert (r.fingers, r.held, r.arm) == (Fingers.OPEN, -1, Arm.UP)
+    assert r.arm_travel == pytest.approx(FINGER_STEPS / ARM_STEPS)
+    for _ in range(ARM_STEPS - FINGER_STEPS):
+        world.step([both])
+    assert (r.arm, r.arm_travel, r.finger_travel) == (Arm.DOWN, 0.0, 0.0)
 
 
 def test_a_state_part_way_through_a_move_round_trips():

@@ -117,6 +117,12 @@ def _avoid_obstacle(ir: tuple[float, ...]) -> Action | None:
     return turn_in_place(turn)
 
 
+#: The behaviours that drive about rather than work on food or the gripper.
+_TRAVELLING = frozenset(
+    {Behaviour.SEARCH_FOR_FOOD, Behaviour.MOVE_SLOWLY, Behaviour.AVOID_HOME, Behaviour.AVOID_FOOD}
+)
+
+
 class ForagingAgent:
     """One robot's executor of the GMMH behaviours, with its memory of the food type.
 
@@ -163,6 +169,19 @@ class ForagingAgent:
 
     def act(self, world: World, behaviour: Behaviour) -> Action:
         """The action that executes ``behaviour`` for one step."""
+        action = self._act(world, behaviour)
+        me = world.robots[self.robot]
+        if behaviour in _TRAVELLING and me.held < 0:
+            # Travelling with nothing held readies the gripper (arm down, fingers open),
+            # as CH's behaviours do: a release lets go before the arm is down (the
+            # gripper moves at a finite speed, spec §1), and a robot that searched with
+            # its arm up would never break the optical barrier.
+            arm = -1.0 if me.arm is Arm.UP or me.arm_travel > 0.0 else 0.0
+            fingers = -1.0 if me.fingers is not Fingers.OPEN or me.finger_travel > 0.0 else 0.0
+            action = action._replace(arm=arm, fingers=fingers)
+        return action
+
+    def _act(self, world: World, behaviour: Behaviour) -> Action:
         me = world.robots[self.robot]
         room = world.arena.rooms[me.room]
         pose, foods = self._view(world)
@@ -217,5 +236,5 @@ class ForagingAgent:
             # points into the end wall for a robot at the home's rim.
             cx, cy = room.x0 + room.width / 2.0, room.y0 + room.height / 2.0
             return steer_to(pose, cx, cy, FORAGE_FAST)
-        # RELEASE_FOOD: arm down first, then open (the world applies the arm first).
+        # RELEASE_FOOD: lower and open at once; the fingers, faster, let go first.
         return Action(arm=-1.0, fingers=-1.0)

@@ -123,23 +123,22 @@ def apply_gripper(
     candidates: Sequence[int],
     room: Room,
 ) -> None:
-    """Run the gripper for one step: the arm first; the fingers only while the arm is still.
+    """Run the gripper for one step: the arm's and the fingers' motors move at once.
 
     Spec §1 (revised): a full arm move takes ``ARM_TRAVEL_TIME`` and a full finger move
     ``FINGER_TRAVEL_TIME`` at speed 1, so a command must be held until its move
     completes; a state (and what comes with it: a grasp, a release) is reached only
-    then. A command toward the state already reached does nothing.
+    then. A command toward the state already reached does nothing. Held together,
+    "lower and open" releases when the fingers have opened, before the arm is down.
     """
-    arm_moves = False
     if arm != 0.0:
         toward = 1.0 if robot.arm is Arm.DOWN else -1.0
         if robot.arm_travel > 0.0 or arm * toward > 0.0:
-            arm_moves = True
             robot.arm_travel = _travel(robot.arm_travel, arm, toward, C.ARM_TRAVEL_TIME)
             if robot.arm_travel >= _DONE:
                 robot.arm = Arm.UP if robot.arm is Arm.DOWN else Arm.DOWN
                 robot.arm_travel = 0.0
-    if fingers == 0.0 or arm_moves:
+    if fingers == 0.0:
         return
     toward = 1.0 if robot.fingers is Fingers.OPEN else -1.0
     if robot.finger_travel == 0.0 and fingers * toward < 0.0:
