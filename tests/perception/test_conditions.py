@@ -171,7 +171,8 @@ def test_clear_needs_room_for_the_fingers_too():
 def test_conditions_with_hand_add_hand_empty_only_to_an_empty_gripper():
     world = scene([obj(Colour.GREEN, G)])
     assert conditions_with_hand(world, 0) == conditions(world, 0) | {"Hand-Empty"}
-    world.step([Action(fingers=1.0)])
+    for _ in range(round(constants.FINGER_TRAVEL_TIME / constants.DT)):  # a whole move
+        world.step([Action(fingers=1.0)])
     assert world.robots[0].held == 0
     assert conditions_with_hand(world, 0) == conditions(world, 0) == {"Holding-Green"}
 
@@ -180,7 +181,8 @@ def test_conditions_with_hand_add_hand_empty_only_to_an_empty_gripper():
 def test_reach_names_what_a_held_block_would_stand_with(ahead: float, expected: set[str]):
     world = scene([obj(Colour.GREEN, G), obj(Colour.BLUE, ahead, 30.0)])
     assert reach_conditions(world, 0) == set()  # nothing held: nothing to set down
-    world.step([Action(fingers=1.0)])
+    for _ in range(round(constants.FINGER_TRAVEL_TIME / constants.DT)):  # a whole move
+        world.step([Action(fingers=1.0)])
     assert world.robots[0].held == 0
     world.objects[1].x, world.objects[1].y = polar(ahead, 0.0)  # blue now dead ahead
     assert reach_conditions(world, 0) == expected
@@ -219,13 +221,15 @@ def test_clear_never_holds_for_food_that_cannot_be_lifted(food_type):
 def test_holding_gives_only_holding_for_the_held_object():
     world = scene([obj(Colour.RED, G)])
     assert "Nextto-Red" in conditions(world, 0)
-    world.step([Action(fingers=1.0)])
+    for _ in range(round(constants.FINGER_TRAVEL_TIME / constants.DT)):  # a whole move
+        world.step([Action(fingers=1.0)])
     assert world.robots[0].held == 0
     assert conditions(world, 0) == {"Holding-Red"}
     for _ in range(5):
         world.step([Action(0.03, 0.05)])
     assert conditions(world, 0) == {"Holding-Red"}
-    world.step([Action(fingers=-1.0)])
+    for _ in range(round(constants.FINGER_TRAVEL_TIME / constants.DT)):  # a whole move
+        world.step([Action(fingers=-1.0)])
     state = conditions(world, 0)
     assert "Holding-Red" not in state
     assert {"Near-Red", "Nextto-Red", "Facing-Red"} <= state
@@ -235,7 +239,8 @@ def test_holding_one_object_and_seeing_another_of_the_same_colour():
     held = obj(Colour.RED, G)
     other = obj(Colour.RED, 0.1, 90.0)
     world = scene([held, other])
-    world.step([Action(fingers=1.0)])
+    for _ in range(round(constants.FINGER_TRAVEL_TIME / constants.DT)):  # a whole move
+        world.step([Action(fingers=1.0)])
     assert conditions(world, 0) == {"Holding-Red", "Near-Red", "Clear-Red"}
 
 

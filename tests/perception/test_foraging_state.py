@@ -115,8 +115,10 @@ def test_object_in_gripper_from_the_barrier_and_from_holding():
     s = foraging_state(world, 0)
     assert s.object_in_gripper  # barrier broken, fingers open
     assert s.food_distance == pytest.approx(G)
-    world.step([Action(fingers=1.0)])
-    world.step([Action(arm=1.0)])
+    for _ in range(round(constants.FINGER_TRAVEL_TIME / constants.DT)):  # a whole move
+        world.step([Action(fingers=1.0)])
+    for _ in range(round(constants.ARM_TRAVEL_TIME / constants.DT)):  # a whole move
+        world.step([Action(arm=1.0)])
     s = foraging_state(world, 0)
     assert s.object_in_gripper
     assert s.gripper_up
@@ -126,7 +128,8 @@ def test_object_in_gripper_from_the_barrier_and_from_holding():
 
 def test_barrier_without_holding_and_arm_up_without_food():
     world = scene((0.3, 0.3, 0.0), [food(0.3 + G, 0.3, FoodType.POISONOUS)])
-    world.step([Action(arm=1.0)])
+    for _ in range(round(constants.ARM_TRAVEL_TIME / constants.DT)):  # a whole move
+        world.step([Action(arm=1.0)])
     s = foraging_state(world, 0)
     assert s.gripper_up
     assert not s.object_in_gripper  # the barrier needs the arm down
@@ -145,8 +148,10 @@ def test_euclidean_vector_has_8_normalised_dims():
 
 def test_euclidean_vector_with_food_held_and_arm_up():
     world = scene((0.3, 0.3, 0.0), [food(0.3 + G, 0.3)])
-    world.step([Action(fingers=1.0)])
-    world.step([Action(arm=1.0)])
+    for _ in range(round(constants.FINGER_TRAVEL_TIME / constants.DT)):  # a whole move
+        world.step([Action(fingers=1.0)])
+    for _ in range(round(constants.ARM_TRAVEL_TIME / constants.DT)):  # a whole move
+        world.step([Action(arm=1.0)])
     vec = foraging_state(world, 0, FoodType.LIFTABLE).vector()
     assert vec.tolist() == pytest.approx([1.0, 1.0, 0.26 / DIAG, 0.0, 1.0, 0.0, 0.0, 1.0])
 
@@ -218,10 +223,12 @@ def test_collected_food_is_gone():
         arena, (robot,), (food(0.3, 0.13 - G), food(0.5, 0.5)), motor_noise=0.0, ir=False
     )
     world = World(config, seed=0)
-    world.step([Action(fingers=1.0)])
+    for _ in range(round(constants.FINGER_TRAVEL_TIME / constants.DT)):  # a whole move
+        world.step([Action(fingers=1.0)])
     for _ in range(6):
         world.step([Action(0.05, 0.05)])
-    world.step([Action(fingers=-1.0)])
+    for _ in range(round(constants.FINGER_TRAVEL_TIME / constants.DT)):  # a whole move
+        world.step([Action(fingers=-1.0)])
     assert world.objects[0].collected
     s = foraging_state(world, 0)
     assert s.food_distance == pytest.approx(

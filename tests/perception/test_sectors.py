@@ -122,6 +122,7 @@ def test_a_held_object_is_not_in_any_sector():
     g = constants.GRASP_DISTANCE
     world = scene([ObjectSpec(Colour.RED, X0 + g, Y0)])
     assert sector_input(world, 0).tolist() == one_hot("red-front")
-    world.step([Action(fingers=1.0)])
+    for _ in range(round(constants.FINGER_TRAVEL_TIME / constants.DT)):  # a whole move
+        world.step([Action(fingers=1.0)])
     assert world.robots[0].held == 0
     assert not sector_input(world, 0).any()

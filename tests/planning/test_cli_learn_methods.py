@@ -16,12 +16,24 @@ def demo(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return out
 
 
-def test_induced_segmenter_finds_the_four_steps(
+def test_the_signals_give_the_four_steps(
     demo: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     capsys.readouterr()
-    assert main(["learn", str(demo), "--out", str(tmp_path), "--method", "change"]) == 0
+    assert main(["learn", str(demo), "--out", str(tmp_path), "--method", "signal"]) == 0
     assert "4 operators" in capsys.readouterr().out
+    assert "Op3" in (tmp_path / "operators.md").read_text()
+
+
+def test_an_induced_segmenter_cuts_the_states_one_frame_after_the_actions(
+    demo: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # `change` finds the steps' ends and also changes inside the driving steps (the
+    # demonstrator's commands are noise-free): more operators than steps, never fewer.
+    capsys.readouterr()
+    assert main(["learn", str(demo), "--out", str(tmp_path), "--method", "change"]) == 0
+    n = int(capsys.readouterr().out.splitlines()[-1].split()[0])
+    assert n >= 4
     assert "Op3" in (tmp_path / "operators.md").read_text()
 
 

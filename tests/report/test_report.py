@@ -350,7 +350,7 @@ def test_report_has_deviations_verdicts_stats_and_figures(quick_report: Path) ->
     general = text[text.index("## Deviations from the papers") :]
     assert "A simulated world, not the real robots" in general
     assert "Our concrete form of vicarious priming" not in general
-    assert "Khepera" in text and "proxies" in text and "pauses one frame" in text
+    assert "Khepera" in text and "proxies" in text and "does not stop to signal" in text
     assert "QUICK RUN" in text and "bootstrap" in text
     sections = re.split(r"^## ", text, flags=re.M)
     for section in sections:
