@@ -20,6 +20,7 @@ from vicarious.execution import (
     StepRules,
     observe,
 )
+from vicarious.execution.ch_task import COLOURS, distinct_plans
 from vicarious.execution.modules import (
     ALL_PRIMITIVES,
     DRIVE_PRIMITIVES,
@@ -28,10 +29,8 @@ from vicarious.execution.modules import (
 )
 from vicarious.execution.observe import goal_conditions
 from vicarious.experiments.full_planning import (
-    COLOURS,
     FullPlanningConfig,
     ch_plans,
-    distinct_plans,
     plan_targets,
     route,
     run,

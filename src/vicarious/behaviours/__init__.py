@@ -16,6 +16,7 @@ from vicarious.behaviours.demonstrator import (
     POSITIVE,
     Decision,
     Demonstrator,
+    run_demonstration,
 )
 from vicarious.behaviours.foraging import (
     CORRECT_BEHAVIOUR,
@@ -85,6 +86,7 @@ __all__ = [
     "detour",
     "nearest_of_colour",
     "pose_is_free",
+    "run_demonstration",
     "scenario",
     "scenario_seeds",
     "situation_of",

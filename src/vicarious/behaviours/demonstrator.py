@@ -10,9 +10,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
-from vicarious.world import Action, World
+from vicarious.world import Action, World, WorldConfig
 
-__all__ = ["NEGATIVE", "NO_SIGNAL", "POSITIVE", "Decision", "Demonstrator"]
+__all__ = ["NEGATIVE", "NO_SIGNAL", "POSITIVE", "Decision", "Demonstrator", "run_demonstration"]
 
 #: CH §3.1.1 signals.
 POSITIVE = 1
@@ -62,3 +62,17 @@ class Demonstrator(Protocol):
     def decide(self, world: World) -> Decision:
         """The decision for the current frame."""
         ...
+
+
+def run_demonstration(
+    config: WorldConfig, demonstrator: Demonstrator, seed: int, max_steps: int
+) -> tuple[World, int]:
+    """Let ``demonstrator`` act in a fresh world until it is done; return the world and steps."""
+    world = World(config, seed=seed)
+    demonstrator.reset(world)
+    for _ in range(max_steps):
+        decision = demonstrator.decide(world)
+        if decision.done:
+            break
+        world.step(decision.actions)
+    return world, world.t

@@ -10,7 +10,7 @@ from vicarious.cli import COMMANDS
 from vicarious.cli._args import output_dir
 from vicarious.demonstration import load_trace
 from vicarious.errors import DataError, VicariousError
-from vicarious.experiments.planning_ch import segments_from_trace
+from vicarious.execution.ch_task import segments_from_trace
 from vicarious.fileio import atomic_write_text
 from vicarious.planning import (
     OperatorLearner,

@@ -22,8 +22,7 @@ from vicarious.behaviours import (
 from vicarious.demonstration import RecordingWorld, Trace, animate, annotation, record, save_trace
 from vicarious.errors import ConfigError, check_seed
 from vicarious.execution import MAX_TIME, Imitator, event_panel, observe, record_run, save_run
-from vicarious.experiments.full_planning import COLOURS, distinct_plans
-from vicarious.experiments.planning_ch import GOAL
+from vicarious.execution.ch_task import COLOURS, GOAL, distinct_plans
 from vicarious.fileio import atomic_write_text
 from vicarious.foraging import PENALTIES, RecallLearner, encode, score, training_pool
 from vicarious.planning import operator_table

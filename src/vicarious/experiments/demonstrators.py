@@ -12,13 +12,19 @@ from typing import Any, Self
 
 import numpy as np
 
-from vicarious.behaviours import SCENARIOS, Demonstrator, PlanDemonstrator, wall_complete
+from vicarious.behaviours import (
+    SCENARIOS,
+    Demonstrator,
+    PlanDemonstrator,
+    run_demonstration,
+    wall_complete,
+)
 from vicarious.errors import ConfigError
 from vicarious.experiments.base import Experiment, ExperimentResult, register
 from vicarious.experiments.stats import summarise
-from vicarious.world import World, WorldConfig
+from vicarious.world import World
 
-__all__ = ["SCENARIOS", "DemonstratorsConfig", "run", "run_demonstration"]
+__all__ = ["SCENARIOS", "DemonstratorsConfig", "run"]
 
 #: The scenarios measured here (``vicarious.behaviours.SCENARIOS``).
 MEASURED = ("ch-demo1", "ch-demo2", "ch-wall", "gmmh-teacher")
@@ -45,20 +51,6 @@ class DemonstratorsConfig:
     def scaled(self) -> Self:
         """The config after the quick flag: the fields hold what the run used."""
         return dataclasses.replace(self, runs=self.n_runs)
-
-
-def run_demonstration(
-    config: WorldConfig, demonstrator: Demonstrator, seed: int, max_steps: int
-) -> tuple[World, int]:
-    """Let ``demonstrator`` act in a fresh world until it is done; return the world and steps."""
-    world = World(config, seed=seed)
-    demonstrator.reset(world)
-    for _ in range(max_steps):
-        decision = demonstrator.decide(world)
-        if decision.done:
-            break
-        world.step(decision.actions)
-    return world, world.t
 
 
 def _succeeded(name: str, world: World, demonstrator: Demonstrator) -> bool:

@@ -12,10 +12,12 @@ from functools import lru_cache
 from typing import Any
 
 import numpy as np
+from matplotlib.figure import Figure
 
 from vicarious.errors import ConfigError
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.experiments.stats import summarise
+from vicarious.fileio import atomic_path
 from vicarious.foraging import (
     COMPLETE_SETUPS,
     PENALTIES,
@@ -28,7 +30,6 @@ from vicarious.foraging import (
     training_pool,
 )
 from vicarious.perception import StateVariant
-from vicarious.report.figures import plot_series
 from vicarious.world import gmmh_recall_scene
 
 __all__ = [
@@ -403,6 +404,54 @@ def _summary(
         for n_text, gain in paired_gains(by_n, stats_rng).items():
             metrics[n_text]["paired"] = gain
     return metrics
+
+
+def plot_series(path: str, series: int, metrics: dict[str, Any], paper: dict[str, Any]) -> None:
+    """GMMH Figures 2–5: score against training episodes, error bars = 1 sd.
+
+    The food collected (of possible) at each n is written along the bottom, one row per
+    curve in its colour.
+    """
+    fig = Figure(figsize=(6.0, 4.0), dpi=110)
+    ax = fig.subplots()
+    blocks = [("ours (GMMH recall)", metrics["by_n"], "tab:blue", "-")]
+    if "beyond" in metrics:
+        blocks.append(
+            (
+                f"ours, {metrics['beyond']['vote']} (beyond)",
+                metrics["beyond"]["by_n"],
+                "tab:green",
+                "-",
+            )
+        )
+    if "spatial_variety" in metrics:
+        variety = metrics["spatial_variety"]
+        label = f"ours, training setup {variety['setup']} (beyond)"
+        blocks.append((label, variety["by_n"], "tab:purple", "--"))
+    top = max(int(n) for _, by_n, _, _ in blocks for n in by_n)
+    for i, (label, by_n, colour, style) in enumerate(blocks):
+        # Curves side by side at each n, so that the error bars do not cover each other;
+        # each curve's collected food is a row of its colour along the bottom.
+        dodge = (i - (len(blocks) - 1) / 2) * 0.012 * top
+        ns = [int(n) for n in by_n]
+        means = [by_n[n]["score"]["mean"] for n in by_n]
+        sds = [by_n[n]["score"]["std"] for n in by_n]
+        xs = [n + dodge for n in ns]
+        ax.errorbar(xs, means, yerr=sds, marker="o", capsize=4, label=label, color=colour, ls=style)
+        for n, key in zip(ns, by_n, strict=True):
+            food = f"{by_n[key]['collected']}/{by_n[key]['possible']}"
+            ax.text(n, 3 + 6 * (len(blocks) - 1 - i), food, ha="center", fontsize=7, color=colour)
+    pn = [int(n) for n in paper]
+    ax.plot(pn, [paper[n]["score"] for n in paper], "s--", color="tab:red", label="paper")
+    ax.set_xlabel("training episodes (experience files); food collected along the bottom")
+    ax.set_ylabel("score = 100·C/T + P")
+    ax.set_title(f"GMMH series {series}")
+    ax.set_ylim(0, 105)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="lower right", bbox_to_anchor=(1.0, 0.2))  # above the food rows
+    fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png")
 
 
 def collect(config: SeriesConfig, records: list[dict[str, Any]]) -> ExperimentResult:

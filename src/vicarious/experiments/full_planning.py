@@ -5,17 +5,15 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
-from typing import Any, Protocol, Self
+from typing import Any, Self
 
 import numpy as np
 
 from vicarious.demonstration import RecordingWorld, Trace
 from vicarious.errors import ConfigError
 from vicarious.execution import (
-    EFFECTORS,
     GUARDS,
     MAX_TIME,
-    PRIMINGS,
     RHO,
     T0,
     ColourSensor,
@@ -27,8 +25,16 @@ from vicarious.execution import (
     observe,
     record_run,
 )
+from vicarious.execution.ch_task import (
+    COLOURS,
+    FIGURE7,
+    GOAL,
+    distinct_plans,
+    implied_aside,
+    record_demonstration,
+)
+from vicarious.execution.settings import check_imitator_settings, check_step_options
 from vicarious.experiments.base import Experiment, ExperimentResult, register
-from vicarious.experiments.planning_ch import FIGURE7, GOAL, implied_aside, record_demonstration
 from vicarious.experiments.stats import summarise
 from vicarious.perception import (
     HAND_EMPTY,
@@ -46,10 +52,6 @@ __all__ = [
     "FIGURE7",
     "ROUTES",
     "FullPlanningConfig",
-    "ImitatorSettings",
-    "check_imitator_settings",
-    "check_step_options",
-    "distinct_plans",
     "figure7_rows",
     "improved",
     "plan_targets",
@@ -59,7 +61,6 @@ __all__ = [
 ]
 
 #: The colours the imitator's modules see.
-COLOURS = (Colour.GREEN, Colour.RED, Colour.BLUE)
 
 
 #: The ways a run can end (``route``).
@@ -256,15 +257,6 @@ def figure7_rows(observed_ops: Any, sources: dict[str, tuple[str, str]]) -> list
     return rows
 
 
-def distinct_plans(plans: tuple[tuple[str, ...], ...]) -> list[tuple[str, ...]]:
-    """The plans with consecutive repeats (retries of the same plan) folded together."""
-    out: list[tuple[str, ...]] = []
-    for plan in plans:
-        if not out or out[-1] != plan:
-            out.append(plan)
-    return out
-
-
 def plan_targets(
     plans: tuple[tuple[str, ...], ...], first_deletion: tuple[str, tuple[str, ...]] | None
 ) -> dict[str, bool]:
@@ -287,58 +279,6 @@ def plan_targets(
         "plan3_has_op5_op7_before_op8": before(third, "Op5", "Op8") and before(third, "Op7", "Op8"),
         "final_has_op5_op7_before_op8": before(final, "Op5", "Op8") and before(final, "Op7", "Op8"),
     }
-
-
-class ImitatorSettings(Protocol):
-    """The settings every CH imitator experiment shares (read-only, as in a frozen config)."""
-
-    @property
-    def seed(self) -> int: ...
-    @property
-    def runs(self) -> int: ...
-    @property
-    def t0(self) -> float: ...
-    @property
-    def rho(self) -> float: ...
-    @property
-    def max_time(self) -> float: ...
-
-
-def check_imitator_settings(experiment: str, config: ImitatorSettings) -> None:
-    """ConfigError naming the first setting of ``experiment`` that cannot be run."""
-    problems = {
-        "seed must be ≥ 0": config.seed < 0,
-        "runs must be ≥ 1": config.runs < 1,
-        "t0 must be > 0": not config.t0 > 0,
-        "rho must be in (0, 1]": not 0 < config.rho <= 1,
-        "max_time must be > 0": not config.max_time > 0,
-    }
-    for what, bad in problems.items():
-        if bad:
-            raise ConfigError(f"{experiment}: {what} (config {config})")
-
-
-def check_step_options(
-    experiment: str,
-    guard: str,
-    effectors: str,
-    priming: str = "action",
-    gamma: float = GAMMA,
-    alpha: float = ALPHA,
-) -> None:
-    """ConfigError naming ``experiment`` for an unknown guard, effectors or priming option,
-    a discount outside (0, 1] or a step size that is not positive."""
-    for what, value, choices in (
-        ("guard", guard, tuple(GUARDS)),
-        ("effectors", effectors, EFFECTORS),
-        ("priming", priming, PRIMINGS),
-    ):
-        if value not in choices:
-            raise ConfigError(f"{experiment}: {what} must be one of {choices}, got {value!r}")
-    if not 0.0 < gamma <= 1.0:
-        raise ConfigError(f"{experiment}: gamma must be in (0, 1], got {gamma}")
-    if not (alpha > 0.0 and math.isfinite(alpha)):
-        raise ConfigError(f"{experiment}: alpha must be a positive number, got {alpha}")
 
 
 def _check(config: FullPlanningConfig) -> None:

@@ -11,16 +11,16 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from vicarious.errors import ConfigError
-from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
-from vicarious.experiments.stats import summarise
-from vicarious.experiments.vl_curves import (
-    VLCurvesConfig,
+from vicarious.execution.go_to_green import (
+    GoToGreenConfig,
     beside_priming,
     check_config,
     imitator_episode,
     make_env,
     make_imitator,
 )
+from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
+from vicarious.experiments.stats import summarise
 from vicarious.fileio import atomic_path
 
 __all__ = [
@@ -54,17 +54,17 @@ class NegativeSignalConfig:
     """Runs per condition (CH: ten)."""
     episodes: int = 7
     """Episodes per run (CH Fig. 4: seven)."""
-    max_steps: int = VLCurvesConfig.max_steps
+    max_steps: int = GoToGreenConfig.max_steps
     """Step cap of one episode (0.1 s steps), as ``vl-curves``."""
-    decision_steps: int = VLCurvesConfig.decision_steps
+    decision_steps: int = GoToGreenConfig.decision_steps
     """World steps one chosen action is held for (as ``vl-curves``, our choice)."""
     demonstrations: int = 1
     """Demonstrations watched before the first episode (each bumps red, then reaches green)."""
     epsilon: float = 0.1
     """ε of the imitator's ε-greedy exploration (spec §6)."""
-    sector_input: str = VLCurvesConfig.sector_input
+    sector_input: str = GoToGreenConfig.sector_input
     """The sector input, ``graded`` or ``binary`` (``vl_curves.SECTOR_INPUTS``)."""
-    bias: bool = VLCurvesConfig.bias
+    bias: bool = GoToGreenConfig.bias
     """Whether φ has the constant feature (as ``vl-curves``)."""
     priming: str = "action"
     """How a signal primes (``vl_curves.PRIMING``): ``action`` (spec §6) moves the action
@@ -78,9 +78,9 @@ class NegativeSignalConfig:
         n_runs, n_episodes = _sizes(self)
         return dataclasses.replace(self, runs=n_runs, episodes=n_episodes)
 
-    def as_vl(self, priming: str | None = None) -> VLCurvesConfig:
+    def as_vl(self, priming: str | None = None) -> GoToGreenConfig:
         """The same settings in ``vl-curves`` form (with ``priming`` instead, if given)."""
-        return VLCurvesConfig(
+        return GoToGreenConfig(
             seed=self.seed,
             quick=self.quick,
             runs=self.runs,

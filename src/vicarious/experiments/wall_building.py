@@ -31,7 +31,7 @@ from typing import Any, Self
 import numpy as np
 from PIL import Image
 
-from vicarious.behaviours import wall_builder
+from vicarious.behaviours import run_demonstration, wall_builder
 from vicarious.demonstration import RecordingWorld, Trace, record
 from vicarious.errors import ConfigError
 from vicarious.execution import (
@@ -49,10 +49,9 @@ from vicarious.execution import (
     record_run,
     segments_of,
 )
+from vicarious.execution.primitive_bound import PrimitiveDemonstrator
+from vicarious.execution.settings import check_imitator_settings, check_step_options
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
-from vicarious.experiments.demonstrators import run_demonstration
-from vicarious.experiments.full_planning import check_imitator_settings, check_step_options
-from vicarious.experiments.primitive_bound import PrimitiveDemonstrator
 from vicarious.experiments.stats import summarise
 from vicarious.perception import (
     wall_complete,

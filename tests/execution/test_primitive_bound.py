@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import math
 
-from vicarious.behaviours import POSITIVE, Decision, wall_builder
+from vicarious.behaviours import POSITIVE, Decision, run_demonstration, wall_builder
 from vicarious.behaviours.steering import steer_to
 from vicarious.execution.modules import DECISION_STEPS, DRIVE_ACTIONS, PRIMITIVES, TURN_STEPS
-from vicarious.experiments.demonstrators import run_demonstration
-from vicarious.experiments.primitive_bound import (
+from vicarious.execution.primitive_bound import (
     TURN_THRESHOLD,
     PrimitiveDemonstrator,
     primitive_for,
