@@ -132,3 +132,39 @@ def test_unreachable_scheduler_is_a_clear_error_within_seconds(tmp_path: Path) -
     assert proc.returncode == 2
     assert "cannot reach the Dask scheduler at tcp://127.0.0.1:1" in proc.stderr
     assert "Traceback" not in proc.stderr
+
+
+GOLDEN = Path(__file__).with_name("golden") / "quick.json"
+
+
+def _first_difference(a: Any, b: Any, path: str = "") -> str | None:
+    """The first path at which ``a`` and ``b`` differ, or None."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        for key in sorted(set(a) | set(b)):
+            if key not in a or key not in b:
+                return f"{path}/{key} (only in {'the golden file' if key in a else 'this run'})"
+            found = _first_difference(a[key], b[key], f"{path}/{key}")
+            if found:
+                return found
+        return None
+    if isinstance(a, list) and isinstance(b, list):
+        if len(a) != len(b):
+            return f"{path} (length {len(a)} against {len(b)})"
+        for i, (x, y) in enumerate(zip(a, b, strict=True)):
+            found = _first_difference(x, y, f"{path}[{i}]")
+            if found:
+                return found
+        return None
+    return None if a == b else f"{path} ({a!r} against {b!r})"
+
+
+def test_quick_results_match_the_golden_file_field_by_field(quick_all: Path) -> None:
+    # A refactoring must not move a result; a change meant to move one regenerates the
+    # file (tests/experiments/golden/update.py) and says which fields moved.
+    golden = json.loads(GOLDEN.read_text())
+    assert sorted(golden) == sorted(EXPERIMENTS)
+    for name, expected in golden.items():
+        doc = json.loads((quick_all / "results" / name / "seed-0" / "results.json").read_text())
+        found = {"metrics": doc["metrics"], "paper_values": doc["paper_values"]}
+        where = _first_difference(expected, json.loads(json.dumps(found)))
+        assert where is None, f"{name}: {where}"

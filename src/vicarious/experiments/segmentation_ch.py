@@ -15,6 +15,7 @@ repeated patterns that ship with aeon. ClaSP (aeon) runs beside on every stream 
 from __future__ import annotations
 
 import dataclasses
+import importlib
 import importlib.util
 import time
 from collections.abc import Callable
@@ -149,8 +150,17 @@ def _stream(name: str, seed: int, quick: bool) -> Stream:
 
 
 def clasp_available() -> bool:
-    """Whether aeon (the ``segment`` extra) can be imported, so that ClaSP can run."""
-    return importlib.util.find_spec("aeon") is not None
+    """Whether aeon (the ``segment`` extra) imports, so that ClaSP can run.
+
+    Installed but broken (numba refuses a NumPy newer than it supports) counts as absent.
+    """
+    if importlib.util.find_spec("aeon") is None:
+        return False
+    try:
+        importlib.import_module("aeon.segmentation")
+    except ImportError:
+        return False
+    return True
 
 
 def _record(
