@@ -16,6 +16,7 @@ from vicarious.execution import (
     ColourSensor,
     Imitator,
     Observed,
+    ObserveOptions,
     StepMonitor,
     StepRules,
     observe,
@@ -72,19 +73,21 @@ def test_observing_both_demonstrators_gives_nine_primed_operators(traces: list[T
 
 def test_merging_repeats_primes_one_module_on_every_instance(traces: list[Trace]) -> None:
     # The same demonstration twice: each step is seen twice, one operator per step.
-    merged = observe([traces[0], traces[0]], COLOURS, seed=0, merge_every=4)
+    merged = observe([traces[0], traces[0]], COLOURS, seed=0, options=ObserveOptions(merge_every=4))
     single = observe([traces[0]], COLOURS, seed=0)
     assert [op.name for op in merged.operators] == ["Op0", "Op1", "Op2", "Op3"]
     assert merged.operators == single.operators  # identical instances share everything
     for name, module in merged.modules.items():
         assert module.primed[1] == 2 * single.modules[name].primed[1]
     with pytest.raises(ConfigError, match="merge_every=3"):
-        observe([traces[0], traces[0]], COLOURS, seed=0, merge_every=3)
+        observe([traces[0], traces[0]], COLOURS, seed=0, options=ObserveOptions(merge_every=3))
 
 
 def test_focused_modules_read_what_their_step_changes(traces: list[Trace]) -> None:
     plain = observe(traces, COLOURS, seed=0)
-    focused = observe(traces, COLOURS, seed=0, focus=True, gamma=0.95, alpha=0.05)
+    focused = observe(
+        traces, COLOURS, seed=0, options=ObserveOptions(focus=True, gamma=0.95, alpha=0.05)
+    )
     assert focused.operators == plain.operators
     sensor = ColourSensor(COLOURS)
     narrower = 0
@@ -97,11 +100,11 @@ def test_focused_modules_read_what_their_step_changes(traces: list[Trace]) -> No
         narrower += module.sensor.n_inputs < sensor.n_inputs
     assert narrower >= 5  # most steps are about one or two of the three colours
     with pytest.raises(ConfigError, match="focus_goal narrows the focus"):
-        observe(traces, COLOURS, seed=0, focus_goal=True)
+        observe(traces, COLOURS, seed=0, options=ObserveOptions(focus_goal=True))
     with pytest.raises(ConfigError, match="cross_replay reads each step's target"):
-        observe(traces, COLOURS, seed=0, cross_replay=1)
+        observe(traces, COLOURS, seed=0, options=ObserveOptions(cross_replay=1))
     with pytest.raises(ConfigError, match="cross_replay must be ≥ 0"):
-        observe(traces, COLOURS, seed=0, focus=True, cross_replay=-1)
+        observe(traces, COLOURS, seed=0, options=ObserveOptions(focus=True, cross_replay=-1))
 
 
 def test_a_steps_goal_is_what_came_true_last() -> None:
@@ -200,7 +203,7 @@ def test_observed_effectors_keep_the_gripper_out_of_steps_shown_without_it(
     traces: list[Trace],
 ) -> None:
     every = observe(traces, COLOURS, seed=0)
-    shown = observe(traces, COLOURS, seed=0, effectors="observed")
+    shown = observe(traces, COLOURS, seed=0, options=ObserveOptions(effectors="observed"))
     assert all(m.primitives == ALL_PRIMITIVES for m in every.modules.values())
     by_step = {every.sources[name][1]: m.primitives for name, m in shown.modules.items()}
     grasp, release = PRIMITIVES.index("grasp"), PRIMITIVES.index("release")
@@ -216,13 +219,13 @@ def test_observed_effectors_keep_the_gripper_out_of_steps_shown_without_it(
         chosen.append(nxt)
     assert set(chosen) <= set(DRIVE_PRIMITIVES)
     with pytest.raises(ConfigError, match="effectors"):
-        observe(traces, COLOURS, seed=0, effectors="some")
+        observe(traces, COLOURS, seed=0, options=ObserveOptions(effectors="some"))
 
 
 def test_gripper_steps_work_the_gripper_both_ways_where_it_was_worked(
     traces: list[Trace],
 ) -> None:
-    shown = observe(traces, COLOURS, seed=0, effectors="gripper-steps")
+    shown = observe(traces, COLOURS, seed=0, options=ObserveOptions(effectors="gripper-steps"))
     by_step = {shown.sources[name][1]: m.primitives for name, m in shown.modules.items()}
     both = (*DRIVE_PRIMITIVES, PRIMITIVES.index("grasp"), PRIMITIVES.index("release"))
     assert by_step["Go-Red"] == DRIVE_PRIMITIVES
@@ -232,7 +235,7 @@ def test_gripper_steps_work_the_gripper_both_ways_where_it_was_worked(
 def test_negative_preconditions_plan_pull_away_and_complete_the_imitators_states(
     traces: list[Trace],
 ) -> None:
-    shown = observe(traces, COLOURS, seed=0, negative_preconditions=True)
+    shown = observe(traces, COLOURS, seed=0, options=ObserveOptions(negative_preconditions=True))
     by_step = {shown.sources[op.name][1]: op for op in shown.operators}
     assert "Not-Near-Green" in by_step["Drop-Red"].pre
     assert "Not-Near-Green" in by_step["Pull-Away"].add
@@ -243,26 +246,31 @@ def test_negative_preconditions_plan_pull_away_and_complete_the_imitators_states
     assert "Not-Holding-Red" in state and "Holding-Red" not in state
     assert observe(traces, COLOURS, seed=0).negated == frozenset()
     with pytest.raises(ConfigError, match="merge_every"):
-        observe(traces, COLOURS, seed=0, negative_preconditions=True, merge_every=4)
+        observe(
+            traces,
+            COLOURS,
+            seed=0,
+            options=ObserveOptions(negative_preconditions=True, merge_every=4),
+        )
 
 
 def test_gripper_replay_replays_only_the_steps_that_worked_the_gripper(
     traces: list[Trace],
 ) -> None:
     primed = observe(traces, COLOURS, seed=0)
-    replayed = observe(traces, COLOURS, seed=0, gripper_replay=2)
+    replayed = observe(traces, COLOURS, seed=0, options=ObserveOptions(gripper_replay=2))
     for name, module in replayed.modules.items():
         step = replayed.sources[name][1]
         same = np.array_equal(module.learner.weights_, primed.modules[name].learner.weights_)
         assert same == (step.startswith("Go-") or step == "Pull-Away"), step
     with pytest.raises(ConfigError, match="gripper_replay"):
-        observe(traces, COLOURS, seed=0, gripper_replay=-1)
+        observe(traces, COLOURS, seed=0, options=ObserveOptions(gripper_replay=-1))
 
 
 def test_action_priming_credits_the_primitive_the_demonstrator_was_seen_taking(
     traces: list[Trace],
 ) -> None:
-    every = observe(traces, COLOURS, seed=0, priming="point")
+    every = observe(traces, COLOURS, seed=0, options=ObserveOptions(priming="point"))
     seen = observe(traces, COLOURS, seed=0)  # spec §6: the seen action, by default
     grasp = PRIMITIVES.index("grasp")
     by_step = {seen.sources[name][1]: name for name in seen.modules}
@@ -275,7 +283,7 @@ def test_action_priming_credits_the_primitive_the_demonstrator_was_seen_taking(
         w_every = every.modules[name].learner.weights_
         assert np.all(w_every == w_every[0])  # spec §6's first form: every primitive alike
     with pytest.raises(ConfigError, match="priming"):
-        observe(traces, COLOURS, seed=0, priming="telepathy")
+        observe(traces, COLOURS, seed=0, options=ObserveOptions(priming="telepathy"))
 
 
 def test_a_module_refuses_primitives_it_cannot_drive() -> None:

@@ -7,7 +7,7 @@ import pytest
 
 from vicarious.demonstration import Trace
 from vicarious.errors import ConfigError
-from vicarious.execution import PRIMITIVES, WallSensor, observe, segments_of
+from vicarious.execution import PRIMITIVES, ObserveOptions, WallSensor, observe, segments_of
 from vicarious.execution.replay import infer_primitives, replay_segment
 from vicarious.experiments.wall_building import (
     WallBuildingConfig,
@@ -49,4 +49,6 @@ def test_replay_learns_from_the_demonstrators_steps_and_none_is_a_no_op(cycle: T
 
 def test_a_negative_replay_is_refused(cycle: Trace) -> None:
     with pytest.raises(ConfigError, match="replay"):
-        observe([cycle], WallSensor(), 0, perceive=wall_conditions, replay=-1)
+        observe(
+            [cycle], WallSensor(), 0, perceive=wall_conditions, options=ObserveOptions(replay=-1)
+        )

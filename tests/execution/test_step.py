@@ -116,7 +116,6 @@ def wander(greedy_for: float) -> list[tuple[float, float, float]]:
         seen.append((w.time, w.robots[0].x, w.robots[0].y))
 
     attempt(op, module, world, conditions, StepRules(greedy_for=greedy_for), watch)
-    assert not module.learner.greedy  # the attempt leaves the learner as it found it
     return seen
 
 

@@ -112,8 +112,9 @@ def test_exploration_can_be_kept_to_some_actions() -> None:
     agent = WatkinsQLambda(6, 5, epsilon=1.0, seed=0)
     x = np.zeros(6)
     assert {agent.start(x) for _ in range(200)} == {0, 1, 2, 3, 4}
-    agent.exploring = (0, 1, 2)
-    assert {agent.start(x) for _ in range(200)} == {0, 1, 2}
+    assert {agent.start(x, explore=(0, 1, 2)) for _ in range(200)} == {0, 1, 2}
+    agent.start(x)
+    assert {agent.step(0.0, x, explore=(3,)) for _ in range(50)} == {3}
 
 
 def test_a_greedy_learner_does_not_explore() -> None:
@@ -121,8 +122,8 @@ def test_a_greedy_learner_does_not_explore() -> None:
     x = np.zeros(6)
     agent.initialize()
     agent.weights_[3, 0] = 1.0
-    agent.greedy = True
-    assert {agent.start(x) for _ in range(200)} == {3}
+    assert {agent.start(x, greedy=True) for _ in range(200)} == {3}
+    assert {agent.step(0.0, x, greedy=True) for _ in range(50)} == {3}
     agent.greedy = False
     assert len({agent.start(x) for _ in range(200)}) == 5
 

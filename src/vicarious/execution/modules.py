@@ -166,14 +166,38 @@ class ReactiveModule:
         self.learner.prime(x_m, signal, action=action)
         self.primed[signal] += 1
 
-    def begin(self, world: World, robot: int) -> int:
-        """Start an attempt: the first primitive to execute."""
-        self._action = self.learner.start(self.sense(world, robot))
+    def begin(
+        self,
+        world: World,
+        robot: int,
+        *,
+        explore: tuple[int, ...] | None = None,
+        greedy: bool = False,
+    ) -> int:
+        """Start an attempt: the first primitive to execute.
+
+        ``explore`` and ``greedy`` are the learner's (``WatkinsQLambda.start``): the
+        actions exploration may draw, and whether to choose greedily.
+        """
+        obs = self.sense(world, robot)
+        self._action = self.learner.start(obs, explore=explore, greedy=greedy)
         return self.primitives[self._action]
 
-    def learn(self, world: World, robot: int, reward: float, done: bool) -> int | None:
+    def learn(
+        self,
+        world: World,
+        robot: int,
+        reward: float,
+        done: bool,
+        *,
+        explore: tuple[int, ...] | None = None,
+        greedy: bool = False,
+    ) -> int | None:
         """Learn from the last primitive's outcome; the next primitive, or None when done."""
-        self._action = self.learner.step(reward, self.sense(world, robot), terminated=done)
+        obs = self.sense(world, robot)
+        self._action = self.learner.step(
+            reward, obs, terminated=done, explore=explore, greedy=greedy
+        )
         return None if self._action is None else self.primitives[self._action]
 
     def stop(self) -> None:

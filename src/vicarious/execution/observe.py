@@ -30,14 +30,22 @@ __all__ = [
     "EFFECTORS",
     "GOAL_FRAMES",
     "PRIMINGS",
+    "ConditionsAt",
+    "ObserveOptions",
     "Observed",
     "Perceive",
+    "Shown",
+    "build_module",
     "completing",
+    "conditions_reader",
     "goal_conditions",
+    "learn_operators",
     "observe",
     "observed_primitives",
+    "segment_demonstrations",
     "segments_of",
     "sibling_replay",
+    "teach_module",
 ]
 
 #: A domain's conditions: the names that hold for a robot of a world.
@@ -115,38 +123,14 @@ def _seen_action(module: ReactiveModule, seen: list[tuple[int, int]], t: int) ->
     return module.action_of(last[-1]) if last else None
 
 
-def observe(
-    traces: Sequence[Trace],
-    colours: tuple[Colour, ...] | ModuleSensor,
-    seed: int,
-    boundaries: Sequence[npt.NDArray[np.int64] | None] | None = None,
-    *,
-    perceive: Perceive | None = None,
-    replay: int = 0,
-    cross_replay: int = 0,
-    shaping: float = 0.0,
-    effectors: str = "all",
-    priming: str = "action",
-    merge_every: int = 0,
-    focus: bool = False,
-    focus_goal: bool = False,
-    gamma: float = GAMMA,
-    alpha: float = ALPHA,
-    negative_preconditions: bool = False,
-    gripper_replay: int = 0,
-) -> Observed:
-    """Watch each demonstration; learn an operator and prime a module per segment.
+@dataclass(frozen=True)
+class ObserveOptions:
+    """How the imitator learns from what it watched (``observe``); each default is CH's.
 
-    CH §3.3: preconditions from the demonstrator's conditions at a segment's start,
-    effects from those at its end. CH §3.2: the module is primed with the
-    demonstrator's input (the imitator's sensor model at the demonstrator's pose) at
-    its positive signal, the segment's end, and at every negative signal within it
-    (with another segmenter, the segment's end counts as the positive signal).
+    Every option beyond the paper is off by default. The options check themselves when
+    made (``ConfigError`` naming the one at fault).
 
-    Args:
-        colours: The colours the modules see, or the modules' sensor.
-        perceive: The domain's conditions of a robot in a world (default: the
-            conditions recorded in the trace, Figure 6's).
+    Attributes:
         replay: Beyond the paper: after priming, feed each segment to its module this
             many times with the demonstrator's primitives inferred from its motion
             (``replay_segment``); 0, the default, is CH's priming alone.
@@ -212,102 +196,204 @@ def observe(
             priming alone leaves the module nothing to choose by in front of one; the
             approach steps are better left to priming (replaying every step made the
             full-planning imitator worse). 0, the default, replays nothing more.
-
-    Raises:
-        DataError: for a demonstration with no segments.
-        ConfigError: for a negative ``replay``, ``gripper_replay`` or ``cross_replay``,
-            an unknown ``effectors`` or ``priming``, ``focus_goal`` or
-            ``cross_replay`` without ``focus``, a ``merge_every`` that does not divide
-            the segments into whole repeats, or ``negative_preconditions`` with
-            ``merge_every``.
     """
-    if priming not in PRIMINGS:
-        raise ConfigError(f"observe: priming must be one of {PRIMINGS}, got {priming!r}")
-    if replay < 0:
-        raise ConfigError(f"observe: replay must be ≥ 0 passes, got {replay}")
-    if gripper_replay < 0:
-        raise ConfigError(f"observe: gripper_replay must be ≥ 0 passes, got {gripper_replay}")
-    if effectors not in EFFECTORS:
-        raise ConfigError(f"observe: effectors must be one of {EFFECTORS}, got {effectors!r}")
-    if focus_goal and not focus:
-        raise ConfigError("observe: focus_goal narrows the focus; it needs focus=True")
-    if cross_replay < 0:
-        raise ConfigError(f"observe: cross_replay must be ≥ 0 passes, got {cross_replay}")
-    if cross_replay and not focus:
-        raise ConfigError(
-            "observe: cross_replay reads each step's target with its own focused sensor; "
-            "it needs focus=True"
-        )
-    if negative_preconditions and merge_every:
-        raise ConfigError(
-            "observe: negative_preconditions reads each step against the one before it in "
-            "its demonstration; it does not combine with merge_every"
-        )
-    sensor = ColourSensor(colours) if isinstance(colours, tuple) else colours
 
+    replay: int = 0
+    cross_replay: int = 0
+    shaping: float = 0.0
+    effectors: str = "all"
+    priming: str = "action"
+    merge_every: int = 0
+    focus: bool = False
+    focus_goal: bool = False
+    gamma: float = GAMMA
+    alpha: float = ALPHA
+    negative_preconditions: bool = False
+    gripper_replay: int = 0
+
+    def __post_init__(self) -> None:
+        if self.priming not in PRIMINGS:
+            raise ConfigError(f"observe: priming must be one of {PRIMINGS}, got {self.priming!r}")
+        if self.effectors not in EFFECTORS:
+            raise ConfigError(
+                f"observe: effectors must be one of {EFFECTORS}, got {self.effectors!r}"
+            )
+        for name in ("replay", "gripper_replay", "cross_replay"):
+            if getattr(self, name) < 0:
+                raise ConfigError(f"observe: {name} must be ≥ 0 passes, got {getattr(self, name)}")
+        if self.merge_every < 0:
+            raise ConfigError(f"observe: merge_every must be ≥ 0, got {self.merge_every}")
+        if self.focus_goal and not self.focus:
+            raise ConfigError("observe: focus_goal narrows the focus; it needs focus=True")
+        if self.cross_replay and not self.focus:
+            raise ConfigError(
+                "observe: cross_replay reads each step's target with its own focused sensor; "
+                "it needs focus=True"
+            )
+        if self.negative_preconditions and self.merge_every:
+            raise ConfigError(
+                "observe: negative_preconditions reads each step against the one before it in "
+                "its demonstration; it does not combine with merge_every"
+            )
+
+
+#: Where a demonstration's conditions come from: the trace's, or ``perceive``'s.
+ConditionsAt = Callable[[Trace, int], frozenset[str]]
+#: A segment as it was shown: its demonstration and its frames.
+Shown = tuple[Trace, range]
+
+
+def conditions_reader(perceive: Perceive | None) -> ConditionsAt:
+    """The conditions of a trace's demonstrator at a frame: recorded, or ``perceive``'s.
+
+    With ``perceive``, one world per trace is put into each frame in turn
+    (``goal_conditions`` reads every frame of a segment).
+    """
+    if perceive is None:
+        return lambda trace, t: trace.conditions_at(t)
     worlds: dict[int, World] = {}
 
     def conditions_at(trace: Trace, t: int) -> frozenset[str]:
-        if perceive is None:
-            return trace.conditions_at(t)
-        # One world per trace, put into each frame in turn (``goal_conditions`` reads
-        # every frame of a segment).
-        world = worlds.get(id(trace))
-        world = trace.world_at(t, world)
+        world = trace.world_at(t, worlds.get(id(trace)))
         worlds[id(trace)] = world
         return perceive(world, trace.demonstrator_robot)
 
+    return conditions_at
+
+
+def segment_demonstrations(
+    traces: Sequence[Trace],
+    boundaries: Sequence[npt.NDArray[np.int64] | None] | None,
+    conditions_at: ConditionsAt,
+) -> tuple[list[tuple[frozenset[str], frozenset[str]]], list[Shown]]:
+    """Step 1 (CH §3.1): each demonstration's segments, as (start, end) conditions and spans."""
     segs: list[tuple[frozenset[str], frozenset[str]]] = []
-    spans: list[tuple[Trace, range]] = []
+    spans: list[Shown] = []
     for i, trace in enumerate(traces):
         cuts = None if boundaries is None else boundaries[i]
         for span in segments_of(trace, cuts):
             segs.append((conditions_at(trace, span[0]), conditions_at(trace, span[-1])))
             spans.append((trace, span))
+    return segs, spans
+
+
+def learn_operators(
+    segs: list[tuple[frozenset[str], frozenset[str]]], merge_every: int = 0
+) -> tuple[list[Operator], list[list[int]]]:
+    """Step 2 (CH §3.3): one operator per segment, or per repeated step with ``merge_every``.
+
+    Returns:
+        The operators and, for each, the segments it was learnt from.
+
+    Raises:
+        ConfigError: for a ``merge_every`` that does not divide the segments into whole
+            repeats.
+    """
     operators = list(OperatorLearner().fit(segs).operators_)
-    groups = [[k] for k in range(len(operators))]
-    if merge_every:
-        if merge_every < 0 or len(operators) % merge_every:
-            raise ConfigError(
-                f"observe: merge_every={merge_every} does not divide the {len(operators)} "
-                "segments into whole repeats"
-            )
-        groups = [list(range(k, len(operators), merge_every)) for k in range(merge_every)]
-        operators = [_merged(f"Op{k}", [operators[i] for i in g]) for k, g in enumerate(groups)]
+    if not merge_every:
+        return operators, [[k] for k in range(len(operators))]
+    if len(operators) % merge_every:
+        raise ConfigError(
+            f"observe: merge_every={merge_every} does not divide the {len(operators)} "
+            "segments into whole repeats"
+        )
+    groups = [list(range(k, len(operators), merge_every)) for k in range(merge_every)]
+    merged = [_merged(f"Op{k}", [operators[i] for i in g]) for k, g in enumerate(groups)]
+    return merged, groups
+
+
+def build_module(
+    op: Operator,
+    shown: Sequence[Shown],
+    sensor: ModuleSensor,
+    seed: int,
+    options: ObserveOptions,
+    conditions_at: ConditionsAt,
+) -> tuple[ReactiveModule, frozenset[str]]:
+    """Step 3 (CH §3.2): the operator's module, reading what ``options`` focus it on.
+
+    Returns:
+        The module, not yet primed, and the step's goal (``goal_conditions``).
+    """
+    goal = goal_conditions(op.add - op.pre, shown, conditions_at)
+    read = sensor
+    if options.focus:
+        narrowed = sensor.focused(goal) if options.focus_goal else sensor
+        read = narrowed if narrowed is not sensor else sensor.focused(op.add - op.pre)
+    module = ReactiveModule.create(
+        op.name,
+        read,
+        seed,
+        shaping=options.shaping,
+        primitives=_primitives(options.effectors, shown),
+        gamma=options.gamma,
+        alpha=options.alpha,
+    )
+    return module, goal
+
+
+def teach_module(module: ReactiveModule, shown: Sequence[Shown], options: ObserveOptions) -> None:
+    """Prime ``module`` at each shown segment's signals, then replay it as ``options`` say."""
+    for trace, span in shown:
+        gripping = not set(observed_primitives(trace, span)) <= set(DRIVE_PRIMITIVES)
+        passes = options.replay + (options.gripper_replay if gripping else 0)
+        _learn_from_segment(module, trace, span, options.priming, passes)
+
+
+def observe(
+    traces: Sequence[Trace],
+    colours: tuple[Colour, ...] | ModuleSensor,
+    seed: int,
+    boundaries: Sequence[npt.NDArray[np.int64] | None] | None = None,
+    *,
+    perceive: Perceive | None = None,
+    options: ObserveOptions | None = None,
+) -> Observed:
+    """Watch each demonstration; learn an operator and prime a module per segment.
+
+    CH §3.3: preconditions from the demonstrator's conditions at a segment's start,
+    effects from those at its end. CH §3.2: the module is primed with the
+    demonstrator's input (the imitator's sensor model at the demonstrator's pose) at
+    its positive signal, the segment's end, and at every negative signal within it
+    (with another segmenter, the segment's end counts as the positive signal). The
+    steps: ``segment_demonstrations``, ``learn_operators``, then per operator
+    ``build_module`` and ``teach_module``; beyond the paper, ``sibling_replay`` and
+    ``negative_preconditions_of``.
+
+    Args:
+        colours: The colours the modules see, or the modules' sensor.
+        boundaries: Per trace, where its segments start (default: its signals).
+        perceive: The domain's conditions of a robot in a world (default: the
+            conditions recorded in the trace, Figure 6's).
+        options: How to learn (``ObserveOptions``; default: CH's).
+
+    Raises:
+        DataError: for a demonstration with no segments.
+        ConfigError: for a ``merge_every`` that does not divide the segments into whole
+            repeats (the other options check themselves when made).
+    """
+    opts = ObserveOptions() if options is None else options
+    sensor = ColourSensor(colours) if isinstance(colours, tuple) else colours
+    conditions_at = conditions_reader(perceive)
+    segs, spans = segment_demonstrations(traces, boundaries, conditions_at)
+    operators, groups = learn_operators(segs, opts.merge_every)
     modules: dict[str, ReactiveModule] = {}
     sources: dict[str, tuple[str, str]] = {}
     goals: dict[str, frozenset[str]] = {}
-    segments: dict[str, list[tuple[Trace, range]]] = {}
+    segments: dict[str, list[Shown]] = {}
     seeds = np.random.SeedSequence([check_seed(seed, "observe"), 11]).generate_state(len(operators))
     for op, group, s in zip(operators, groups, seeds, strict=True):
         shown = [spans[i] for i in group]
-        primitives = _primitives(effectors, shown)
-        goals[op.name] = goal = goal_conditions(op.add - op.pre, shown, conditions_at)
-        read = sensor
-        if focus:
-            narrowed = sensor.focused(goal) if focus_goal else sensor
-            read = narrowed if narrowed is not sensor else sensor.focused(op.add - op.pre)
-        module = ReactiveModule.create(
-            op.name,
-            read,
-            int(s),
-            shaping=shaping,
-            primitives=primitives,
-            gamma=gamma,
-            alpha=alpha,
-        )
-        for trace, span in shown:
-            gripping = not set(observed_primitives(trace, span)) <= set(DRIVE_PRIMITIVES)
-            passes = replay + (gripper_replay if gripping else 0)
-            _learn_from_segment(module, trace, span, priming, passes)
+        module, goals[op.name] = build_module(op, shown, sensor, int(s), opts, conditions_at)
+        teach_module(module, shown, opts)
         trace, span = shown[0]
         sources[op.name] = (trace.scenario, trace.label_at(span[-1]))
         modules[op.name] = module
         segments[op.name] = shown
-    if cross_replay:
-        sibling_replay(modules, segments, cross_replay)
+    if opts.cross_replay:
+        sibling_replay(modules, segments, opts.cross_replay)
     negated: frozenset[str] = frozenset()
-    if negative_preconditions:
+    if opts.negative_preconditions:
         compiled, negated = negative_preconditions_of(operators, [id(t) for t, _ in spans])
         operators = list(compiled)
     return Observed(tuple(operators), modules, sources, goals, negated)

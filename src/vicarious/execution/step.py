@@ -135,72 +135,65 @@ def execute_step(
     kept = frozenset(
         c for c in op.pre & op.add & perceive(world, robot) if guard is not None and guard(c)
     )
+    explore: tuple[int, ...] | None = None
     if kept and rules.safe_exploration:
         drive = tuple(a for p in DRIVE_PRIMITIVES if (a := module.action_of(p)) is not None)
-        module.learner.exploring = drive or None
+        explore = drive or None
     greedy_until = world.time + rules.greedy_for
-    module.learner.greedy = rules.greedy_for > 0.0
-    try:
-        primitive = module.begin(world, robot)
-        while True:
-            me = world.robots[robot]
-            x, y = me.x, me.y
-            steps = execute_primitive(world, robot, primitive, until)
-            if (
-                rules.reflex
-                and primitive == _FORWARD
-                and steps == DECISION_STEPS
-                and math.hypot(me.x - x, me.y - y) < STALL_DISTANCE
-                and not effects_hold(world)
-            ):
-                log.add(world.time, world.t, "reflex", operator=op.name)
-                back_off(world, robot, until)
-            if rules.undo_wrong_grasp and primitive == _GRASP:
-                taken = {c for c in perceive(world, robot) if c.startswith(_HOLDING)} - op.add
-                if taken:
-                    execute_primitive(world, robot, _RELEASE, until)
-                    log.add(
-                        world.time, world.t, "grasp-undone", operator=op.name, held=sorted(taken)
-                    )
-            if watch is not None:
-                watch(world)
-            state = perceive(world, robot)
-            status = monitor.update(state, world.time)
-            done = status == "succeeded"
-            if not done and not kept <= state:
-                module.learn(world, robot, -1.0, True)
-                log.add(
-                    world.time, world.t, "step-failed", operator=op.name, lost=sorted(kept - state)
-                )
-                return monitor
-            if not done and gripper_changes & state:
-                module.learn(world, robot, -1.0, True)
-                log.add(
-                    world.time,
-                    world.t,
-                    "step-failed",
-                    operator=op.name,
-                    settled=sorted(gripper_changes & state),
-                    suspects=sorted(op.add - state),
-                )
-                return monitor
-            if status == "failed" or world.time >= deadline:
-                module.stop()
-                log.add(
-                    world.time,
-                    world.t,
-                    "step-failed",
-                    operator=op.name,
-                    suspects=sorted(monitor.suspects),
-                )
-                return monitor
-            if world.time >= greedy_until:
-                module.learner.greedy = False
-            nxt = module.learn(world, robot, 1.0 if done else 0.0, done)
-            if done or nxt is None:
-                log.add(world.time, world.t, "step-succeeded", operator=op.name)
-                return monitor
-            primitive = nxt
-    finally:
-        module.learner.exploring = None
-        module.learner.greedy = False
+    greedy = rules.greedy_for > 0.0
+    primitive = module.begin(world, robot, explore=explore, greedy=greedy)
+    while True:
+        me = world.robots[robot]
+        x, y = me.x, me.y
+        steps = execute_primitive(world, robot, primitive, until)
+        if (
+            rules.reflex
+            and primitive == _FORWARD
+            and steps == DECISION_STEPS
+            and math.hypot(me.x - x, me.y - y) < STALL_DISTANCE
+            and not effects_hold(world)
+        ):
+            log.add(world.time, world.t, "reflex", operator=op.name)
+            back_off(world, robot, until)
+        if rules.undo_wrong_grasp and primitive == _GRASP:
+            taken = {c for c in perceive(world, robot) if c.startswith(_HOLDING)} - op.add
+            if taken:
+                execute_primitive(world, robot, _RELEASE, until)
+                log.add(world.time, world.t, "grasp-undone", operator=op.name, held=sorted(taken))
+        if watch is not None:
+            watch(world)
+        state = perceive(world, robot)
+        status = monitor.update(state, world.time)
+        done = status == "succeeded"
+        if not done and not kept <= state:
+            module.learn(world, robot, -1.0, True)
+            log.add(world.time, world.t, "step-failed", operator=op.name, lost=sorted(kept - state))
+            return monitor
+        if not done and gripper_changes & state:
+            module.learn(world, robot, -1.0, True)
+            log.add(
+                world.time,
+                world.t,
+                "step-failed",
+                operator=op.name,
+                settled=sorted(gripper_changes & state),
+                suspects=sorted(op.add - state),
+            )
+            return monitor
+        if status == "failed" or world.time >= deadline:
+            module.stop()
+            log.add(
+                world.time,
+                world.t,
+                "step-failed",
+                operator=op.name,
+                suspects=sorted(monitor.suspects),
+            )
+            return monitor
+        if world.time >= greedy_until:
+            greedy = False
+        nxt = module.learn(world, robot, 1.0 if done else 0.0, done, explore=explore, greedy=greedy)
+        if done or nxt is None:
+            log.add(world.time, world.t, "step-succeeded", operator=op.name)
+            return monitor
+        primitive = nxt

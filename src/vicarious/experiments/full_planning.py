@@ -20,6 +20,7 @@ from vicarious.execution import (
     Imitator,
     ImitatorOutcome,
     Observed,
+    ObserveOptions,
     Perceive,
     StepRules,
     observe,
@@ -108,10 +109,10 @@ class FullPlanningConfig:
     every primitive alike (spec §6's first form)."""
     focus: bool = False
     """Beyond the paper, as in ``wall-building``: each module reads only the colours its
-    operator's changed effects name (``observe(focus=…)``)."""
+    operator's changed effects name (``ObserveOptions(focus=…)``)."""
     focus_goal: bool = False
     """Beyond the paper, with ``focus``: each module reads only the colours of its
-    step's goal, the changed effects that came true last (``observe(focus_goal=…)``)."""
+    step's goal, the changed effects that came true last (``ObserveOptions(focus_goal=…)``)."""
     gamma: float = GAMMA
     """The modules' discount per decision (CH §4.2: 0.8)."""
     alpha: float = ALPHA
@@ -136,14 +137,14 @@ class FullPlanningConfig:
     the demonstrator to carry green up to blue, not just to Near-Blue."""
     gripper_replay: int = 0
     """Beyond the paper: replay passes for each segment whose demonstrator worked the
-    gripper (``observe(gripper_replay=…)``); 0 is CH's priming alone."""
+    gripper (``ObserveOptions(gripper_replay=…)``); 0 is CH's priming alone."""
     hand_empty: bool = False
     """Beyond the paper: the imitator also perceives ``Hand-Empty``
     (``perception.conditions_with_hand``), so that its operators learn whether a step
     needs an empty gripper; CH's imitator knows Figure 6's conditions only."""
     negative_preconditions: bool = False
     """Beyond the paper: each operator also needs false what the step before it in its
-    demonstration made false (``observe(negative_preconditions=…)``), so that Drop-Red
+    demonstration made false (``ObserveOptions(negative_preconditions=…)``), so that Drop-Red
     needs red taken away from green first, and Pull-Away is planned to do it."""
     undo_wrong_grasp: bool = False
     """Beyond the paper: a grasp that takes an object the step is not meant to hold is
@@ -312,15 +313,17 @@ def _observe(config: FullPlanningConfig, traces: list[Trace], seed: int) -> Obse
         traces,
         ColourSensor(COLOURS, sides=config.front_sides, reach=config.reach),
         seed=seed,
-        effectors=config.effectors,
         perceive=_perceive(config) if config.hand_empty or config.reach else None,
-        priming=config.priming,
-        focus=config.focus,
-        focus_goal=config.focus_goal,
-        gamma=config.gamma,
-        alpha=config.alpha,
-        negative_preconditions=config.negative_preconditions,
-        gripper_replay=config.gripper_replay,
+        options=ObserveOptions(
+            effectors=config.effectors,
+            priming=config.priming,
+            focus=config.focus,
+            focus_goal=config.focus_goal,
+            gamma=config.gamma,
+            alpha=config.alpha,
+            negative_preconditions=config.negative_preconditions,
+            gripper_replay=config.gripper_replay,
+        ),
     )
 
 

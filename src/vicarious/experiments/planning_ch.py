@@ -25,6 +25,7 @@ from vicarious.planning import Operator, OperatorLearner, Task, backtrack, regre
 
 __all__ = ["PlanningCHConfig", "run"]
 
+
 @dataclass(frozen=True)
 class PlanningCHConfig:
     """Settings of ``ch-planning-operators``."""

@@ -64,6 +64,8 @@ CONDITIONS: dict[str, tuple[float, ...]] = {
     "positive": (1.0,),
     "positive+negative": (1.0, -1.0),
 }
+
+
 def run_one(
     config: VLCurvesConfig, name: str, k: int, label: str | None = None
 ) -> list[dict[str, Any]]:

@@ -42,6 +42,7 @@ from vicarious.execution import (
     T0,
     ImitatorOutcome,
     Observed,
+    ObserveOptions,
     SequenceImitator,
     StepRules,
     WallSensor,
@@ -103,7 +104,7 @@ class WallOptions:
     """Passes of vicarious replay of each demonstrated step (``observe``)."""
     cross_replay: int = 0
     """With ``focus``, passes of each approach step's module on its siblings' segments
-    ("go to a block" and "move to the end of the wall", ``observe(cross_replay=…)``)."""
+    ("go to a block" and "move to the end of the wall", ``ObserveOptions(cross_replay=…)``)."""
     shaping: float = 0.0
     """Similarity shaping toward the demonstrator's input at its +1 (``WatkinsQLambda``)."""
     success: str = "effects"
@@ -119,10 +120,10 @@ class WallOptions:
     """How a signal primes a module (``observe``): the primitive the demonstrator was
     seen taking (``action``, spec §6) or every primitive alike (``point``)."""
     focus: bool = False
-    """Each module reads only the objects its step changes (``observe(focus=…)``)."""
+    """Each module reads only the objects its step changes (``ObserveOptions(focus=…)``)."""
     focus_goal: bool = False
     """With ``focus``, each module reads only the objects of its step's goal, the
-    changed effects that came true last (``observe(focus_goal=…)``)."""
+    changed effects that came true last (``ObserveOptions(focus_goal=…)``)."""
     gamma: float = GAMMA
     """The modules' discount per decision (CH §4.2: 0.8)."""
     alpha: float = ALPHA
@@ -144,7 +145,7 @@ class WallOptions:
     watched: int = 1
     """Cycles watched (CH §4.3: one). Beyond the paper, more: the same step seen in
     each cycle makes one operator of what all its instances share and one module
-    primed on all of them (``observe(merge_every=…)``)."""
+    primed on all of them (``ObserveOptions(merge_every=…)``)."""
 
     def rules(self) -> StepRules:
         """What runs around each step's module: these options, and drive primitives
@@ -363,16 +364,18 @@ def learn_from(trace: Trace, options: WallOptions, seed: int) -> Observed:
         WallSensor(sides=options.front_sides, nearest=options.nearest_block),
         seed,
         perceive=wall_conditions,
-        replay=options.replay,
-        cross_replay=options.cross_replay,
-        shaping=options.shaping,
-        effectors=options.effectors,
-        priming=options.priming,
-        merge_every=steps if options.watched > 1 else 0,
-        focus=options.focus,
-        focus_goal=options.focus_goal,
-        gamma=options.gamma,
-        alpha=options.alpha,
+        options=ObserveOptions(
+            replay=options.replay,
+            cross_replay=options.cross_replay,
+            shaping=options.shaping,
+            effectors=options.effectors,
+            priming=options.priming,
+            merge_every=steps if options.watched > 1 else 0,
+            focus=options.focus,
+            focus_goal=options.focus_goal,
+            gamma=options.gamma,
+            alpha=options.alpha,
+        ),
     )
 
 

@@ -104,14 +104,6 @@ class WatkinsQLambda:
         self.similarity_reward = similarity_reward
         self.similarity_tol = similarity_tol
         self.shaping = shaping
-        #: Beyond the paper: the actions ε-exploration draws from (None: all). A caller
-        #: sets it for a while, e.g. to keep random grasps and releases out of a step
-        #: that must keep holding what it carries; greedy choices still range over all.
-        self.exploring: tuple[int, ...] | None = None
-        #: Beyond the paper: while True every choice is greedy (no ε-exploration). A
-        #: caller sets it for a while, e.g. for the first seconds of an attempt at a
-        #: step whose module was primed, before exploring as usual.
-        self.greedy = False
         self.seed = seed
 
     # -- set-up -------------------------------------------------------------
@@ -182,8 +174,18 @@ class WatkinsQLambda:
         """argmax_a Q(obs, a), the lowest index among ties."""
         return int(np.argmax(self.q_values(obs)))
 
-    def _choose(self, q: list[float], forced: int | None) -> tuple[int, bool]:
-        """(ε-greedy or ``forced`` action, whether it is greedy); ties broken at random."""
+    def _choose(
+        self,
+        q: list[float],
+        forced: int | None,
+        explore: tuple[int, ...] | None = None,
+        greedy: bool = False,
+    ) -> tuple[int, bool]:
+        """(ε-greedy or ``forced`` action, whether it is greedy); ties broken at random.
+
+        Beyond the paper: ``explore`` names the actions ε-exploration draws from (None:
+        all; greedy choices still range over all), and ``greedy`` turns exploration off.
+        """
         best = max(q)
         k = self._next_u
         if k + 2 > len(self._uniforms):
@@ -194,9 +196,8 @@ class WatkinsQLambda:
         self._next_u = k + 2
         if forced is not None:
             a = self._check_action(forced)
-        elif u1 < self._eps and not self.greedy:
-            pool = self.exploring
-            a = int(u2 * len(q)) if pool is None else pool[int(u2 * len(pool))]
+        elif u1 < self._eps and not greedy:
+            a = int(u2 * len(q)) if explore is None else explore[int(u2 * len(explore))]
         else:
             ties = [i for i, v in enumerate(q) if v == best]
             a = ties[int(u2 * len(ties))] if len(ties) > 1 else ties[0]
@@ -215,8 +216,23 @@ class WatkinsQLambda:
         np.putmask(self._trace_rows[action], cast(BoolArray, phi), phi)
 
     # -- the episode loop (spec §6) -----------------------------------------
-    def start(self, obs: Any, action: int | None = None) -> int:
+    def start(
+        self,
+        obs: Any,
+        action: int | None = None,
+        *,
+        explore: tuple[int, ...] | None = None,
+        greedy: bool = False,
+    ) -> int:
         """Begin an episode at ``obs``: z ← 0, choose a (ε-greedy unless ``action`` is given).
+
+        Args:
+            obs: s.
+            action: Take this action instead of the ε-greedy one.
+            explore: Beyond the paper: the actions ε-exploration may draw (None: all),
+                e.g. to keep random grasps and releases out of a step that must keep
+                holding what it carries.
+            greedy: Beyond the paper: choose greedily, with no ε-exploration.
 
         Returns:
             The action to take.
@@ -224,7 +240,7 @@ class WatkinsQLambda:
         self._ready()
         phi = self.features_(obs)
         q = self._q_checked(phi, obs)
-        a, _ = self._choose(q, action)
+        a, _ = self._choose(q, action, explore, greedy)
         self.trace_.fill(0.0)
         self._set_trace(a, phi)
         self._phi, self._action, self._q_sa = phi, a, q[a]
@@ -245,6 +261,9 @@ class WatkinsQLambda:
         terminated: bool = False,
         truncated: bool = False,
         next_action: int | None = None,
+        *,
+        explore: tuple[int, ...] | None = None,
+        greedy: bool = False,
     ) -> int | None:
         """Learn from the last action's outcome; choose and return the next action.
 
@@ -255,6 +274,8 @@ class WatkinsQLambda:
             truncated: The episode stops at s' without s' being terminal (bootstrap).
             next_action: Take this action instead of the ε-greedy one (an external
                 behaviour policy); the cut still applies if it is not greedy.
+            explore: As in ``start``, for the next action.
+            greedy: As in ``start``, for the next action.
 
         Returns:
             The next action, or ``None`` when the episode is over.
@@ -288,8 +309,8 @@ class WatkinsQLambda:
             self.end_episode()
             return None
         q = (w @ phi_next).tolist()
-        a, greedy = self._choose(q, next_action)
-        if greedy or not self.cut:
+        a, chose_greedy = self._choose(q, next_action, explore, greedy)
+        if chose_greedy or not self.cut:
             z *= self._gl
         else:
             z.fill(0.0)  # Watkins's cut: the return after a' is not the greedy policy's.
