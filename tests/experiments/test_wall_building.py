@@ -27,7 +27,6 @@ from vicarious.experiments.wall_building import (
     tasks,
     watch_cycles,
 )
-from vicarious.report.criteria import COMPARE
 
 
 @pytest.fixture(scope="module")
@@ -53,7 +52,7 @@ def test_quick_run_times_every_builder_and_draws_figure_5(
     assert result["paper_values"]["imitator"]["time_s_mean"] == 1596.9  # type: ignore[index]
     png = out / "wall-building" / "walls.png"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    rows = COMPARE["wall-building"][0](result)
+    rows = EXPERIMENTS["wall-building"].compare(result)
     assert any("1015" in str(r.paper) or r.paper == 1015.2 for r in rows)
     held = metrics[PRIMITIVES_CONDITION]
     assert held["runs"] == 1 and "cycles_mean" not in held
@@ -194,7 +193,7 @@ def test_the_ablation_takes_out_one_part_at_a_time() -> None:
     records = [run_task(config, key) for key in tasks(config)]
     result = collect(config, records)
     assert set(ABLATIONS) <= set(result.metrics)
-    rows = COMPARE["wall-building"][0]({"metrics": result.metrics})
+    rows = EXPERIMENTS["wall-building"].compare({"metrics": result.metrics})
     assert sum(r.label.startswith("ablation") for r in rows) == len(ABLATIONS)
 
 

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from vicarious.errors import ConfigError, check_seed
+from vicarious.experiments.judging import Row, Verdict
 
 __all__ = [
     "EXPERIMENTS",
@@ -73,6 +74,9 @@ class Experiment:
         collect: Optional (with ``tasks``): ``collect(config, records) -> ExperimentResult``
             from every task's record, in ``tasks(config)`` order; ``run(config)`` must
             equal ``collect(config, [run_task(config, k) for k in tasks(config)])``.
+        compare: Optional: ``compare(results) -> list[Row]``, the quantities set beside
+            the paper's (``experiments.judging``), from a written ``results.json``.
+        judge: Optional: ``judge(results) -> Verdict``, the coded verdict.
     """
 
     name: str
@@ -83,6 +87,8 @@ class Experiment:
     tasks: Callable[[Any], list[TaskKey]] | None = None
     run_task: Callable[[Any, TaskKey], dict[str, Any]] | None = None
     collect: Callable[[Any, list[dict[str, Any]]], ExperimentResult] | None = None
+    compare: Callable[[dict[str, Any]], list[Row]] | None = None
+    judge: Callable[[dict[str, Any]], Verdict] | None = None
 
     @property
     def split(self) -> bool:

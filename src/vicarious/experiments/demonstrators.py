@@ -21,6 +21,7 @@ from vicarious.behaviours import (
 )
 from vicarious.errors import ConfigError
 from vicarious.experiments.base import Experiment, ExperimentResult, register
+from vicarious.experiments.judging import Doc, Row, Verdict, stat_row
 from vicarious.experiments.stats import summarise
 from vicarious.world import World
 
@@ -97,8 +98,54 @@ def run(config: DemonstratorsConfig) -> ExperimentResult:
     return ExperimentResult(metrics=metrics, paper_values=paper, records=records)
 
 
+# -- the comparison with the paper (report) ----------------------------------------
+
+
+def _demo_rows(doc: Doc) -> list[Row]:
+    m, paper = doc["metrics"], doc.get("paper_values", {})
+    rows = [
+        Row(f"{name}: succeeded", "≥ 19/20 (our bar)", f"{e['succeeded']}/{e['runs']}")
+        for name, e in m.items()
+    ]
+    if "ch-wall" in m:
+        rows.append(
+            stat_row(
+                "ch-wall demonstrator: seconds",
+                paper.get("ch-wall", {}).get("seconds_mean"),
+                m["ch-wall"]["steps"],
+                0.1,
+            )
+        )
+    if "gmmh-teacher" in m:
+        rows.append(
+            stat_row(
+                "gmmh-teacher: steps to clear the arena",
+                paper.get("gmmh-teacher", {}).get("steps_mean"),
+                m["gmmh-teacher"]["steps"],
+            )
+        )
+    return rows
+
+
+def _demo_verdict(doc: Doc) -> Verdict:
+    """Our own bar, not the paper's: shown as "n/a", with what it found."""
+    ok = {n: e["succeeded"] >= 0.95 * e["runs"] for n, e in doc["metrics"].items()}
+    bad = [n for n, good in ok.items() if not good]
+    return Verdict(
+        "n/a",
+        "our own bar, no paper number: "
+        + (
+            "every demonstrator succeeds in ≥ 95 % of runs (19/20)"
+            if not bad
+            else f"below 95 % success: {', '.join(bad)}"
+        ),
+    )
+
+
 EXPERIMENT = register(
     Experiment(
+        compare=_demo_rows,
+        judge=_demo_verdict,
         name="demonstrators",
         paper="CH §4.3 (wall demonstrator 1015.2 s), GMMH §7 (teacher 540 steps)",
         summary="Success rate and duration of each CH demonstrator and the GMMH teacher.",

@@ -16,6 +16,7 @@ from matplotlib.figure import Figure
 
 from vicarious.errors import ConfigError
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
+from vicarious.experiments.judging import Doc, Row, Verdict, level_of, stat_row
 from vicarious.experiments.stats import summarise
 from vicarious.fileio import atomic_path
 from vicarious.foraging import (
@@ -503,9 +504,115 @@ def run(config: SeriesConfig) -> ExperimentResult:
     return collect(config, [run_task(config, key) for key in tasks(config)])
 
 
+# -- the comparison with the paper (report) ----------------------------------------
+
+
+_FORAGE_EXTRA = (
+    ("collected", "food collected"),
+    ("learner_steps", "learner steps (mean)"),
+    ("teacher_steps", "teacher steps (mean)"),
+)
+
+
+def _forage_rows(doc: Doc) -> list[Row]:
+    by_n = doc["metrics"]["by_n"]
+    paper = doc["paper_values"]
+    rows: list[Row] = []
+    for n in sorted({*by_n, *paper}, key=int):
+        ours, theirs = by_n.get(n), paper.get(n, {})
+        p_score = theirs.get("score", "rising" if theirs == {} and n == "3" else None)
+        if ours is None:
+            missing = "not run (quick)"
+            rows.append(Row(f"n={n}: score", p_score, missing))
+            rows += [
+                Row(f"n={n}: {label}", theirs[key], missing)
+                for key, label in _FORAGE_EXTRA
+                if key in theirs
+            ]
+            continue
+        rows.append(stat_row(f"n={n}: score", p_score, ours["score"]))
+        collected = f"{ours['collected']}/{ours['possible']}"
+        found = {"collected": collected, "learner_steps": ours["steps_mean"]}
+        found["teacher_steps"] = ours.get("teacher_steps_mean")
+        rows += [
+            Row(f"n={n}: {label}", theirs.get(key), found[key])
+            for key, label in _FORAGE_EXTRA
+            if key in theirs or key == "collected"
+        ]
+        if "steps_minus_teacher" in ours:
+            label = f"n={n}: learner's steps minus the teacher's, same scenes"
+            rows.append(stat_row(label, None, ours["steps_minus_teacher"]))
+        paired = ours.get("paired")
+        if paired:
+            label = f"n={n}: score gain over n={paired['vs_n']} in the same scenes"
+            rows.append(stat_row(label, None, paired["score_gain"]))
+            rows.append(
+                Row(
+                    f"n={n}: episodes identical to n={paired['vs_n']}'s",
+                    None,
+                    f"{100 * paired['identical_share']:.0f} %",
+                )
+            )
+    beyond = doc["metrics"].get("beyond")
+    if beyond:
+        for n, ours in beyond["by_n"].items():
+            rows.append(
+                stat_row(f"beyond, {beyond['vote']} recall, n={n}: score", None, ours["score"])
+            )
+    variety = doc["metrics"].get("spatial_variety")
+    if variety:
+        where = f"beyond, training setup {variety['setup']}"
+        for n, ours in variety["by_n"].items():
+            food = f"{ours['collected']}/{ours['possible']}"
+            rows.append(stat_row(f"{where}, n={n}: score ({food} food)", None, ours["score"]))
+            paired = ours.get("paired")
+            if paired:
+                label = f"{where}, n={n}: score gain over n={paired['vs_n']}, same scenes"
+                rows.append(stat_row(label, None, paired["score_gain"]))
+    return rows
+
+
+def _forage_verdict(doc: Doc) -> Verdict:
+    by_n = doc["metrics"]["by_n"]
+    paper = doc["paper_values"]
+    ns = sorted(by_n, key=int)
+    first, last = by_n[ns[0]]["score"]["mean"], by_n[ns[-1]]["score"]["mean"]
+    gain = by_n[ns[-1]].get("paired", {}).get("score_gain")
+    if gain:
+        # Same scenes at every n: the rise is real only if its interval clears zero.
+        rises = gain["ci_low"] > 0
+        why = [
+            f"score {'rises' if rises else 'does not rise'} with n ({first:.1f} → {last:.1f}; "
+            f"gain in the same scenes {gain['mean']:+.1f}, 95 % CI "
+            f"[{gain['ci_low']:+.1f}, {gain['ci_high']:+.1f}])"
+        ]
+    else:
+        rises = len(ns) > 1 and last > first
+        why = [f"score {'rises' if rises else 'does not rise'} with n ({first:.1f} → {last:.1f})"]
+    variety = doc["metrics"].get("spatial_variety", {}).get("by_n", {})
+    beside = variety.get(ns[-1], {}).get("paired", {}).get("score_gain")
+    if beside:
+        # Shown, not judged: the reproduction keeps GMMH's setups.
+        why.append(
+            f"trained at random places (beside) the gain is {beside['mean']:+.1f}, 95 % CI "
+            f"[{beside['ci_low']:+.1f}, {beside['ci_high']:+.1f}]"
+        )
+    gaps = [abs(by_n[n]["score"]["mean"] - paper[n]["score"]) for n in paper if n in by_n]
+    close = bool(gaps) and max(gaps) <= 10
+    why.append(
+        f"largest gap to the paper's scores {max(gaps):.1f} points "
+        f"({'within' if close else 'beyond'} 10)"
+        if gaps
+        else "no n in common with the paper"
+    )
+    return Verdict(level_of([rises, close]), "; ".join(why))
+
+
 def _register(name: str, config_type: type[SeriesConfig], what: str, figure: str) -> Experiment:
     return register(
         Experiment(
+            compare=_forage_rows,
+            judge=_forage_verdict,
             name=name,
             paper=f"GMMH §6 {figure}",
             summary=what,

@@ -36,6 +36,7 @@ from vicarious.execution.ch_task import (
 )
 from vicarious.execution.settings import check_imitator_settings, check_step_options
 from vicarious.experiments.base import Experiment, ExperimentResult, register
+from vicarious.experiments.judging import Doc, Row, Verdict, level_of, stat_row
 from vicarious.experiments.stats import summarise
 from vicarious.perception import (
     HAND_EMPTY,
@@ -491,8 +492,114 @@ def run(config: FullPlanningConfig) -> ExperimentResult:
     return ExperimentResult(metrics=metrics, paper_values=paper, records=records)
 
 
+# -- the comparison with the paper (report) ----------------------------------------
+
+
+def _full_rows(doc: Doc) -> list[Row]:
+    m, paper = doc["metrics"], doc.get("paper_values", {})
+    runs = m["runs"]
+    rows = [
+        Row(
+            "Figure 7 rows matching (implied Near-X aside)",
+            "9/9",
+            f"{m['figure7_rows_matching']}/9",
+        ),
+        Row("runs that reached the goal", paper.get("succeeded"), f"{m['succeeded']}/{runs}"),
+        stat_row(
+            "time to complete, simulated s (successful runs)", paper.get("time_s_mean"), m["time_s"]
+        ),
+    ]
+    labels = {
+        "plan1_is_op0_op1_op2_op3": "plan 1 = Op0 Op1 Op2 Op3",
+        "first_repair_deletes_clear_green_from_op0": "first repair: Clear-Green deleted from Op0",
+        "plan2_begins_op4_uses_op8": "plan 2 begins Op4 and uses Op8",
+        "plan3_has_op5_op7_before_op8": "plan 3 has Op5 and Op7 before Op8",
+        "final_has_op5_op7_before_op8": "final plan has Op5 and Op7 before Op8",
+    }
+    for key, label in labels.items():
+        rows.append(
+            Row(f"runs where {label}", "the paper's run", f"{m['plan_targets_met'][key]}/{runs}")
+        )
+    routes = m.get("routes")
+    if routes is not None:
+        # CH's imitator moved red and carried green to blue; the goal also holds when
+        # blue is brought to green where it stands blocked.
+        rows.append(
+            Row(
+                "runs that carried green to blue (CH's route)",
+                f"{runs}/{runs}",
+                f"{routes['green carried']}/{runs}",
+            )
+        )
+    beside = (
+        ("improved", "improved imitator (guard, safe exploration, action priming)", False),
+        ("ch_plans", "imitator that makes CH's plans", True),
+    )
+    for key, label, with_targets in beside:
+        other = m.get(key)
+        if other is not None:
+            rows += _beside_rows(other, label, labels if with_targets else {}, paper)
+    return rows
+
+
+def _beside_rows(other: Doc, label: str, targets: dict[str, str], paper: Doc) -> list[Row]:
+    """An imitator run beside CH's: its goals, its time and the plan targets named."""
+    runs = f"/{other['runs']}"
+    rows = [
+        Row(
+            f"{label}: runs that reached the goal",
+            paper.get("succeeded"),
+            f"{other['succeeded']}{runs}",
+        ),
+        stat_row(
+            f"{label}: time to complete, simulated s", paper.get("time_s_mean"), other["time_s"]
+        ),
+    ]
+    for key, target in targets.items():
+        met = other["plan_targets_met"][key]
+        rows.append(Row(f"{label}: runs where {target}", "the paper's run", f"{met}{runs}"))
+    return rows
+
+
+def _full_verdict(doc: Doc) -> Verdict:
+    """CH's imitator against the paper: every run reaches the goal, in no more than the
+    paper's mean time, and each plan target of spec §7 holds in ≥ 80 % of runs."""
+    m, paper = doc["metrics"], doc.get("paper_values", {})
+    runs = m["runs"]
+    met = m["plan_targets_met"]
+    limit = paper.get("time_s_mean")
+    mean = m["time_s"].get("mean")
+    in_time = limit is not None and mean is not None and mean <= limit
+    targets = [met[k] >= 0.8 * runs for k in met]
+    ok = [m["succeeded"] == runs, in_time, *targets]
+    routes = m.get("routes")
+    how = (
+        ""
+        if routes is None
+        else f", {routes['blue brought to green']} of them by bringing blue to the blocked green"
+    )
+    planned = m.get("ch_plans")
+    beside = ""
+    if planned is not None:
+        held = sum(v >= 0.8 * planned["runs"] for v in planned["plan_targets_met"].values())
+        beside = (
+            f" (beyond the paper, the imitator that makes CH's plans: "
+            f"{planned['succeeded']}/{planned['runs']} reached the goal, targets met in "
+            f"≥ 80 % of runs: {held}/{len(planned['plan_targets_met'])})"
+        )
+    took = "no run finished" if mean is None else f"in {mean:.0f} s on average"
+    return Verdict(
+        level_of(ok),
+        f"{m['succeeded']}/{runs} runs reached the goal{how}, {took} (the paper: "
+        f"{limit} s); plan-sequence targets met in ≥ 80 % of runs: "
+        f"{sum(targets)}/{len(targets)}{beside}",
+    )
+
+
 EXPERIMENT = register(
     Experiment(
+        compare=_full_rows,
+        judge=_full_verdict,
         name="full-planning",
         paper="CH §4.4, Figures 7 and 8 (3496.3 s)",
         summary="The imitator plans with learned operators, learns each step, repairs, succeeds.",

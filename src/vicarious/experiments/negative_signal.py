@@ -20,6 +20,7 @@ from vicarious.execution.go_to_green import (
     make_imitator,
 )
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
+from vicarious.experiments.judging import Doc, Row, Verdict, level_of, stat_row
 from vicarious.experiments.stats import summarise
 from vicarious.fileio import atomic_path
 
@@ -258,8 +259,69 @@ def run(config: NegativeSignalConfig) -> ExperimentResult:
     return collect(config, [run_task(config, key) for key in tasks(config)])
 
 
+# -- the comparison with the paper (report) ----------------------------------------
+
+
+_NEG_MEASURES = (("avg_distance_cm", "average distance from red, cm"), ("touches", "red touches"))
+
+
+def _neg_rows(doc: Doc) -> list[Row]:
+    m, p = doc["metrics"], doc["paper_values"]
+    rows = [
+        stat_row(f"{what} ({c} −1 signal)", p[key][c], m[key][c])
+        for key, what in _NEG_MEASURES
+        for c in ("without", "with")
+    ]
+    if "random_point_distance_cm" in m:
+        rows.append(
+            stat_row(
+                "reference: random points of the same scenes, distance from red, cm",
+                None,
+                m["random_point_distance_cm"],
+            )
+        )
+    beside = m.get("beside")
+    if beside:
+        rows += [
+            stat_row(
+                f"beside, {beside['priming']} priming: {what} ({c} −1 signal)", None, beside[key][c]
+            )
+            for key, what in _NEG_MEASURES
+            for c in ("without", "with")
+        ]
+    return rows
+
+
+def _neg_verdict(doc: Doc) -> Verdict:
+    m = doc["metrics"]
+    g = m["goals"]
+    d = m["avg_distance_cm"]
+    diff = m.get("avg_distance_cm_difference")
+    where = f" ({d['with']['mean']:.1f} cm against {d['without']['mean']:.1f}"
+    if diff is not None:
+        where += (
+            f"; paired difference {diff['mean']:+.1f} cm, 95 % interval "
+            f"[{diff['ci_low']:+.1f}, {diff['ci_high']:+.1f}], judged against 0"
+        )
+    ref = m.get("random_point_distance_cm", {}).get("mean")
+    where += ")" if ref is None else f"; a random point of the same scenes: {ref:.1f} cm)"
+    t = m["touches"]
+    return Verdict(
+        level_of([g["farther_with"], g["fewer_touches_with"]]),
+        "with the −1 signal the imitator keeps "
+        + ("farther from" if g["farther_with"] else "no surely farther from")
+        + " red"
+        + where
+        + " and touches it "
+        + ("less" if g["fewer_touches_with"] else "no less")
+        + f" often ({t['with']['mean']:.1f} against {t['without']['mean']:.1f} touches)",
+    )
+
+
 EXPERIMENT = register(
     Experiment(
+        compare=_neg_rows,
+        judge=_neg_verdict,
         name="negative-signal",
         paper="CH Figure 4: distance from red and red touches, with and without the −1 signal",
         summary="Primed imitators over 7 episodes: average distance from red (cm) and touches",

@@ -21,6 +21,7 @@ from vicarious.execution.ch_task import (
     segments_from_trace,
 )
 from vicarious.experiments.base import Experiment, ExperimentResult, register
+from vicarious.experiments.judging import Doc, Row, Verdict, level_of
 from vicarious.planning import Operator, OperatorLearner, Task, backtrack, regression_plan
 
 __all__ = ["PlanningCHConfig", "run"]
@@ -125,8 +126,50 @@ def run(config: PlanningCHConfig) -> ExperimentResult:
     return ExperimentResult(metrics=metrics, paper_values=paper, records=records)
 
 
+# -- the comparison with the paper (report) ----------------------------------------
+
+
+_SPEC_PLANS = {
+    "plan1": "Op0 Op1 Op2 Op3",
+    "plan2": "Op4 Op8 Op1 Op2 Op3",
+    "plan3": "Op4 Op5 Op7 Op8 Op1 Op2 Op3",
+}
+
+
+def _ops_rows(doc: Doc) -> list[Row]:
+    m = doc["metrics"]
+    rows = [
+        Row(
+            f"Figure 7 row {name} (implied Near-X aside)",
+            "as in Figure 7",
+            "matches" if ok else "differs",
+        )
+        for name, ok in m["row_matches"].items()
+    ]
+    for key, target in _SPEC_PLANS.items():
+        for where in ("plans_on_figure7", "plans_on_learned"):
+            got = " ".join(m[where][key]) if m[where].get(key) else "none"
+            rows.append(Row(f"{key} on {where[9:]} operators", target, got))
+    return rows
+
+
+def _ops_verdict(doc: Doc) -> Verdict:
+    """Judged on the learned operators alone: their rows and the plans made from them."""
+    m = doc["metrics"]
+    rows = [bool(v) for v in m["row_matches"].values()]
+    plans = [" ".join(m["plans_on_learned"].get(k) or []) == t for k, t in _SPEC_PLANS.items()]
+    return Verdict(
+        level_of(rows + plans),
+        f"{sum(rows)}/{len(rows)} learned operator rows as in Figure 7; "
+        f"{sum(plans)}/{len(plans)} plans on the learned operators as CH §4.4 describes them "
+        "(plan 2 from the empty state)",
+    )
+
+
 EXPERIMENT = register(
     Experiment(
+        compare=_ops_rows,
+        judge=_ops_verdict,
         name="ch-planning-operators",
         paper="CH §4.4, Figure 7",
         summary="operators learned from the two CH demonstrators vs Figure 7, and the plans",

@@ -30,6 +30,7 @@ from vicarious.behaviours import scenario, scenario_seeds
 from vicarious.demonstration import record
 from vicarious.errors import ConfigError
 from vicarious.experiments.base import Experiment, ExperimentResult, register
+from vicarious.experiments.judging import Doc, Row, Verdict, level_of
 from vicarious.fileio import atomic_path
 from vicarious.segmentation import (
     INDUCED,
@@ -342,8 +343,64 @@ def _figure(
     return write
 
 
+# -- the comparison with the paper (report) ----------------------------------------
+
+
+def _seg_rows(doc: Doc) -> list[Row]:
+    paper = doc["paper_values"].get("tango", {})
+    rows = []
+    for name in ("arm", "khepera", "sailboat"):
+        ours = doc["metrics"].get(name, {}).get("tango")
+        tag = f"{name} (PROXY)" if name in ("arm", "sailboat") else name
+        for match, words in (("exact", "exact"), ("pm2", "±2")):
+            for what in ("precision", "recall"):
+                rows.append(
+                    Row(
+                        f"{tag}, {words}: {what} %",
+                        paper.get(name, {}).get(match, {}).get(what),
+                        None if ours is None else ours[match][what],
+                    )
+                )
+    # Beyond the paper: every segmenter on every data set, F1 at ±2 and ±1 % and covering.
+    for name, by_method in doc["metrics"].items():
+        if not isinstance(by_method, dict) or name == "proxies":
+            continue
+        tag = " (PROXY)" if name in ("arm", "sailboat") else ""
+        for method, ours in by_method.items():
+            if method == "tango" and name in ("arm", "khepera", "sailboat"):
+                continue
+            rows.append(
+                Row(
+                    f"beyond: {method} on {name}{tag}, F1 ±2 / ±1 % / covering",
+                    None,
+                    f"{ours['f1_pm2']:.2f} / {ours['f1_1pct']:.2f} / {ours['covering']:.2f}",
+                )
+            )
+    return rows
+
+
+def _seg_verdict(doc: Doc) -> Verdict:
+    m = doc["metrics"]
+    arm, khep = m["arm"]["tango"]["exact"], m["khepera"]["tango"]["exact"]
+    khep2 = m["khepera"]["tango"]["pm2"]
+    arm_ok = arm["precision"] >= 90 and arm["recall"] >= 80
+    khep_ok = khep["precision"] < 10 and khep["recall"] >= 90
+    khep2_ok = khep2["precision"] < 10 and khep2["recall"] >= 95
+    return Verdict(
+        level_of([arm_ok, khep_ok, khep2_ok]),
+        f"arm (proxy) exact P {arm['precision']:.1f} / R {arm['recall']:.1f} "
+        f"({'meets' if arm_ok else 'misses'} P ≥ 90, R ≥ 80); Khepera exact P "
+        f"{khep['precision']:.1f} / R {khep['recall']:.1f} "
+        f"({'meets' if khep_ok else 'misses'} P < 10, R ≥ 90) and ±2 P "
+        f"{khep2['precision']:.1f} / R {khep2['recall']:.1f} "
+        f"({'meets' if khep2_ok else 'misses'} P < 10, R ≥ 95): the paper's over-segmentation",
+    )
+
+
 EXPERIMENT = register(
     Experiment(
+        compare=_seg_rows,
+        judge=_seg_verdict,
         name="segmentation",
         paper="CH §4.1 Figure 2 (induced segmentation: precision/recall, exact and ±2)",
         summary="Faithful TANGO segmenter, our change segmenter, ruptures baselines and "

@@ -28,6 +28,7 @@ from vicarious.execution.go_to_green import (
     seen_action,
 )
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
+from vicarious.experiments.judging import Doc, Row, Verdict, level_of, stat_row
 from vicarious.experiments.stats import summarise
 from vicarious.fileio import atomic_path
 from vicarious.world import constants as WC
@@ -275,8 +276,106 @@ def run(config: VLCurvesConfig) -> ExperimentResult:
     return collect(config, [run_task(config, key) for key in tasks(config)])
 
 
+# -- the comparison with the paper (report) ----------------------------------------
+
+
+def _vl_goal_rows(goals: Doc, how: str = "") -> list[Row]:
+    """The Figure 3 goals (``vl_curves._goals``) as rows: the claim each reads, and its bar."""
+    return [
+        Row(
+            f"{how}+1 primed ep. 1 / baseline ep. 1 (≤ 1/3)",
+            "excellent in episode 1",
+            goals["positive_ep1_over_baseline_ep1"],
+        ),
+        Row(
+            f"{how}+1 primed: share of episodes 2 on that reach green (≥ 0.95)",
+            "converged by episode 2",
+            goals["positive_reached_from_ep2"],
+        ),
+        Row(
+            f"{how}+1 primed: mean of episodes 2 on / final level (≤ 1.2)",
+            "converged by episode 2",
+            goals["positive_from_ep2_over_final"],
+        ),
+        Row(
+            f"{how}baseline: last episode / first (< 0.5)",
+            "learns purely through reinforcement",
+            goals["baseline_last_over_first"],
+        ),
+    ]
+
+
+def _vl_rows(doc: Doc) -> list[Row]:
+    m = doc["metrics"]
+    rows = [
+        stat_row("baseline, episode 1: seconds to green", None, m["baseline"]["steps"][0], 0.1),
+        stat_row(
+            "+1 primed, episode 1: seconds",
+            "excellent in episode 1",
+            m["positive"]["steps"][0],
+            0.1,
+        ),
+        stat_row(
+            "+1 and −1 primed, episode 1: seconds",
+            "slower than +1, much faster than baseline",
+            m["positive+negative"]["steps"][0],
+            0.1,
+        ),
+        *_vl_goal_rows(m["goals"]),
+    ]
+    beside = m.get("beside")
+    if beside:
+        how = f"beside, {beside['priming']} priming: "
+        rows += [
+            stat_row(
+                f"{how}+1 primed, episode 1: seconds", None, beside["positive"]["steps"][0], 0.1
+            ),
+            stat_row(
+                f"{how}+1 and −1 primed, episode 1: seconds",
+                None,
+                beside["positive+negative"]["steps"][0],
+                0.1,
+            ),
+            *[Row(r.label, None, r.ours) for r in _vl_goal_rows(beside["goals"], how)],
+        ]
+    return rows
+
+
+def _vl_verdict(doc: Doc) -> Verdict:
+    g = doc["metrics"]["goals"]
+    checks = [
+        (
+            g["positive_ep1_over_baseline_ep1"] <= 1 / 3,
+            f"+1 primed episode 1 takes {g['positive_ep1_over_baseline_ep1']:.2f} of the baseline's"
+            " (≤ 1/3)",
+        ),
+        (
+            g["positive_reached_from_ep2"] >= 0.95,
+            f"reaches green in {100 * g['positive_reached_from_ep2']:.0f} % of episodes 2 on"
+            " (≥ 95 %)",
+        ),
+        (
+            g["positive_from_ep2_over_final"] <= 1.2,
+            f"their mean is {g['positive_from_ep2_over_final']:.2f} of its final level (≤ 1.2)",
+        ),
+        (
+            g["baseline_last_over_first"] < 0.5,
+            f"the baseline's last episode takes {g['baseline_last_over_first']:.2f} of its first"
+            " (< 0.5)",
+        ),
+        (bool(g["positive+negative_ep1_between"]), "+1/−1 primed episode 1 lies between the two"),
+    ]
+    reason = "; ".join(("meets: " if ok else "misses: ") + text for ok, text in checks)
+    return Verdict(level_of([ok for ok, _ in checks]), reason)
+
+
+#: negative-signal's two measures, each reported without and with the −1 signal.
+
+
 EXPERIMENT = register(
     Experiment(
+        compare=_vl_rows,
+        judge=_vl_verdict,
         name="vl-curves",
         paper="CH Figure 3: learning curves of vicarious learning (move to green)",
         summary="Q(λ) imitator, unprimed or primed with +1 (and −1): steps to green per episode",

@@ -53,6 +53,7 @@ from vicarious.execution import (
 from vicarious.execution.primitive_bound import PrimitiveDemonstrator
 from vicarious.execution.settings import check_imitator_settings, check_step_options
 from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
+from vicarious.experiments.judging import Doc, Row, Verdict, level_of, stat_row
 from vicarious.experiments.stats import summarise
 from vicarious.perception import (
     wall_complete,
@@ -567,8 +568,103 @@ def run(config: WallBuildingConfig) -> ExperimentResult:
     return collect(config, [run_task(config, key) for key in tasks(config)])
 
 
+# -- the comparison with the paper (report) ----------------------------------------
+
+
+def _wall_rows(doc: Doc) -> list[Row]:
+    m, paper = doc["metrics"], doc.get("paper_values", {})
+    walls = f"{paper['runs']}/{paper['runs']}" if "runs" in paper else None
+    rows = [
+        stat_row(
+            "demonstrator: time to build the wall, s",
+            paper.get("demonstrator", {}).get("time_s_mean"),
+            m["demonstrator"]["time_s"],
+        ),
+        Row(
+            "demonstrator: walls completed",
+            walls,
+            f"{m['demonstrator']['succeeded']}/{m['demonstrator']['runs']}",
+        ),
+    ]
+    for name, label in (("faithful", "imitator (CH)"), ("improved", "imitator, improved")):
+        c = m[name]
+        faithful = name == "faithful"
+        rows += [
+            Row(
+                f"{label}: walls completed",
+                walls if faithful else None,
+                f"{c['succeeded']}/{c['runs']}",
+            ),
+            stat_row(
+                f"{label}: time to build the wall, s (completed runs)",
+                paper.get("imitator", {}).get("time_s_mean") if faithful else None,
+                c["time_s"],
+            ),
+            Row(
+                f"{label}: time / demonstrator's",
+                paper.get("ratio") if faithful else None,
+                c["ratio_to_demonstrator"],
+            ),
+        ]
+    for name, c in m.items():
+        if name.startswith("improved-"):
+            beside = name.startswith("improved-watched-") or name == "improved-nearest"
+            kind = "beside" if beside else "ablation"
+            ratio = c.get("ratio_to_demonstrator")
+            times = "—" if ratio is None else f"{ratio:.2f}×"
+            rows.append(
+                Row(
+                    f"{kind} {name}: walls completed; median s (unfinished at the cap); "
+                    "mean time / demonstrator's",
+                    None,
+                    f"{c['succeeded']}/{c['runs']}; {c['median_s_failures_at_cap']:.0f}; {times}",
+                )
+            )
+    held = m.get("demonstrator-primitives")
+    if held is not None:
+        same = held.get("ratio_same_runs")
+        rows.append(
+            Row(
+                "beside demonstrator-primitives (its own policy held to the imitator's motor "
+                "primitives): walls completed; time / demonstrator's on the runs both finished",
+                None,
+                f"{held['succeeded']}/{held['runs']}; " + ("—" if same is None else f"{same:.2f}×"),
+            )
+        )
+    return rows
+
+
+def _wall_verdict(doc: Doc) -> Verdict:
+    """CH's imitator against the paper: its 10 walls, at most its ratio to the
+    demonstrator (1596.9 s / 1015.2 s = 1.57) in the same scenes."""
+    m, paper = doc["metrics"], doc["paper_values"]
+    faithful, improved = m["faithful"], m["improved"]
+    ratio = faithful["ratio_to_demonstrator"]
+    bar = paper["ratio"]
+    ok = [
+        m["demonstrator"]["succeeded"] == m["demonstrator"]["runs"],
+        faithful["succeeded"] >= 0.9 * faithful["runs"],
+        ratio is not None and ratio <= bar,
+    ]
+    best = improved["ratio_to_demonstrator"]
+    at = "" if ratio is None else f", at {ratio:.2f}× the demonstrator's time"
+    return Verdict(
+        level_of(ok),
+        f"CH's imitator completed {faithful['succeeded']}/{faithful['runs']} walls within "
+        f"{m['max_time_s']:.0f} s{at} (the paper: {paper['runs']}/{paper['runs']} at "
+        f"{bar:.2f}×); beyond the paper, the improved one "
+        f"{improved['succeeded']}/{improved['runs']}"
+        + (f", at {best:.2f}×" if best is not None else ""),
+    )
+
+
+# -- registry and fallbacks --------------------------------------------------------------
+
+
 EXPERIMENT = register(
     Experiment(
+        compare=_wall_rows,
+        judge=_wall_verdict,
         name="wall-building",
         paper="CH §4.3, Figure 5 (demonstrator 1015.2 s, imitator 1596.9 s)",
         summary="Watch one cycle of the wall builder, then learn the steps and build the wall.",

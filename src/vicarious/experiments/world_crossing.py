@@ -17,6 +17,7 @@ import numpy as np
 from vicarious.behaviours import steer_to
 from vicarious.errors import ConfigError
 from vicarious.experiments.base import Experiment, ExperimentResult, register
+from vicarious.experiments.judging import Doc, Row, Verdict, stat_row
 from vicarious.experiments.stats import summarise
 from vicarious.world import (
     Arena,
@@ -142,8 +143,29 @@ def run(config: WorldCrossingConfig) -> ExperimentResult:
     return ExperimentResult(metrics=metrics, paper_values={}, records=records)
 
 
+# -- the comparison with the paper (report) ----------------------------------------
+
+
+def _world_rows(doc: Doc) -> list[Row]:
+    return [
+        stat_row(f"{name}: seconds to cross (ideal {e['ideal_seconds']:.1f})", None, e["seconds"])
+        for name, e in doc["metrics"].items()
+    ]
+
+
+def _world_verdict(doc: Doc) -> Verdict:
+    bad = [n for n, e in doc["metrics"].items() if e["reached"] < e["runs"]]
+    return Verdict(
+        "n/a",
+        "a world check with no paper number: "
+        + ("every crossing reached its goal" if not bad else f"missed goals in {', '.join(bad)}"),
+    )
+
+
 EXPERIMENT = register(
     Experiment(
+        compare=_world_rows,
+        judge=_world_verdict,
         name="world-crossing",
         paper="none (a world check): time to cross the CH arena and the GMMH corridor and arena",
         summary="Hand-driven robot crosses each arena; seconds against distance / speed.",

@@ -3,6 +3,6 @@
 from __future__ import annotations
 
 from vicarious.report.build import build_report, write_report
-from vicarious.report.criteria import COMPARE, Row, Verdict, compare, verdict
+from vicarious.report.criteria import Row, Verdict, compare, verdict
 
-__all__ = ["COMPARE", "Row", "Verdict", "build_report", "compare", "verdict", "write_report"]
+__all__ = ["Row", "Verdict", "build_report", "compare", "verdict", "write_report"]
