@@ -11,7 +11,7 @@ import pytest
 
 from vicarious.cli import COMMANDS, main
 from vicarious.experiments import EXPERIMENTS, make_config
-from vicarious.experiments.results import run_experiment
+from vicarious.runner.results import run_experiment
 
 
 def test_help_and_version_import_none_of_the_library() -> None:

@@ -10,7 +10,7 @@ import pytest
 
 from vicarious.errors import ConfigError
 from vicarious.experiments import EXPERIMENTS, Experiment, make_config, register, run_experiment
-from vicarious.experiments.base import scaled_config
+from vicarious.runner.base import scaled_config
 
 REQUIRED = {"experiment", "paper", "config", "metrics", "paper_values", "runtime_s"}
 

@@ -11,7 +11,6 @@ import pytest
 from vicarious.behaviours import wall_builder
 from vicarious.errors import ConfigError
 from vicarious.experiments import EXPERIMENTS, run_experiment
-from vicarious.experiments.base import TaskKey
 from vicarious.experiments.full_planning import FullPlanningConfig
 from vicarious.experiments.wall_building import (
     ABLATIONS,
@@ -27,6 +26,7 @@ from vicarious.experiments.wall_building import (
     tasks,
     watch_cycles,
 )
+from vicarious.runner.base import TaskKey
 
 
 @pytest.fixture(scope="module")

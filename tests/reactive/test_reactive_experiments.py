@@ -12,7 +12,7 @@ from vicarious.envs import GO_TO_GREEN_ACTIONS
 from vicarious.errors import ConfigError
 from vicarious.execution.go_to_green import demonstrate, random_point_distance_cm, seen_action
 from vicarious.experiments import EXPERIMENTS, make_config
-from vicarious.experiments.base import TaskKey
+from vicarious.runner.base import TaskKey
 from vicarious.world import Colour, World, ch_vl_scene
 from vicarious.world import constants as WC
 

@@ -12,10 +12,10 @@ import pytest
 
 from vicarious.cli import main
 from vicarious.experiments import EXPERIMENTS, make_config
-from vicarious.experiments.results import run_experiment
 from vicarious.report import Row, compare, verdict
 from vicarious.report.model import difference
 from vicarious.report.paper import DEVIATION_SCOPE, DEVIATIONS, deviations_of
+from vicarious.runner.results import run_experiment
 
 #: Every number spec §9 reports, as the report prints it in the paper column.
 SPEC_9 = [

@@ -10,9 +10,9 @@ from typing import Any
 
 from vicarious.cli import COMMANDS
 from vicarious.cli._args import output_dir
-from vicarious.experiments.backends import BACKENDS
-from vicarious.experiments.reproduce import ReproduceOptions, finalize, reproduce
 from vicarious.report.build import write_report
+from vicarious.runner.backends import BACKENDS
+from vicarious.runner.reproduce import ReproduceOptions, finalize, reproduce
 
 __all__ = ["add_commands"]
 

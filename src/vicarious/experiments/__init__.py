@@ -13,14 +13,14 @@ from vicarious.experiments import (
     wall_building,
     world_crossing,
 )
-from vicarious.experiments.base import (
+from vicarious.runner.base import (
     EXPERIMENTS,
     Experiment,
     ExperimentResult,
     make_config,
     register,
 )
-from vicarious.experiments.results import run_experiment
+from vicarious.runner.results import run_experiment
 
 __all__ = [
     "EXPERIMENTS",

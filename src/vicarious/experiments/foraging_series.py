@@ -15,9 +15,6 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from vicarious.errors import ConfigError
-from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
-from vicarious.experiments.judging import Doc, Row, Verdict, level_of, stat_row
-from vicarious.experiments.stats import summarise
 from vicarious.fileio import atomic_path
 from vicarious.foraging import (
     COMPLETE_SETUPS,
@@ -31,6 +28,9 @@ from vicarious.foraging import (
     training_pool,
 )
 from vicarious.perception import StateVariant
+from vicarious.runner.base import Experiment, ExperimentResult, TaskKey, register
+from vicarious.runner.judging import Doc, Row, Verdict, level_of, stat_row
+from vicarious.runner.stats import summarise
 from vicarious.world import gmmh_recall_scene
 
 __all__ = [

@@ -35,9 +35,6 @@ from vicarious.execution.ch_task import (
     record_demonstration,
 )
 from vicarious.execution.settings import check_imitator_settings, check_step_options
-from vicarious.experiments.base import Experiment, ExperimentResult, register
-from vicarious.experiments.judging import Doc, Row, Verdict, level_of, stat_row
-from vicarious.experiments.stats import summarise
 from vicarious.perception import (
     HAND_EMPTY,
     REACH_PREFIX,
@@ -47,6 +44,9 @@ from vicarious.perception import (
 )
 from vicarious.planning import NOT_PREFIX
 from vicarious.reactive import ALPHA, GAMMA
+from vicarious.runner.base import Experiment, ExperimentResult, register
+from vicarious.runner.judging import Doc, Row, Verdict, level_of, stat_row
+from vicarious.runner.stats import summarise
 from vicarious.world import Colour, World, WorldConfig, ch_demo2_scene
 
 __all__ = [

@@ -20,9 +20,9 @@ from vicarious.execution.ch_task import (
     record_demonstration,
     segments_from_trace,
 )
-from vicarious.experiments.base import Experiment, ExperimentResult, register
-from vicarious.experiments.judging import Doc, Row, Verdict, level_of
 from vicarious.planning import Operator, OperatorLearner, Task, backtrack, regression_plan
+from vicarious.runner.base import Experiment, ExperimentResult, register
+from vicarious.runner.judging import Doc, Row, Verdict, level_of
 
 __all__ = ["PlanningCHConfig", "run"]
 

@@ -29,9 +29,9 @@ from matplotlib.figure import Figure
 from vicarious.behaviours import scenario, scenario_seeds
 from vicarious.demonstration import record
 from vicarious.errors import ConfigError
-from vicarious.experiments.base import Experiment, ExperimentResult, register
-from vicarious.experiments.judging import Doc, Row, Verdict, level_of
 from vicarious.fileio import atomic_path
+from vicarious.runner.base import Experiment, ExperimentResult, register
+from vicarious.runner.judging import Doc, Row, Verdict, level_of
 from vicarious.segmentation import (
     INDUCED,
     SEGMENTERS,

@@ -27,10 +27,10 @@ from vicarious.execution.go_to_green import (
     q_at_signal,
     seen_action,
 )
-from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
-from vicarious.experiments.judging import Doc, Row, Verdict, level_of, stat_row
-from vicarious.experiments.stats import summarise
 from vicarious.fileio import atomic_path
+from vicarious.runner.base import Experiment, ExperimentResult, TaskKey, register
+from vicarious.runner.judging import Doc, Row, Verdict, level_of, stat_row
+from vicarious.runner.stats import summarise
 from vicarious.world import constants as WC
 
 __all__ = [

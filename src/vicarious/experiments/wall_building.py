@@ -52,15 +52,15 @@ from vicarious.execution import (
 )
 from vicarious.execution.primitive_bound import PrimitiveDemonstrator
 from vicarious.execution.settings import check_imitator_settings, check_step_options
-from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
-from vicarious.experiments.judging import Doc, Row, Verdict, level_of, stat_row
-from vicarious.experiments.stats import summarise
 from vicarious.perception import (
     wall_complete,
     wall_condition_vocabulary,
     wall_conditions,
 )
 from vicarious.reactive import ALPHA, GAMMA
+from vicarious.runner.base import Experiment, ExperimentResult, TaskKey, register
+from vicarious.runner.judging import Doc, Row, Verdict, level_of, stat_row
+from vicarious.runner.stats import summarise
 from vicarious.world import (
     WALL_LENGTH,
     Colour,

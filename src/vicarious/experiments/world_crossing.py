@@ -16,9 +16,9 @@ import numpy as np
 
 from vicarious.behaviours import steer_to
 from vicarious.errors import ConfigError
-from vicarious.experiments.base import Experiment, ExperimentResult, register
-from vicarious.experiments.judging import Doc, Row, Verdict, stat_row
-from vicarious.experiments.stats import summarise
+from vicarious.runner.base import Experiment, ExperimentResult, register
+from vicarious.runner.judging import Doc, Row, Verdict, stat_row
+from vicarious.runner.stats import summarise
 from vicarious.world import (
     Arena,
     RobotSpec,

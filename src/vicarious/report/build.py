@@ -10,13 +10,13 @@ from typing import Any
 
 import numpy as np
 
-from vicarious.experiments.reproduce import Finalized
-from vicarious.experiments.stats import summarise
 from vicarious.report.criteria import Row, Verdict, compare, verdict
 from vicarious.report.figures import plot_comparison
 from vicarious.report.model import Report, Section, number
 from vicarious.report.paper import NOT_RUN, PAPER_SUMMARIES
 from vicarious.report.render import render_html, render_markdown
+from vicarious.runner.reproduce import Finalized
+from vicarious.runner.stats import summarise
 
 __all__ = ["build_report", "write_report"]
 

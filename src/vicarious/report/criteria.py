@@ -11,7 +11,7 @@ from __future__ import annotations
 from typing import Any
 
 from vicarious.experiments import EXPERIMENTS
-from vicarious.experiments.judging import Doc, Row, Verdict
+from vicarious.runner.judging import Doc, Row, Verdict
 
 __all__ = ["Row", "Verdict", "compare", "verdict"]
 

@@ -9,11 +9,11 @@ from pathlib import Path
 from typing import Any
 
 from vicarious import __version__
-from vicarious.experiments.stats import BOOTSTRAP_RESAMPLES
 from vicarious.fileio import atomic_write_text
 from vicarious.report.criteria import Row
 from vicarious.report.model import Report, Section, difference
 from vicarious.report.paper import deviations_of
+from vicarious.runner.stats import BOOTSTRAP_RESAMPLES
 
 __all__ = ["fmt", "render_html", "render_markdown"]
 

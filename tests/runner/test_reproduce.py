@@ -14,7 +14,7 @@ from typing import Any
 import pytest
 
 from vicarious.experiments import EXPERIMENTS
-from vicarious.experiments.store import STORE_NAME
+from vicarious.runner.store import STORE_NAME
 
 #: Split experiments with several tasks each, cheap in quick mode.
 SUBSET = ("forage-series3", "vl-curves", "negative-signal")

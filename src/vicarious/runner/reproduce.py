@@ -22,11 +22,12 @@ from tqdm import tqdm
 
 from vicarious import __version__
 from vicarious.errors import ConfigError, DataError
-from vicarious.experiments.backends import check_backend, run_jobs
-from vicarious.experiments.base import EXPERIMENTS, make_config, scaled_config
-from vicarious.experiments.results import RESULTS_SCHEMA_VERSION, to_json, write_results
-from vicarious.experiments.store import STORE_NAME, STORE_VERSION, TaskStore
-from vicarious.experiments.tasks import (
+from vicarious.fileio import atomic_write_text
+from vicarious.runner.backends import check_backend, run_jobs
+from vicarious.runner.base import EXPERIMENTS, make_config, scaled_config
+from vicarious.runner.results import RESULTS_SCHEMA_VERSION, to_json, write_results
+from vicarious.runner.store import STORE_NAME, STORE_VERSION, TaskStore
+from vicarious.runner.tasks import (
     Job,
     collect_result,
     config_from_json,
@@ -34,7 +35,6 @@ from vicarious.experiments.tasks import (
     experiment_named,
     task_keys,
 )
-from vicarious.fileio import atomic_write_text
 
 __all__ = [
     "MANIFEST_NAME",

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import base64
 import dataclasses
+import importlib
 import tempfile
 import time
 from dataclasses import dataclass
@@ -17,15 +18,15 @@ from pathlib import Path
 from typing import Any
 
 from vicarious.errors import ConfigError
-from vicarious.experiments.base import (
+from vicarious.fileio import atomic_path
+from vicarious.runner.base import (
     EXPERIMENTS,
     Experiment,
     ExperimentResult,
     TaskKey,
     make_config,
 )
-from vicarious.experiments.results import to_json
-from vicarious.fileio import atomic_path
+from vicarious.runner.results import to_json
 
 __all__ = [
     "SINGLE_CONDITION",
@@ -70,6 +71,10 @@ def experiment_named(name: str) -> Experiment:
     Raises:
         ConfigError: if no experiment has that name.
     """
+    if name not in EXPERIMENTS:
+        # The registry fills as the experiment modules are imported; a worker process
+        # that has only unpickled a job may not have imported them yet.
+        importlib.import_module("vicarious.experiments")
     if name not in EXPERIMENTS:
         raise ConfigError(f"unknown experiment {name!r} (known: {', '.join(EXPERIMENTS)})")
     return EXPERIMENTS[name]

@@ -12,7 +12,7 @@ from typing import Any
 from joblib import Parallel, delayed
 
 from vicarious.errors import ConfigError
-from vicarious.experiments.tasks import Job, execute
+from vicarious.runner.tasks import Job, execute
 
 __all__ = ["BACKENDS", "CONNECT_TIMEOUT_S", "check_backend", "run_dask", "run_jobs", "run_local"]
 

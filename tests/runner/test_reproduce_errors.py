@@ -10,11 +10,11 @@ import pytest
 from vicarious.cli import main
 from vicarious.errors import ConfigError
 from vicarious.experiments import EXPERIMENTS
-from vicarious.experiments.base import Experiment, ExperimentResult, TaskKey, register
-from vicarious.experiments.reproduce import MANIFEST_NAME
-from vicarious.experiments.store import STORE_NAME, TaskStore
-from vicarious.experiments.tasks import task_keys
 from vicarious.experiments.world_crossing import WorldCrossingConfig
+from vicarious.runner.base import Experiment, ExperimentResult, TaskKey, register
+from vicarious.runner.reproduce import MANIFEST_NAME
+from vicarious.runner.store import STORE_NAME, TaskStore
+from vicarious.runner.tasks import task_keys
 
 #: Cheap experiments: one single-task, one split.
 CHEAP = ["world-crossing", "negative-signal"]

@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from vicarious.errors import DataError
-from vicarious.experiments.results import to_json
+from vicarious.runner.results import to_json
 
 __all__ = ["STORE_NAME", "STORE_VERSION", "TaskStore"]
 

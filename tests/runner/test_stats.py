@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from vicarious.experiments.stats import summarise
+from vicarious.runner.stats import summarise
 
 
 def test_interval_brackets_mean_and_is_reproducible() -> None:

@@ -14,8 +14,8 @@ from tqdm import tqdm
 
 from vicarious import __version__
 from vicarious.errors import VicariousError
-from vicarious.experiments.base import Experiment, ExperimentResult, scaled_config
 from vicarious.fileio import atomic_path, atomic_write_text
+from vicarious.runner.base import Experiment, ExperimentResult, scaled_config
 
 __all__ = ["RESULTS_SCHEMA_VERSION", "run_experiment", "to_json", "write_results"]
 

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from vicarious.errors import ConfigError, check_seed
-from vicarious.experiments.judging import Row, Verdict
+from vicarious.runner.judging import Row, Verdict
 
 __all__ = [
     "EXPERIMENTS",
