@@ -6,11 +6,10 @@ import pytest
 
 from vicarious.behaviours import scenario, scenario_seeds
 from vicarious.demonstration import Trace, record
+from vicarious.execution.ch_task import implied_aside, segments_from_trace
 from vicarious.planning import Operator, OperatorLearner, PlanningError
 
 from .conftest import FIGURE7_ROWS
-
-COLOURS = ("Green", "Red", "Blue")
 
 
 def test_one_operator_per_segment_in_order() -> None:
@@ -19,6 +18,10 @@ def test_one_operator_per_segment_in_order() -> None:
     assert [o.name for o in ops] == ["Op0", "Op1", "Op2"]
     assert ops[1] == Operator("Op1", frozenset({"a", "b"}), frozenset({"c"}), frozenset({"a", "b"}))
     assert ops[2].delete == frozenset()
+
+
+def _segments(trace: Trace) -> list[tuple[frozenset[str], frozenset[str]]]:
+    return segments_from_trace(trace, trace.boundaries())
 
 
 def test_vocabulary_and_bad_segments() -> None:
@@ -36,21 +39,6 @@ def _trace(name: str, seed: int) -> Trace:
     )
 
 
-def _segments(trace: Trace) -> list[tuple[frozenset[str], frozenset[str]]]:
-    starts = [0, *(int(b) for b in trace.boundaries())]
-    ends = [s - 1 for s in starts[1:]] + [len(trace) - 1]
-    return [
-        (trace.conditions_at(s), trace.conditions_at(e)) for s, e in zip(starts, ends, strict=True)
-    ]
-
-
-def _implied_aside(conds: frozenset[str]) -> frozenset[str]:
-    """Drop Near-X where Nextto-X holds: Figure 7 leaves those out (spec §2.1)."""
-    return frozenset(
-        c for c in conds if not any(c == f"Near-{x}" and f"Nextto-{x}" in conds for x in COLOURS)
-    )
-
-
 def test_learner_on_ch_demonstrators_reproduces_figure7() -> None:
     segs = _segments(_trace("ch-demo1", 0)) + _segments(_trace("ch-demo2", 0))
     ops = OperatorLearner().fit(segs).operators_
@@ -58,7 +46,7 @@ def test_learner_on_ch_demonstrators_reproduces_figure7() -> None:
     exact = []
     for op, (name, pre, eff) in zip(ops, FIGURE7_ROWS, strict=True):
         assert op.name == name
-        if (_implied_aside(op.pre), _implied_aside(op.add)) == (
+        if (implied_aside(op.pre), implied_aside(op.add)) == (
             frozenset(pre.split()),
             frozenset(eff.split()),
         ):
@@ -70,4 +58,4 @@ def test_learner_on_ch_demonstrators_reproduces_figure7() -> None:
     #   Op8 preconditions: + Clear-Red (the dropped red is free to pick up again).
     assert exact == ["Op0", "Op1", "Op4", "Op5", "Op6", "Op7"]
     assert ops[2].add - frozenset(FIGURE7_ROWS[2][2].split()) == {"Facing-Blue"}
-    assert _implied_aside(ops[8].pre) - {"Nextto-Red", "Facing-Red"} == {"Clear-Red"}
+    assert implied_aside(ops[8].pre) - {"Nextto-Red", "Facing-Red"} == {"Clear-Red"}

@@ -64,11 +64,11 @@ class NegativeSignalConfig:
     epsilon: float = 0.1
     """ε of the imitator's ε-greedy exploration (spec §6)."""
     sector_input: str = GoToGreenConfig.sector_input
-    """The sector input, ``graded`` or ``binary`` (``vl_curves.SECTOR_INPUTS``)."""
+    """The sector input, ``graded`` or ``binary`` (``go_to_green.SECTOR_INPUTS``)."""
     bias: bool = GoToGreenConfig.bias
     """Whether φ has the constant feature (as ``vl-curves``)."""
     priming: str = "action"
-    """How a signal primes (``vl_curves.PRIMING``): ``action`` (spec §6) moves the action
+    """How a signal primes (``go_to_green.PRIMING``): ``action`` (spec §6) moves the action
     the demonstrator was seen taking; ``point`` every action alike; the others go beyond."""
     beside: str | None = "point"
     """Also run both imitators with this priming on the same runs and scenes, reported

@@ -11,21 +11,14 @@ from matplotlib.figure import Figure
 
 from vicarious.errors import ConfigError
 from vicarious.execution.go_to_green import (
-    PATH_INPUTS,
-    PRIMING,
-    SECTOR_INPUTS,
-    SIMILARITY,
     GoToGreenConfig,
-    Signal,
     beside_priming,
     check_config,
-    demonstrate,
     greedy_episode,
     imitator_episode,
     make_env,
     make_imitator,
     q_at_signal,
-    seen_action,
 )
 from vicarious.fileio import atomic_path
 from vicarious.runner.base import Experiment, ExperimentResult, TaskKey, register
@@ -35,24 +28,11 @@ from vicarious.world import constants as WC
 
 __all__ = [
     "CONDITIONS",
-    "PATH_INPUTS",
-    "PRIMING",
-    "SECTOR_INPUTS",
-    "SIMILARITY",
-    "Signal",
     "VLCurvesConfig",
-    "beside_priming",
     "collect",
-    "demonstrate",
-    "greedy_episode",
-    "imitator_episode",
-    "make_env",
-    "make_imitator",
-    "q_at_signal",
     "run",
     "run_one",
     "run_task",
-    "seen_action",
     "tasks",
 ]
 
