@@ -59,9 +59,10 @@ class RupturesSegmenter:
     #: Whether the cost is bounded per sample (rbf): the penalty then drops the d.
     bounded_cost = False
     #: Default ``penalty_factor``: for each method, the one of 0.03, 0.1, 0.3, 1, 3 with
-    #: the best mean F1 at ±2 over all three data sets (two seeds each), chosen once.
+    #: the best mean F1 at ±2 over the Khepera (first 800 samples), arm and sailboat
+    #: streams of root seeds 1000-1002, chosen once (docs/decisions/segmentation-change.md).
     #: This favours the baselines; it is never changed per data set.
-    default_penalty_factor = 1.0
+    default_penalty_factor = 0.1
 
     def __init__(self, *, penalty_factor: float | None = None, min_size: int = 2) -> None:
         self.penalty_factor = penalty_factor
