@@ -137,6 +137,10 @@ class ForagingAgent:
     def __init__(self, robot: int) -> None:
         self.robot = robot
         self.identified: FoodType | None = None
+        #: Whether the last ``act`` was the travelling behaviours' IR reflex turning the
+        #: robot away from something right in front (GMMH §7's "avoiding it as an
+        #: obstacle").
+        self.reflexed = False
 
     def reset(self) -> None:
         """Forget the identified food type."""
@@ -169,6 +173,7 @@ class ForagingAgent:
 
     def act(self, world: World, behaviour: Behaviour) -> Action:
         """The action that executes ``behaviour`` for one step."""
+        self.reflexed = False
         action = self._act(world, behaviour)
         me = world.robots[self.robot]
         if behaviour in _TRAVELLING and me.held < 0:
@@ -193,6 +198,7 @@ class ForagingAgent:
             # make the robot avoid it "as an obstacle" (GMMH §7's observed failure).
             reflex = _avoid_obstacle(me.ir)
             if reflex is not None:
+                self.reflexed = True
                 return reflex
             if nearest is None:
                 return turn_in_place(_SEARCH_TURN)

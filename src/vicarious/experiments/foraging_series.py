@@ -22,6 +22,8 @@ from vicarious.foraging import (
     VOTES,
     ExperienceFile,
     RecallLearner,
+    TrainingEpisode,
+    noise,
     recall_episode,
     score,
     teacher_episode,
@@ -207,11 +209,17 @@ def _draw_set(pool: list[ExperienceFile], n: int, rng: np.random.Generator) -> l
 
 
 @lru_cache(maxsize=8)
+def _episodes(seed: int, complete: int, incomplete: int, setup: str) -> tuple[TrainingEpisode, ...]:
+    """The training episodes of a pool (cached per process): its files, and its noise."""
+    return training_pool(seed, complete, incomplete, setup)
+
+
+@lru_cache(maxsize=8)
 def _pool(
     seed: int, complete: int, incomplete: int, variant: str, filtered: bool, setup: str = "A"
 ) -> tuple[tuple[ExperienceFile, ...], dict[str, Any]]:
     """The experience files of the training pool and its summary (cached per process)."""
-    episodes = training_pool(seed, complete, incomplete, setup)
+    episodes = _episodes(seed, complete, incomplete, setup)
     files = [e.experience(StateVariant(variant)) for e in episodes]
     if filtered:
         files = [f.unique() for f in files]
@@ -301,6 +309,9 @@ def run_task(config: SeriesConfig, key: TaskKey) -> dict[str, Any]:
             break
     penalty = PENALTIES[cfg.series]
     learner = RecallLearner(vote=vote).fit(chosen)
+    where = {id(f): i for i, f in enumerate(pool)}
+    episodes = _episodes(cfg.seed, cfg.complete_pool, cfg.incomplete_pool, cfg.training_setup)
+    shown = [episodes[where[id(f)]] for f in chosen]
     rows: list[dict[str, Any]] = []
     teacher: list[float] = []
     for r in range(cfg.runs):
@@ -324,9 +335,24 @@ def run_task(config: SeriesConfig, key: TaskKey) -> dict[str, Any]:
                 "possible": out.total,
                 "steps": out.steps,
                 "correct": out.correct,
+                "orienting_failures": out.orienting_failures,
             }
         )
-    return {"rows": rows, "teacher_steps": teacher, "pool": pool_summary}
+    return {
+        "rows": rows,
+        "teacher_steps": teacher,
+        "pool": pool_summary,
+        "noise": _noise(shown, StateVariant(cfg.variant)),
+    }
+
+
+def _noise(episodes: list[TrainingEpisode], variant: StateVariant) -> dict[str, Any]:
+    """GMMH §7's noisy vectors in a drawn set's files, unfiltered and filtered."""
+    return {
+        "unfiltered": noise.noisy_share(episodes, False, variant),
+        "filtered": noise.noisy_share(episodes, True, variant),
+        "pairs_unfiltered": dict(list(noise.noisy_pairs(episodes, False, variant).items())[:4]),
+    }
 
 
 def paired_gains(
@@ -394,6 +420,13 @@ def _summary(
             "collected": sum(int(r["collected"]) for r in rows),
             "possible": sum(int(r["possible"]) for r in rows),
             "steps_mean": float(np.mean([float(r["steps"]) for r in rows])),
+            "orienting_failures_per_episode": float(
+                np.mean([float(r.get("orienting_failures", 0)) for r in rows])
+            ),
+            "noisy_share": {
+                kind: float(np.mean([part["noise"][kind] for part in parts]))
+                for kind in ("unfiltered", "filtered")
+            },
         }
         if teacher:
             entry["teacher_steps_mean"] = float(np.mean(teacher))
@@ -413,8 +446,9 @@ def plot_series(path: str, series: int, metrics: dict[str, Any], paper: dict[str
     The food collected (of possible) at each n is written along the bottom, one row per
     curve in its colour.
     """
-    fig = Figure(figsize=(6.0, 4.0), dpi=110)
-    ax = fig.subplots()
+    fig = Figure(figsize=(10.0, 4.0), dpi=110)
+    ax, noise_ax = fig.subplots(1, 2, width_ratios=(3, 2))
+    _plot_noise(noise_ax, metrics["by_n"])
     blocks = [("ours (GMMH recall)", metrics["by_n"], "tab:blue", "-")]
     if "beyond" in metrics:
         blocks.append(
@@ -453,6 +487,28 @@ def plot_series(path: str, series: int, metrics: dict[str, Any], paper: dict[str
     fig.tight_layout()
     with atomic_path(path) as tmp:
         fig.savefig(tmp, format="png")
+
+
+def _plot_noise(ax: Any, by_n: dict[str, Any]) -> None:
+    """GMMH §7's mechanism beside the scores: noisy share of the files against n, with
+    the unfiltered and filtered pools, and the orienting failures per recall episode."""
+    ns = [int(n) for n in by_n]
+    for kind, style in (("unfiltered", "o-"), ("filtered", "s--")):
+        shares = [100.0 * by_n[n]["noisy_share"][kind] for n in by_n]
+        ax.plot(ns, shares, style, color="tab:orange", label=f"noisy vectors, {kind} files")
+    ax.set_xlabel("training episodes (experience files)")
+    ax.set_ylabel("noisy experience vectors, %")
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    twin = ax.twinx()
+    failures = [by_n[n]["orienting_failures_per_episode"] for n in by_n]
+    twin.plot(ns, failures, "^:", color="tab:gray", label="orienting failures / episode")
+    twin.set_ylabel("orienting failures per recall episode")
+    twin.set_ylim(bottom=0)
+    lines = ax.get_legend_handles_labels()
+    more = twin.get_legend_handles_labels()
+    ax.legend(lines[0] + more[0], lines[1] + more[1], fontsize=7, loc="upper right")
+    ax.set_title("GMMH §7's mechanism", fontsize=9)
 
 
 def collect(config: SeriesConfig, records: list[dict[str, Any]]) -> ExperimentResult:
@@ -539,6 +595,23 @@ def _forage_rows(doc: Doc) -> list[Row]:
             for key, label in _FORAGE_EXTRA
             if key in theirs or key == "collected"
         ]
+        if "noisy_share" in ours:
+            # GMMH §7's mechanism, beside the score (no paper number: GMMH gives none).
+            share = ours["noisy_share"]
+            rows.append(
+                Row(
+                    f"n={n}: noisy vectors in the files, unfiltered / filtered",
+                    None,
+                    f"{100 * share['unfiltered']:.1f} % / {100 * share['filtered']:.1f} %",
+                )
+            )
+            rows.append(
+                Row(
+                    f"n={n}: orienting failures per recall episode",
+                    None,
+                    ours["orienting_failures_per_episode"],
+                )
+            )
         if "steps_minus_teacher" in ours:
             label = f"n={n}: learner's steps minus the teacher's, same scenes"
             rows.append(stat_row(label, None, ours["steps_minus_teacher"]))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from vicarious.foraging import noise
 from vicarious.foraging.experience import DISTANCE_SCALE, VECTOR_NAMES, ExperienceFile, encode
 from vicarious.foraging.recall import VOTES, RecallLearner
 from vicarious.foraging.scoring import (
@@ -42,6 +43,7 @@ __all__ = [
     "encode",
     "load_experience",
     "load_experience_dir",
+    "noise",
     "recall_episode",
     "save_experience",
     "score",

@@ -101,11 +101,16 @@ class ExperienceFile:
     def __len__(self) -> int:
         return int(self.vectors.shape[0])
 
-    def unique(self) -> ExperienceFile:
-        """Only the unique (state vector, behaviour) pairs, in first-seen order (GMMH §6)."""
+    def unique_rows(self) -> npt.NDArray[np.int64]:
+        """The rows ``unique`` keeps: each (vector, behaviour) pair's first, in order."""
         pairs = np.concatenate([self.vectors, self.behaviours[:, None].astype(np.float64)], axis=1)
         _, first = np.unique(pairs, axis=0, return_index=True)
-        keep = np.sort(first)
+        keep: npt.NDArray[np.int64] = np.sort(first).astype(np.int64)
+        return keep
+
+    def unique(self) -> ExperienceFile:
+        """Only the unique (state vector, behaviour) pairs, in first-seen order (GMMH §6)."""
+        keep = self.unique_rows()
         return ExperienceFile(
             self.vectors[keep],
             self.behaviours[keep],

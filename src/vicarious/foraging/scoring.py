@@ -7,10 +7,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vicarious.behaviours import ForagingAgent, correct_behaviour
+from vicarious.behaviours import Behaviour, ForagingAgent, correct_behaviour
 from vicarious.errors import ConfigError
 from vicarious.foraging.experience import encode
 from vicarious.foraging.recall import RecallLearner
+from vicarious.perception import foraging_state
 from vicarious.world import World, WorldConfig
 
 __all__ = [
@@ -63,6 +64,10 @@ class RecallOutcome:
     correct: int
     collected: int
     total: int
+    orienting_failures: int = 0
+    """Times the learner, next to food (the tree would orient), picked a travelling
+    behaviour and its IR reflex turned it away (GMMH §7: "approaching it and thus
+    avoiding it as an obstacle"); consecutive such steps count once."""
 
 
 def recall_episode(
@@ -82,15 +87,22 @@ def recall_episode(
     agent = ForagingAgent(0)
     correct = 0
     total = len(world.objects)
+    failures = 0
+    failing = False
     while world.t < max_steps:
         state = agent.state(world)
         chosen = learner.predict(encode(state, learner.variant_), rng)
         correct += chosen is correct_behaviour(state)
-        world.step([agent.act(world, chosen)])
+        action = agent.act(world, chosen)
+        true = foraging_state(world, agent.robot, agent.identified, use_camera=False)
+        fails = agent.reflexed and correct_behaviour(true) is Behaviour.ORIENT_WITH_FOOD
+        failures += fails and not failing
+        failing = fails
+        world.step([action])
         if all(o.collected for o in world.objects):
             break
     collected = sum(o.collected for o in world.objects)
-    return RecallOutcome(world.t, correct, collected, total)
+    return RecallOutcome(world.t, correct, collected, total, failures)
 
 
 def teacher_episode(config: WorldConfig, world_seed: int, max_steps: int) -> RecallOutcome:

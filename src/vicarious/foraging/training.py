@@ -10,7 +10,7 @@ import numpy as np
 from vicarious.behaviours import Behaviour, ForagingAgent, correct_behaviour
 from vicarious.errors import ConfigError, check_seed
 from vicarious.foraging.experience import ExperienceFile, encode
-from vicarious.perception import ForagingState, StateVariant
+from vicarious.perception import ForagingState, StateVariant, foraging_state
 from vicarious.world import World, gmmh_training_scene, training_places_rng
 
 __all__ = [
@@ -40,6 +40,9 @@ class TrainingEpisode:
     Attributes:
         states: The learner's state at each step.
         heard: The behaviour the teacher shouted at each step.
+        truth: The behaviour the teacher's tree gives for the learner's true state (its
+            real position, not the camera's) at each step: where it differs from
+            ``heard``, the step's experience vector is noisy (GMMH §7).
         setup: ``"A"`` or ``"B"``.
         complete: The teacher finished the episode (setup A: cleared its corridor).
         seed: The world seed.
@@ -52,6 +55,7 @@ class TrainingEpisode:
     complete: bool
     seed: int
     steps: int
+    truth: tuple[Behaviour, ...] = ()
 
     def experience(self, variant: StateVariant = StateVariant.EUCLIDEAN) -> ExperienceFile:
         """The experience file of this episode in ``variant``'s encoding."""
@@ -109,6 +113,7 @@ def train_episode(
     teacher, learner = ForagingAgent(TEACHER), ForagingAgent(LEARNER)
     states: list[ForagingState] = []
     heard: list[Behaviour] = []
+    truth: list[Behaviour] = []
     picked = False
     complete = False
     teacher_food = world.objects_in_room(world.robots[TEACHER].room)
@@ -125,12 +130,21 @@ def train_episode(
             break
         states.append(learner.state(world))
         heard.append(shout)
+        truth.append(
+            correct_behaviour(foraging_state(world, LEARNER, learner.identified, use_camera=False))
+        )
         world.step([teacher.act(world, shout), learner.act(world, shout)])
         if correct:
             _correct(world)
     # Setup B's episodes are incomplete by design: they stop after PICK_UP_FOOD.
     return TrainingEpisode(
-        tuple(states), tuple(heard), setup, complete and setup in COMPLETE_SETUPS, seed, world.t
+        tuple(states),
+        tuple(heard),
+        setup,
+        complete and setup in COMPLETE_SETUPS,
+        seed,
+        world.t,
+        tuple(truth),
     )
 
 
