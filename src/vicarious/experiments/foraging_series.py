@@ -346,12 +346,22 @@ def run_task(config: SeriesConfig, key: TaskKey) -> dict[str, Any]:
     }
 
 
+def _mean_pairs(noises: list[dict[str, Any]], top: int = 4) -> dict[str, float]:
+    """Each (heard, true) pair's share of the unfiltered files, averaged over the sets:
+    GMMH §7's approach-against-orient first, then the ``top`` - 1 largest others."""
+    names = list(dict.fromkeys(k for n in noises for k in n["pairs_unfiltered"]))
+    means = {k: float(np.mean([n["pairs_unfiltered"].get(k, 0.0) for n in noises])) for k in names}
+    first, *rest = names
+    others = sorted(rest, key=lambda k: -means[k])[: top - 1]
+    return {k: means[k] for k in (first, *others)}
+
+
 def _noise(episodes: list[TrainingEpisode], variant: StateVariant) -> dict[str, Any]:
     """GMMH §7's noisy vectors in a drawn set's files, unfiltered and filtered."""
     return {
         "unfiltered": noise.noisy_share(episodes, False, variant),
         "filtered": noise.noisy_share(episodes, True, variant),
-        "pairs_unfiltered": dict(list(noise.noisy_pairs(episodes, False, variant).items())[:4]),
+        "pairs_unfiltered": noise.noisy_pairs(episodes, False, variant),
     }
 
 
@@ -427,6 +437,7 @@ def _summary(
                 kind: float(np.mean([part["noise"][kind] for part in parts]))
                 for kind in ("unfiltered", "filtered")
             },
+            "noisy_pairs_unfiltered": _mean_pairs([part["noise"] for part in parts]),
         }
         if teacher:
             entry["teacher_steps_mean"] = float(np.mean(teacher))
