@@ -8,16 +8,16 @@ import math
 import pytest
 
 from vicarious.execution.reflex import BACK_STEPS, TURN_AWAY_STEPS, back_off, contact_side
-from vicarious.world import Arena, Colour, ObjectSpec, RobotSpec, Room, World, WorldConfig
+from vicarious.world import Colour, ObjectSpec, RobotSpec, World
 from vicarious.world import constants as WC
+from worlds import room_world
 
 R = WC.ROBOT_RADIUS
 OR = WC.OBJECT_RADIUS
 
 
 def box(robot: RobotSpec, objects: tuple[ObjectSpec, ...] = ()) -> World:
-    arena = Arena("test", (Room(0.0, 0.0, 0.5, 0.5),))
-    return World(WorldConfig(arena, (robot,), objects, motor_noise=0.0, ir=False), 0)
+    return room_world((robot,), objects)
 
 
 def touching_block_at(bearing: float) -> World:

@@ -19,17 +19,14 @@ from vicarious.perception import (
 )
 from vicarious.world import (
     Action,
-    Arena,
     Colour,
     FoodType,
     Kind,
     ObjectSpec,
-    RobotSpec,
-    Room,
     World,
-    WorldConfig,
     constants,
 )
+from worlds import room_world
 
 R = constants.ROBOT_RADIUS
 OR = constants.OBJECT_RADIUS
@@ -38,9 +35,7 @@ X0, Y0 = 0.4, 0.4
 
 
 def scene(objects, robots=((X0, Y0, 0.0),), size=0.8) -> World:
-    arena = Arena("test", (Room(0.0, 0.0, size, size),))
-    specs = tuple(RobotSpec(*r) for r in robots)
-    return World(WorldConfig(arena, specs, tuple(objects), motor_noise=0.0, ir=False), 0)
+    return room_world(robots, objects, width=size)
 
 
 def polar(distance: float, bearing_deg: float, x=X0, y=Y0):

@@ -30,6 +30,7 @@ from vicarious.world import (
     WorldConfig,
     constants,
 )
+from worlds import room_world
 
 W, H = 0.6, 0.65
 HOME = Home(0.3, 0.04)
@@ -42,11 +43,7 @@ def food(x, y, food_type=FoodType.LIFTABLE, room=0) -> ObjectSpec:
 
 
 def scene(robot=(0.3, 0.3, 0.0), objects=(), *, camera=False, home=HOME, seed=0) -> World:
-    arena = Arena("test", (Room(0.0, 0.0, W, H, home),))
-    config = WorldConfig(
-        arena, (RobotSpec(*robot),), tuple(objects), motor_noise=0.0, ir=False, camera=camera
-    )
-    return World(config, seed=seed)
+    return room_world((robot,), objects, width=W, height=H, home=home, camera=camera, seed=seed)
 
 
 def test_thresholds():

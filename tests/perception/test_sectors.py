@@ -10,24 +10,19 @@ import pytest
 from vicarious.perception import SECTOR_NAMES, sector_input
 from vicarious.world import (
     Action,
-    Arena,
     Colour,
     ObjectSpec,
-    RobotSpec,
-    Room,
     World,
-    WorldConfig,
     constants,
 )
+from worlds import room_world
 
 X0, Y0 = 0.5, 0.5
 SIDE = 1.0
 
 
 def scene(objects, theta: float = 0.0) -> World:
-    arena = Arena("test", (Room(0.0, 0.0, SIDE, SIDE),))
-    robots = (RobotSpec(X0, Y0, theta),)
-    return World(WorldConfig(arena, robots, tuple(objects), motor_noise=0.0, ir=False), 0)
+    return room_world(((X0, Y0, theta),), objects, width=SIDE)
 
 
 def at(colour: Colour, distance: float, bearing_deg: float, x=X0, y=Y0, theta=0.0):

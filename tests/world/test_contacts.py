@@ -21,6 +21,7 @@ from vicarious.world import (
     WorldConfig,
     constants,
 )
+from worlds import room_world
 
 R = constants.ROBOT_RADIUS
 OR = constants.OBJECT_RADIUS
@@ -28,8 +29,7 @@ FAST = 0.1  # m/s: 1 cm per step
 
 
 def box_world(robots, objects=(), *, width=0.5, height=0.5, ir=False):
-    arena = Arena("test", (Room(0.0, 0.0, width, height),))
-    return World(WorldConfig(arena, tuple(robots), tuple(objects), motor_noise=0.0, ir=ir), 0)
+    return room_world(robots, objects, width=width, height=height, ir=ir)
 
 
 def drive(world: World, action: Action, steps: int) -> None:

@@ -23,6 +23,7 @@ from vicarious.world import (
     WorldConfig,
     constants,
 )
+from worlds import room_world
 
 G = constants.GRASP_DISTANCE
 CLOSE = Action(fingers=1.0)
@@ -43,10 +44,7 @@ def hold(world: World, action: Action, robot: int = 0) -> int:
 
 
 def world_with(obj: ObjectSpec | None = None, *, x=0.2, y=0.25, theta=0.0, home=None) -> World:
-    arena = Arena("test", (Room(0.0, 0.0, 0.5, 0.5, home),))
-    objects = (obj,) if obj is not None else ()
-    config = WorldConfig(arena, (RobotSpec(x, y, theta),), objects, motor_noise=0.0, ir=False)
-    return World(config, seed=0)
+    return room_world(((x, y, theta),), (obj,) if obj is not None else (), home=home)
 
 
 def ahead(forward: float, lateral: float = 0.0, *, x=0.2, y=0.25, theta=0.0):

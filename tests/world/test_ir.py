@@ -19,6 +19,7 @@ from vicarious.world import (
     WorldConfig,
     constants,
 )
+from worlds import room_world
 
 R = constants.ROBOT_RADIUS
 SIDE = 0.5
@@ -32,11 +33,7 @@ def table(distance: float) -> float:
 
 
 def ir_world(x, y, theta=0.0, objects=(), *, noise=0.0, seed=0) -> World:
-    arena = Arena("test", (Room(0.0, 0.0, SIDE, SIDE),))
-    config = WorldConfig(
-        arena, (RobotSpec(x, y, theta),), tuple(objects), motor_noise=0.0, ir=True, ir_noise=noise
-    )
-    return World(config, seed=seed)
+    return room_world(((x, y, theta),), objects, width=SIDE, ir=True, ir_noise=noise, seed=seed)
 
 
 def test_the_table_endpoints_are_those_of_the_spec():

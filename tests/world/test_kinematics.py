@@ -9,22 +9,16 @@ import pytest
 from vicarious.world import (
     IDLE,
     Action,
-    Arena,
-    RobotSpec,
-    Room,
-    World,
-    WorldConfig,
     constants,
     wrap_angle,
 )
+from worlds import room_world
 
 DT = constants.DT
 
 
 def one_robot(x: float, y: float, theta: float = 0.0, *, noise: float = 0.0, seed: int = 0):
-    arena = Arena("test", (Room(0.0, 0.0, 1.0, 1.0),))
-    config = WorldConfig(arena, (RobotSpec(x, y, theta),), motor_noise=noise, ir=False)
-    return World(config, seed=seed)
+    return room_world(((x, y, theta),), width=1.0, motor_noise=noise, seed=seed)
 
 
 @pytest.mark.parametrize("theta", [0.0, math.radians(30.0), math.pi / 2, -2.5])

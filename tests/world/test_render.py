@@ -12,18 +12,15 @@ from vicarious.errors import ConfigError
 from vicarious.world import (
     COLOUR_RGB,
     Action,
-    Arena,
     Colour,
     FoodType,
     Kind,
     ObjectSpec,
-    RobotSpec,
-    Room,
     World,
-    WorldConfig,
     constants,
     write_gif,
 )
+from worlds import room_world
 
 SCALE = 400.0
 MARGIN = 0.02  # the renderer's border around the arena, metres
@@ -31,9 +28,8 @@ R = constants.ROBOT_RADIUS
 
 
 def make(robot_xy=(0.1, 0.1), objects=(), ir=False) -> World:
-    arena = Arena("test", (Room(0.0, 0.0, 0.5, 0.4),))
-    robots = (RobotSpec(*robot_xy, 0.0),) if robot_xy is not None else ()
-    return World(WorldConfig(arena, robots, tuple(objects), motor_noise=0.0, ir=ir), 0)
+    robots = ((*robot_xy, 0.0),) if robot_xy is not None else ()
+    return room_world(robots, objects, width=0.5, height=0.4, ir=ir)
 
 
 def pixel(image: np.ndarray, x: float, y: float) -> tuple[int, ...]:

@@ -5,20 +5,16 @@ from __future__ import annotations
 import pytest
 
 from vicarious.world import (
-    Arena,
     Colour,
     FoodType,
     Kind,
     ObjectSpec,
-    Room,
-    World,
-    WorldConfig,
 )
+from worlds import room_world
 
 
 def built(spec: ObjectSpec):
-    arena = Arena("test", (Room(0.0, 0.0, 0.3, 0.3),))
-    return World(WorldConfig(arena, (), (spec,), motor_noise=0.0, ir=False), 0).objects[0]
+    return room_world((), (spec,), width=0.3).objects[0]
 
 
 @pytest.mark.parametrize(
