@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Self
 
 import numpy as np
+from matplotlib.figure import Figure
 
 from vicarious.demonstration import RecordingWorld, Trace
 from vicarious.errors import ConfigError
@@ -35,6 +37,7 @@ from vicarious.execution.ch_task import (
     record_demonstration,
 )
 from vicarious.execution.settings import check_imitator_settings, check_step_options
+from vicarious.fileio import atomic_path
 from vicarious.perception import (
     HAND_EMPTY,
     REACH_PREFIX,
@@ -487,9 +490,61 @@ def run(config: FullPlanningConfig) -> ExperimentResult:
             "a plan with Op5 and Op7 before Op8 (e.g. Op4 Op5 Op7 Op8 Op1 Op2 Op3)",
         ],
         "succeeded": "10/10",
-        "time_s_mean": 3496.3,
+        "time_s_mean": PAPER_TIME_S,
     }
-    return ExperimentResult(metrics=metrics, paper_values=paper, records=records)
+    return ExperimentResult(
+        metrics=metrics,
+        paper_values=paper,
+        records=records,
+        figures={"full_planning.png": _figure(records, PAPER_TIME_S)},
+    )
+
+
+#: CH §4.4: the imitator's mean time to the goal over its 10 runs.
+PAPER_TIME_S = 3496.3
+#: The imitators of the figure, in order, by their records' condition and a label.
+_DRAWN = (("imitator", "CH's imitator"), ("improved", "improved"), ("ch-plans", "makes CH's plans"))
+
+
+def _figure(records: list[dict[str, Any]], paper_time: float) -> Callable[[str], None]:
+    """CH §4.4 beside ours: each imitator's time to the goal per run, against the paper's
+    3,496.3 s, and how many runs met each of spec §7's plan targets."""
+
+    def write(path: str) -> None:
+        fig = Figure(figsize=(10.0, 4.2))
+        times_ax, targets_ax = fig.subplots(1, 2, width_ratios=(2, 3))
+        shown = [(c, label) for c, label in _DRAWN if any(r["condition"] == c for r in records)]
+        targets = list(plan_targets((), None))
+        for i, (condition, label) in enumerate(shown):
+            runs = [r for r in records if r["condition"] == condition]
+            done = [r["time_s"] for r in runs if r["success"]]
+            xs = i + np.linspace(-0.15, 0.15, max(len(done), 1))[: len(done)]
+            times_ax.plot(xs, done, "o", alpha=0.7, label=f"{label}: {len(done)}/{len(runs)}")
+            if done:
+                times_ax.plot([i - 0.25, i + 0.25], [np.mean(done)] * 2, "k-", lw=2)
+            met = [sum(bool(r[t]) for r in runs) for t in targets]
+            targets_ax.barh(
+                np.arange(len(targets)) + 0.25 * (i - 1),
+                met,
+                0.25,
+                label=f"{label} (of {len(runs)})",
+            )
+        times_ax.axhline(paper_time, color="tab:red", ls="--", label=f"CH: {paper_time:,.0f} s")
+        times_ax.set_xticks(range(len(shown)), [label for _, label in shown], fontsize=8)
+        times_ax.set_ylabel("simulated seconds to the goal (runs; bar: mean)")
+        times_ax.legend(fontsize=7)
+        targets_ax.set_yticks(
+            range(len(targets)), [t.replace("_", " ") for t in targets], fontsize=7
+        )
+        targets_ax.set_xlabel("runs meeting spec §7's plan target (CH: the paper's run)")
+        # Below the axes, clear of the bars.
+        targets_ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncols=3)
+        fig.suptitle("Full planning (CH §4.4): CH 10/10 runs in 3,496.3 s", fontsize=10)
+        fig.tight_layout()
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format="png", dpi=100)
+
+    return write
 
 
 # -- the comparison with the paper (report) ----------------------------------------
