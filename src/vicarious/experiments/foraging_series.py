@@ -200,11 +200,12 @@ def _check(config: SeriesConfig) -> None:
     StateVariant(config.variant)
 
 
-def _draw_set(pool: list[ExperienceFile], n: int, rng: np.random.Generator) -> list[ExperienceFile]:
+def _draw_set(pool: list[ExperienceFile], n: int, rng: np.random.Generator) -> list[int]:
+    """The indices of ``n`` files of ``pool`` drawn at random, at least one complete."""
     # GMMH §5: incomplete files "must be used in conjunction with the complete" ones.
     while True:
-        chosen = [pool[int(i)] for i in rng.choice(len(pool), size=n, replace=False)]
-        if any(f.complete for f in chosen):
+        chosen = [int(i) for i in rng.choice(len(pool), size=n, replace=False)]
+        if any(pool[i].complete for i in chosen):
             return chosen
 
 
@@ -299,7 +300,7 @@ def run_task(config: SeriesConfig, key: TaskKey) -> dict[str, Any]:
     )
     pool = list(files)
     set_rng = np.random.default_rng(np.random.SeedSequence([cfg.seed, 3]))
-    chosen: list[ExperienceFile] = []
+    chosen: list[int] = []
     for n_draw in cfg.ns:
         for s_draw in range(cfg.sets):
             drawn = _draw_set(pool, n_draw, set_rng)
@@ -308,10 +309,9 @@ def run_task(config: SeriesConfig, key: TaskKey) -> dict[str, Any]:
         if n_draw == n:
             break
     penalty = PENALTIES[cfg.series]
-    learner = RecallLearner(vote=vote).fit(chosen)
-    where = {id(f): i for i, f in enumerate(pool)}
+    learner = RecallLearner(vote=vote).fit([pool[i] for i in chosen])
     episodes = _episodes(cfg.seed, cfg.complete_pool, cfg.incomplete_pool, cfg.training_setup)
-    shown = [episodes[where[id(f)]] for f in chosen]
+    shown = [episodes[i] for i in chosen]
     rows: list[dict[str, Any]] = []
     teacher: list[float] = []
     for r in range(cfg.runs):

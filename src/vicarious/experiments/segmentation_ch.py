@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import dataclasses
 import importlib
-import importlib.util
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -155,8 +154,6 @@ def clasp_available() -> bool:
 
     Installed but broken (numba refuses a NumPy newer than it supports) counts as absent.
     """
-    if importlib.util.find_spec("aeon") is None:
-        return False
     try:
         importlib.import_module("aeon.segmentation")
     except ImportError:

@@ -70,6 +70,12 @@ class RecallOutcome:
     avoiding it as an obstacle"); consecutive such steps count once."""
 
 
+def _next_to_food(world: World, agent: ForagingAgent) -> bool:
+    """Whether the tree would orient the agent, read from its true position (not the camera)."""
+    true = foraging_state(world, agent.robot, agent.identified, use_camera=False)
+    return correct_behaviour(true) is Behaviour.ORIENT_WITH_FOOD
+
+
 def recall_episode(
     learner: RecallLearner,
     config: WorldConfig,
@@ -94,8 +100,8 @@ def recall_episode(
         chosen = learner.predict(encode(state, learner.variant_), rng)
         correct += chosen is correct_behaviour(state)
         action = agent.act(world, chosen)
-        true = foraging_state(world, agent.robot, agent.identified, use_camera=False)
-        fails = agent.reflexed and correct_behaviour(true) is Behaviour.ORIENT_WITH_FOOD
+        # The true state is read only when the reflex fired: most steps need none.
+        fails = agent.reflexed and _next_to_food(world, agent)
         failures += fails and not failing
         failing = fails
         world.step([action])
