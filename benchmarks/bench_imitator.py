@@ -7,14 +7,9 @@ from __future__ import annotations
 import time
 from typing import Any
 
-from vicarious.experiments.full_planning import FullPlanningConfig, ch_plans, improved
+from vicarious.experiments.full_planning import FullPlanningConfig
 from vicarious.experiments.full_planning import run as run_full_planning
-from vicarious.experiments.wall_building import (
-    IMPROVED,
-    WallBuildingConfig,
-    build_scene,
-    imitator_for,
-)
+from vicarious.experiments.wall_building import WallBuildingConfig, build_scene, imitator_for
 from vicarious.world import World
 
 NAME = "imitator"
@@ -27,16 +22,12 @@ def time_full_planning(quick: bool) -> dict[str, tuple[float, int, int]]:
     """Wall seconds, successes and runs of ``full-planning``'s imitators, each on its own.
 
     ``ch``: the experiment as CH §4.4 and the issue describe it, CH's imitator alone;
-    ``improved`` and ``ch_plans``: the two imitators the experiment runs beside it by
+    ``improved`` and ``ch_plans``: the two recipes the experiment runs beside it by
     default, on the same runs. The default experiment costs about their sum.
     """
-    alone = FullPlanningConfig(quick=quick, beside_improved=False, beside_ch_plans=False)
     out: dict[str, tuple[float, int, int]] = {}
-    for name, config in (
-        ("ch", alone),
-        ("improved", improved(alone)),
-        ("ch_plans", ch_plans(alone)),
-    ):
+    for name, recipe in (("ch", "faithful"), ("improved", "improved"), ("ch_plans", "ch-plans")):
+        config = FullPlanningConfig(quick=quick, recipe=recipe, beside=())
         t0 = time.perf_counter()
         m = run_full_planning(config).metrics
         out[name] = (time.perf_counter() - t0, m["succeeded"], m["runs"])
@@ -46,7 +37,7 @@ def time_full_planning(quick: bool) -> dict[str, tuple[float, int, int]]:
 def time_wall_builder(max_time: float) -> tuple[float, float]:
     """Wall seconds and simulated seconds of run 0 of the improved wall builder."""
     config = WallBuildingConfig(max_time=max_time)
-    imitator = imitator_for(config, 0, IMPROVED)
+    imitator = imitator_for(config, 0, config.conditions["improved-wall"])
     scene, world_seed = build_scene(config, 0)
     world = World(scene, seed=world_seed)
     t0 = time.perf_counter()

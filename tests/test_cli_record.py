@@ -12,10 +12,7 @@ from vicarious.cli.demonstrations import default_stride
 from vicarious.demonstration import load_trace
 from vicarious.execution import load_events
 from vicarious.experiments.full_planning import (
-    CH_PLANS_T0,
     FullPlanningConfig,
-    ch_plans,
-    improved,
 )
 
 
@@ -117,9 +114,10 @@ def test_show_draws_at_most_about_a_thousand_frames_by_default() -> None:
 
 def test_imitate_a_wall_builder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     run = tmp_path / "wall"
-    args = ["imitate", "--task", "wall-building", "--imitator", "improved", "--out", str(run)]
+    args = ["imitate", "--recipe", "improved-wall", "--out", str(run)]
     assert main([*args, "--max-time", "200"]) == 0
-    assert "wall-building run 0 (seed 0)" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "wall-building run 0 (seed 0)" in out and "improved-wall imitator" in out
     log = load_events(run)
     assert log is not None and log.plans() == [("Op0", "Op1", "Op2", "Op3", "Op4")]
     bad = ["imitate", "--task", "wall-building", "--run", "-1", "--out", str(tmp_path / "bad")]
@@ -131,48 +129,45 @@ def test_imitate_a_wall_builder_that_watched_two_cycles(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     run = tmp_path / "wall2"
-    args = ["imitate", "--task", "wall-building", "--imitator", "improved", "--watched", "2"]
+    args = ["imitate", "--recipe", "improved-wall", "--watched", "2"]
     assert main([*args, "--max-time", "200", "--out", str(run)]) == 0
-    assert "improved-watched-2 imitator" in capsys.readouterr().out
+    assert "improved-wall-watched-2 imitator" in capsys.readouterr().out
     log = load_events(run)
     assert log is not None and log.plans() == [("Op0", "Op1", "Op2", "Op3", "Op4")]
-    for bad in (["--watched", "2"], [*args[1:5], "--watched", "9"]):
+    for bad in (["--watched", "2"], [*args[1:3], "--watched", "9"]):
         assert main(["imitate", *bad, "--out", str(tmp_path / "bad")]) == 2
         err = capsys.readouterr().err
-        assert "--watched" in err and err.count("\n") == 1
-    assert main(["imitate", "--nearest", "--out", str(tmp_path / "bad")]) == 2
-    assert "--nearest is for --task wall-building" in capsys.readouterr().err
+        assert ("--watched" in err or "watches 1-" in err) and err.count("\n") == 1
+    nearest = ["--set", "sensors.nearest=true"]
+    assert main(["imitate", *nearest, "--out", str(tmp_path / "bad")]) == 2
+    assert "sensors.nearest is for wall-building" in capsys.readouterr().err
     assert not (tmp_path / "bad").exists()
-    nearest = tmp_path / "wall2-nearest"
-    assert main([*args, "--nearest", "--max-time", "200", "--out", str(nearest)]) == 0
-    assert "improved-watched-2-nearest imitator" in capsys.readouterr().out
+    near = tmp_path / "wall2-nearest"
+    assert main([*args, *nearest, "--max-time", "200", "--out", str(near)]) == 0
+    assert "improved-wall-watched-2 imitator (1 change(s))" in capsys.readouterr().out
 
 
 def test_imitate_the_improved_full_planning_imitator(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    args = ["imitate", "--imitator", "improved", "--max-time", "300"]
+    args = ["imitate", "--recipe", "improved", "--max-time", "300"]
     assert main([*args, "--out", str(tmp_path / "run")]) == 0
-    assert "improved imitator" in capsys.readouterr().out
-    assert improved(FullPlanningConfig()).guard == "gripper"
-    assert improved(FullPlanningConfig()).safe_exploration
+    assert "full-planning run 0" in (out := capsys.readouterr().out)
+    assert "improved imitator" in out
 
 
 def test_imitate_the_full_planning_imitator_that_makes_chs_plans(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    args = ["imitate", "--imitator", "ch-plans", "--max-time", "300"]
+    args = ["imitate", "--recipe", "ch-plans", "--max-time", "300"]
     assert main([*args, "--out", str(tmp_path / "run")]) == 0
     assert "ch-plans imitator" in capsys.readouterr().out
-    planned = ch_plans(FullPlanningConfig())
-    assert planned.negative_preconditions and planned.reach and planned.guard == "gripper"
-    assert planned.reflex and planned.rho == 1.0 and planned.t0 == CH_PLANS_T0
-    wrong = ["imitate", "--task", "wall-building", "--imitator", "ch-plans"]
+    wrong = ["imitate", "--task", "wall-building", "--recipe", "ch-plans"]
     assert main([*wrong, "--out", str(tmp_path / "wall")]) == 2
-    assert "ch-plans is for --task full-planning" in capsys.readouterr().err
+    assert "'ch-plans' is made for full-planning, not wall-building" in capsys.readouterr().err
 
 
-def test_imitate_set_changes_the_imitators_config_after_its_own_settings(
+def test_imitate_set_changes_the_recipe(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
     seen: list[FullPlanningConfig] = []
@@ -183,15 +178,16 @@ def test_imitate_set_changes_the_imitators_config_after_its_own_settings(
         return real(config, k)
 
     monkeypatch.setattr(imitation, "record_imitator_run", spy)
-    args = ["imitate", "--imitator", "ch-plans", "--max-time", "60"]
-    settings = ["--set", "t0=600", "--set", "reflex=false", "--set", "rho=0.9"]
+    args = ["imitate", "--recipe", "ch-plans", "--max-time", "60"]
+    settings = ["--set", "timing.t0=600", "--set", "rules.reflex=false", "--set", "timing.rho=0.9"]
     assert main([*args, *settings, "--out", str(tmp_path / "run")]) == 0
     (config,) = seen
-    assert (config.t0, config.rho, config.reflex) == (600.0, 0.9, False)
-    assert config.negative_preconditions and config.reach  # the rest of ch_plans stays
+    recipe = config.recipes()["ch-plans"]
+    assert (recipe.timing.t0, recipe.timing.rho, recipe.rules.reflex) == (600.0, 0.9, False)
+    assert recipe.observe.negative_preconditions and recipe.sensors.reach  # the rest stays
     capsys.readouterr()
     assert main([*args, "--set", "nope=1", "--out", str(tmp_path / "bad")]) == 2
     err = capsys.readouterr().err
-    assert "imitate: unknown config field 'nope'" in err and len(err.strip().splitlines()) == 1
-    assert main([*args, "--set", "rho=fast", "--out", str(tmp_path / "bad")]) == 2
-    assert "imitate: --set rho needs a number" in capsys.readouterr().err
+    assert "'nope' is not PART.FIELD" in err and len(err.strip().splitlines()) == 1
+    assert main([*args, "--set", "timing.rho=fast", "--out", str(tmp_path / "bad")]) == 2
+    assert "timing.rho takes a float" in capsys.readouterr().err

@@ -12,7 +12,6 @@ from vicarious.behaviours import scenario, scenario_seeds
 from vicarious.demonstration import Trace, record
 from vicarious.errors import ConfigError, DataError
 from vicarious.execution import (
-    GUARDS,
     ColourSensor,
     Imitator,
     Observed,
@@ -28,10 +27,10 @@ from vicarious.execution.modules import (
     PRIMITIVES,
     ReactiveModule,
 )
+from vicarious.execution.monitor import Timing
 from vicarious.execution.observe import goal_conditions
 from vicarious.experiments.full_planning import (
     FullPlanningConfig,
-    ch_plans,
     plan_targets,
     route,
     run,
@@ -162,7 +161,9 @@ def test_an_unreachable_goal_stops_cleanly_with_no_plan() -> None:
 def test_a_module_that_never_succeeds_is_ended_by_its_timeout() -> None:
     ops = [Operator("Op0", frozenset(), frozenset({"Holding-Blue"}))]
     world = World(ch_demo2_scene(np.random.default_rng(1)), seed=1)
-    out = Imitator(_observed(ops), frozenset({"Holding-Blue"}), t0=20.0, max_time=60.0).run(world)
+    out = Imitator(
+        _observed(ops), frozenset({"Holding-Blue"}), timing=Timing(t0=20.0), max_time=60.0
+    ).run(world)
     assert not out.success
     assert 60.0 <= out.time < 90.0
     assert len(out.log.of("step-failed")) >= 2 and out.log.of("gave-up")
@@ -187,28 +188,24 @@ def test_full_planning_quick_is_deterministic_and_repairs_op0() -> None:
     assert a.metrics["figure7_rows_matching"] >= 6
     first = a.records[0]
     assert first["plans"][0] == ["Op0", "Op1", "Op2", "Op3"]
-    ours = [r for r in a.records if r["condition"] == "imitator"]
+    ours = [r for r in a.records if r["condition"] == "faithful"]
     assert sum(a.metrics["routes"].values()) == len(ours) == 2
     better = a.metrics["improved"]
     assert better["runs"] == 2 and sum(better["routes"].values()) == 2
-    planned = a.metrics["ch_plans"]
+    planned = a.metrics["ch-plans"]
     assert planned["runs"] == 2 and sum(planned["routes"].values()) == 2
-    assert {r["condition"] for r in a.records} == {"imitator", "improved", "ch-plans"}
-    alone = run(FullPlanningConfig(quick=True, beside_improved=False, beside_ch_plans=False))
-    assert "improved" not in alone.metrics and "ch_plans" not in alone.metrics
+    assert {r["condition"] for r in a.records} == {"faithful", "improved", "ch-plans"}
+    alone = run(FullPlanningConfig(quick=True, beside=()))
+    assert "improved" not in alone.metrics and "ch-plans" not in alone.metrics
     assert any(r["kind"] == "step-failed" and r["operator"] == "Op0" for r in first["repairs"])
 
 
-def test_observed_effectors_keep_the_gripper_out_of_steps_shown_without_it(
+def test_gripper_steps_keep_the_gripper_out_of_steps_shown_without_it(
     traces: list[Trace],
 ) -> None:
     every = observe(traces, COLOURS, seed=0)
-    shown = observe(traces, COLOURS, seed=0, options=ObserveOptions(effectors="observed"))
+    shown = observe(traces, COLOURS, seed=0, options=ObserveOptions(effectors="gripper-steps"))
     assert all(m.primitives == ALL_PRIMITIVES for m in every.modules.values())
-    by_step = {every.sources[name][1]: m.primitives for name, m in shown.modules.items()}
-    grasp, release = PRIMITIVES.index("grasp"), PRIMITIVES.index("release")
-    assert by_step["Go-Red"] == DRIVE_PRIMITIVES
-    assert grasp in by_step["Pickup-Green"] and release in by_step["Drop-Green"]
     module = shown.modules["Op0"]
     assert module.learner.n_actions == 3
     world = World(ch_demo2_scene(np.random.default_rng(0)), seed=0)
@@ -298,16 +295,21 @@ def test_route_tells_green_carried_from_blue_brought() -> None:
     assert route(True, held_green=True) == "green carried"
     assert route(True, held_green=False) == "blue brought to green"
     assert route(False, held_green=True) == "not reached"
-    with pytest.raises(ConfigError, match="effectors"):
-        run(FullPlanningConfig(quick=True, effectors="wheels"))
-    with pytest.raises(ConfigError, match="guard"):
-        run(FullPlanningConfig(quick=True, guard="sometimes"))
-    with pytest.raises(ConfigError, match=r"gamma must be in \(0, 1\], got 1.5"):
-        run(FullPlanningConfig(quick=True, gamma=1.5))
-    with pytest.raises(ConfigError, match=r"alpha must be a positive number, got 0\.0"):
-        run(FullPlanningConfig(quick=True, alpha=0.0))
-    with pytest.raises(ConfigError, match="full-planning: focus_goal narrows the focus"):
-        run(FullPlanningConfig(quick=True, focus_goal=True))
+    for change, message in (
+        ("observe.effectors=wheels", "effectors must be one of"),
+        ("rules.guard=sometimes", "guard must be one of"),
+        ("observe.gamma=1.5", r"gamma must be in \(0, 1\], got 1.5"),
+        ("observe.alpha=0", r"alpha must be a positive number, got 0\.0"),
+        ("observe.focus_goal=true", "focus_goal narrows the focus"),
+        ("timing.rho=0", r"rho must be in \(0, 1\]"),
+        ("rules.success=goal", "a planned step waits for all its effects"),
+    ):
+        with pytest.raises(ConfigError, match=message):
+            run(FullPlanningConfig(quick=True, runs=1, changes=(change,)))
+    with pytest.raises(ConfigError, match="made for wall-building"):
+        run(FullPlanningConfig(quick=True, recipe="improved-wall"))
+    with pytest.raises(ConfigError, match="unknown recipe 'best'"):
+        run(FullPlanningConfig(quick=True, beside=("best",)))
 
 
 def test_the_imitator_hands_its_rules_to_every_step(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -321,15 +323,15 @@ def test_the_imitator_hands_its_rules_to_every_step(monkeypatch: pytest.MonkeyPa
     monkeypatch.setattr(imitator_module, "execute_step", spy)
     ops = [Operator("Op0", frozenset(), frozenset({"Holding-Blue"}))]
     world = World(ch_demo2_scene(np.random.default_rng(1)), seed=1)
-    guard = GUARDS["gripper"]
+    rules = StepRules(guard="gripper", safe_exploration=True)
     Imitator(
         _observed(ops),
         frozenset({"Holding-Blue"}),
-        t0=5.0,
+        timing=Timing(t0=5.0),
         max_time=5.0,
-        rules=StepRules(guard=guard, safe_exploration=True),
+        rules=rules,
     ).run(world)
-    assert seen and all(k["rules"] == StepRules(guard=guard, safe_exploration=True) for k in seen)
+    assert seen and all(k["rules"] == rules for k in seen)
 
 
 def test_a_retry_in_the_same_state_reuses_the_plan(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -346,7 +348,7 @@ def test_a_retry_in_the_same_state_reuses_the_plan(monkeypatch: pytest.MonkeyPat
     imitator = Imitator(
         _observed(ops),
         frozenset({"Holding-Blue"}),
-        t0=10.0,
+        timing=Timing(t0=10.0),
         max_time=40.0,
         perceive=lambda w, robot: frozenset(),
     )
@@ -360,7 +362,7 @@ def test_a_retry_in_the_same_state_reuses_the_plan(monkeypatch: pytest.MonkeyPat
 def test_ch_plans_makes_spec_7s_plans_in_every_run_of_seed_0() -> None:
     # The imitator that makes CH's plans, on the experiment's default seed
     # (docs/decisions/execution-trials.md).
-    config = ch_plans(FullPlanningConfig(beside_improved=False, beside_ch_plans=False))
+    config = FullPlanningConfig(recipe="ch-plans", beside=())
     m = run(config).metrics
     assert m["succeeded"] == m["runs"] == 10
     assert all(met == 10 for met in m["plan_targets_met"].values())

@@ -8,13 +8,9 @@ import pytest
 from vicarious.demonstration import Trace
 from vicarious.errors import ConfigError
 from vicarious.execution import PRIMITIVES, ObserveOptions, WallSensor, observe, segments_of
+from vicarious.execution.recipes import RECIPES
 from vicarious.execution.replay import infer_primitives, replay_segment
-from vicarious.experiments.wall_building import (
-    WallBuildingConfig,
-    WallOptions,
-    learn_from,
-    watch_cycles,
-)
+from vicarious.experiments.wall_building import WallBuildingConfig, learn_from, watch_cycles
 from vicarious.perception import wall_conditions
 
 
@@ -36,7 +32,7 @@ def test_the_demonstrators_primitives_are_read_off_its_motion(cycle: Trace) -> N
 
 def test_replay_learns_from_the_demonstrators_steps_and_none_is_a_no_op(cycle: Trace) -> None:
     span = segments_of(cycle)[0]
-    observed = learn_from(cycle, WallOptions(), seed=0)
+    observed = learn_from(cycle, RECIPES["faithful-wall"], seed=0)
     module = observed.modules["Op0"]
     before = module.learner.weights_.copy()
     world = cycle.world_at(span[0])

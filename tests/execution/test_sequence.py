@@ -11,10 +11,10 @@ from vicarious.execution import (
     resume_step,
     success_test,
 )
+from vicarious.execution.recipes import RECIPES
+from vicarious.execution.step import StepRules
 from vicarious.experiments.wall_building import (
-    IMPROVED,
     WallBuildingConfig,
-    WallOptions,
     build_scene,
     imitator_for,
     learn_from,
@@ -25,6 +25,7 @@ from vicarious.planning import Operator
 from vicarious.world import World
 
 CONFIG = WallBuildingConfig(max_time=1500.0)
+FAITHFUL = RECIPES["faithful-wall"]
 
 
 @pytest.fixture(scope="module")
@@ -33,7 +34,7 @@ def cycle() -> Trace:
 
 
 def test_one_cycle_gives_the_five_steps_of_section_4_3(cycle: Trace) -> None:
-    observed = learn_from(cycle, WallOptions(), seed=0)
+    observed = learn_from(cycle, FAITHFUL, seed=0)
     labels = [observed.sources[op.name][1] for op in observed.operators]
     assert labels == ["Go-Block", "Pickup-Block", "Go-Wall", "Go-Wall-End", "Drop-Block"]
     ops = {observed.sources[op.name][1]: op for op in observed.operators}
@@ -54,7 +55,7 @@ def test_resume_picks_the_latest_step_whose_preconditions_hold() -> None:
 
 
 def test_bad_sequences_are_clear_errors(cycle: Trace) -> None:
-    observed = learn_from(cycle, WallOptions(), seed=0)
+    observed = learn_from(cycle, FAITHFUL, seed=0)
     with pytest.raises(ConfigError, match="empty"):
         SequenceImitator(observed, wall_complete, cycle=[], perceive=wall_conditions)
     with pytest.raises(ConfigError, match="Op9"):
@@ -64,7 +65,7 @@ def test_bad_sequences_are_clear_errors(cycle: Trace) -> None:
 def test_the_imitator_repeats_its_steps_and_is_deterministic() -> None:
     outcomes = []
     for _ in range(2):
-        imitator = imitator_for(CONFIG, 0, IMPROVED)
+        imitator = imitator_for(CONFIG, 0, CONFIG.conditions["improved-wall"])
         scene, world_seed = build_scene(CONFIG, 0)
         outcomes.append((imitator.run(World(scene, seed=world_seed)), imitator))
     (a, _), (b, _) = outcomes
@@ -97,7 +98,7 @@ def test_the_changes_test_waits_for_what_the_step_brought_about() -> None:
     with pytest.raises(ConfigError, match="success test"):
         success_test(pickup, "vibes")
     with pytest.raises(ConfigError, match="guard"):
-        WallOptions(guard="sometimes")
+        StepRules(guard="sometimes")
 
 
 def test_the_goal_test_waits_for_what_came_true_last() -> None:
@@ -118,9 +119,11 @@ def test_the_goal_test_waits_for_what_came_true_last() -> None:
 
 
 def test_the_goal_test_reads_each_steps_goal_from_the_demonstration(cycle: Trace) -> None:
-    observed = learn_from(cycle, WallOptions(), seed=0)
+    observed = learn_from(cycle, FAITHFUL, seed=0)
     assert set(observed.goals) == {op.name for op in observed.operators}
-    imitator = SequenceImitator(observed, wall_complete, perceive=wall_conditions, success="goal")
+    imitator = SequenceImitator(
+        observed, wall_complete, perceive=wall_conditions, rules=StepRules(success="goal")
+    )
     for op, target in zip(imitator.cycle, imitator.targets, strict=True):
         assert target.add - op.pre == observed.goals[op.name] or op.add == op.pre
     move = next(t for t in imitator.targets if "At-Wall-End" in t.add)

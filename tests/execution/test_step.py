@@ -9,6 +9,8 @@ import pytest
 from vicarious.errors import ConfigError
 from vicarious.execution import EventLog, Perceive, ReactiveModule, StepRules, execute_step
 from vicarious.execution.modules import execute_primitive
+from vicarious.execution.monitor import Timing
+from vicarious.execution.step import StepContext
 from vicarious.perception import conditions, conditions_with_hand
 from vicarious.planning import Operator
 from vicarious.world import Arena, Colour, ObjectSpec, RobotSpec, Room, World, WorldConfig
@@ -41,13 +43,8 @@ def attempt(
         op,
         module,
         world,
-        0,
-        t0=30.0,
-        rho=0.5,
-        perceive=perceive,
-        log=log,
-        deadline=1e9,
-        watch=watch,
+        StepContext(0, perceive, log, 1e9, watch),
+        timing=Timing(t0=30.0, rho=0.5),
         rules=rules,
     )
     return log

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -10,16 +9,14 @@ import pytest
 
 from vicarious.behaviours import wall_builder
 from vicarious.errors import ConfigError
+from vicarious.execution.recipes import RECIPES
 from vicarious.experiments import EXPERIMENTS, run_experiment
-from vicarious.experiments.full_planning import FullPlanningConfig
 from vicarious.experiments.wall_building import (
     ABLATIONS,
+    BESIDE,
     CONDITIONS,
-    IMPROVED,
-    NEAREST_CONDITION,
-    PRIMITIVES_CONDITION,
     WallBuildingConfig,
-    WallOptions,
+    WallCondition,
     collect,
     learn_from,
     run_task,
@@ -27,6 +24,11 @@ from vicarious.experiments.wall_building import (
     watch_cycles,
 )
 from vicarious.runner.base import TaskKey
+
+IMPROVED = RECIPES["improved-wall"]
+FAITHFUL = RECIPES["faithful-wall"]
+MAIN = [c.name for c in CONDITIONS]
+PRIMITIVES = "demonstrator-primitives"
 
 
 @pytest.fixture(scope="module")
@@ -42,11 +44,12 @@ def test_quick_run_times_every_builder_and_draws_figure_5(
     result, out = doc
     metrics = result["metrics"]
     assert isinstance(metrics, dict)
-    assert set(CONDITIONS) <= set(metrics)
+    assert set(MAIN) <= set(metrics)
+    assert {metrics[name]["kind"] for name in MAIN} == {"main"}
     demo = metrics["demonstrator"]
     assert demo["succeeded"] == demo["runs"] == 1
     assert 100.0 < demo["time_s"]["mean"] < 1200.0
-    for name in ("faithful", "improved"):
+    for name in ("faithful-wall", "improved-wall"):
         assert metrics[name]["runs"] == 1
     assert [op["name"] for op in metrics["operators"]] == [f"Op{k}" for k in range(5)]
     assert result["paper_values"]["imitator"]["time_s_mean"] == 1596.9  # type: ignore[index]
@@ -54,53 +57,54 @@ def test_quick_run_times_every_builder_and_draws_figure_5(
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     rows = EXPERIMENTS["wall-building"].compare(result)
     assert any("1015" in str(r.paper) or r.paper == 1015.2 for r in rows)
-    held = metrics[PRIMITIVES_CONDITION]
-    assert held["runs"] == 1 and "cycles_mean" not in held
-    assert any(r.label.startswith(f"beside {PRIMITIVES_CONDITION}") for r in rows)
+    held = metrics[PRIMITIVES]
+    assert held["runs"] == 1 and "cycles_mean" not in held and held["kind"] == "beside"
+    assert any(r.label.startswith(f"beside {PRIMITIVES}") for r in rows)
 
 
 def test_a_task_is_the_same_each_time() -> None:
     config = WallBuildingConfig(quick=True, max_time=300.0)
-    key = TaskKey("improved", 0)
+    key = TaskKey("improved-wall", 0)
     assert run_task(config, key) == run_task(config, key)
     names = [
-        *CONDITIONS,
-        NEAREST_CONDITION,
-        "improved-watched-2",
-        "improved-watched-2-nearest",
-        PRIMITIVES_CONDITION,
+        *MAIN,
+        "improved-wall-nearest",
+        "improved-wall-watched-2",
+        "improved-wall-watched-2-nearest",
+        PRIMITIVES,
     ]
     assert tasks(config) == [TaskKey(name, 0) for name in names]
-    alone = WallBuildingConfig(quick=True, watched_beside=0, primitives_beside=False)
-    assert [key.condition for key in tasks(alone)] == [*CONDITIONS, NEAREST_CONDITION]
-    no_nearest = WallBuildingConfig(quick=True, nearest_beside=False, primitives_beside=False)
-    assert [key.condition for key in tasks(no_nearest)] == [*CONDITIONS, "improved-watched-2"]
+    alone = WallBuildingConfig(quick=True, beside=("improved-wall-nearest",))
+    assert [key.condition for key in tasks(alone)] == [*MAIN, "improved-wall-nearest"]
+    assert [key.condition for key in tasks(WallBuildingConfig(quick=True, beside=()))] == MAIN
+    nearest = BESIDE["improved-wall-watched-2-nearest"]
+    assert nearest.watched == 2 and nearest.recipe is not None and nearest.recipe.sensors.nearest
 
 
 def test_bad_settings_are_clear_errors() -> None:
     with pytest.raises(ConfigError, match="runs"):
         tasks(WallBuildingConfig(runs=0))
     with pytest.raises(ConfigError, match="rho"):
-        tasks(WallBuildingConfig(rho=0.0))
+        tasks(WallBuildingConfig(changes=("timing.rho=0",)))
     with pytest.raises(ConfigError, match="condition"):
         run_task(WallBuildingConfig(quick=True), TaskKey("teleport", 0))
     with pytest.raises(ConfigError, match="cycles"):
         wall_builder(cycles=0)
-    with pytest.raises(ConfigError, match="effectors"):
-        WallOptions(effectors="wheels")
-    with pytest.raises(ConfigError, match="priming must be one of"):
-        WallOptions(priming="telepathy")
-    with pytest.raises(ConfigError, match="watched must be"):
-        WallOptions(watched=0)
-    with pytest.raises(ConfigError, match="gamma must be in"):
-        WallOptions(gamma=0.0)
-    for alpha in (0.0, -0.1, float("nan"), float("inf")):
-        with pytest.raises(ConfigError, match="alpha must be a positive number"):
-            WallOptions(alpha=alpha)
-    with pytest.raises(ConfigError, match="watched_beside"):
-        tasks(WallBuildingConfig(watched_beside=9))
-    with pytest.raises(ConfigError, match="focus_goal narrows the focus"):
-        WallOptions(focus_goal=True)
+    for change, message in (
+        ("observe.effectors=wheels", "effectors"),
+        ("observe.priming=telepathy", "priming must be one of"),
+        ("observe.gamma=0", "gamma must be in"),
+        ("observe.alpha=0", "alpha must be a positive number"),
+        ("observe.alpha=-0.1", "alpha must be a positive number"),
+        ("observe.focus_goal=true", "focus_goal narrows the focus"),
+        ("sensors.reach=true", "sensors.reach is for full-planning"),
+    ):
+        with pytest.raises(ConfigError, match=message):
+            tasks(WallBuildingConfig(changes=(change,)))
+    with pytest.raises(ConfigError, match="watches 1-"):
+        WallCondition("x", IMPROVED, watched=0)
+    with pytest.raises(ConfigError, match="beside names"):
+        tasks(WallBuildingConfig(beside=("improved-wall-watched-9",)))
 
 
 def test_two_watched_cycles_make_one_operator_per_step_of_what_both_share() -> None:
@@ -108,7 +112,7 @@ def test_two_watched_cycles_make_one_operator_per_step_of_what_both_share() -> N
     trace = watch_cycles(config, 0, cycles=2)
     single = learn_from(trace, IMPROVED, 0)
     assert len(single.operators) == 10  # CH: one operator per segment
-    merged = learn_from(trace, dataclasses.replace(IMPROVED, watched=2), 0)
+    merged = learn_from(trace, IMPROVED, 0, watched=2)
     assert [op.name for op in merged.operators] == [f"Op{k}" for k in range(5)]
     assert set(merged.modules) == {f"Op{k}" for k in range(5)}
     for k, op in enumerate(merged.operators):
@@ -117,15 +121,15 @@ def test_two_watched_cycles_make_one_operator_per_step_of_what_both_share() -> N
         assert op.add == first.add & second.add
         assert op.delete == op.pre - op.add
     with pytest.raises(ConfigError, match="whole cycles"):
-        learn_from(watch_cycles(config, 0), dataclasses.replace(IMPROVED, watched=2), 0)
+        learn_from(watch_cycles(config, 0), IMPROVED, 0, watched=2)
 
 
 def test_a_goal_focus_reads_the_walls_end_alone_to_move_there() -> None:
     # "Move to the end of the wall" also comes near a marker on its way: with the
     # focus on its changes its module reads the markers, with the goal focus not.
     trace = watch_cycles(WallBuildingConfig(quick=True), 0)
-    assert IMPROVED.focus_goal
-    changes = learn_from(trace, dataclasses.replace(IMPROVED, focus_goal=False), 0)
+    assert IMPROVED.observe.focus_goal
+    changes = learn_from(trace, IMPROVED.changed({"observe.focus_goal": False}), 0)
     goal = learn_from(trace, IMPROVED, 0)
     assert goal.operators == changes.operators
     move = next(op.name for op in changes.operators if "At-Wall-End" in op.add - op.pre)
@@ -143,10 +147,9 @@ def test_sibling_replay_teaches_each_approach_the_others_approach() -> None:
     # The pick-up and the drop work the gripper, "bring it to the wall" reads two
     # groups: their modules learn only from their own segments.
     trace = watch_cycles(WallBuildingConfig(quick=True), 0)
-    options = IMPROVED
-    assert options.cross_replay == 5
-    alone = learn_from(trace, dataclasses.replace(options, cross_replay=0), 0)
-    crossed = learn_from(trace, options, 0)
+    assert IMPROVED.observe.cross_replay == 5
+    alone = learn_from(trace, IMPROVED.changed({"observe.cross_replay": 0}), 0)
+    crossed = learn_from(trace, IMPROVED, 0)
     assert crossed.operators == alone.operators
     changed = {
         name
@@ -162,44 +165,38 @@ def test_sibling_replay_teaches_each_approach_the_others_approach() -> None:
     assert len(approaches) == 2 and changed == approaches
     for name, module in crossed.modules.items():
         assert module.sensor == alone.modules[name].sensor, name
-    with pytest.raises(ConfigError, match="cross_replay and shaping must be ≥ 0"):
-        dataclasses.replace(options, cross_replay=-1)
+    with pytest.raises(ConfigError, match="cross_replay must be ≥ 0"):
+        IMPROVED.changed({"observe.cross_replay": -1})
     with pytest.raises(ConfigError, match="cross_replay reads each step's target"):
-        WallOptions(cross_replay=5)
+        FAITHFUL.changed({"observe.cross_replay": 5})
 
 
 def test_the_ablation_takes_out_one_part_at_a_time() -> None:
     config = WallBuildingConfig(quick=True, max_time=200.0, ablation=True)
     names = [key.condition for key in tasks(config)]
-    beside = [
-        NEAREST_CONDITION,
-        "improved-watched-2",
-        "improved-watched-2-nearest",
-        PRIMITIVES_CONDITION,
-    ]
-    assert names == [*CONDITIONS, *beside, *ABLATIONS]
-    for name, options in ABLATIONS.items():
-        changed = {
-            f.name
-            for f in dataclasses.fields(IMPROVED)
-            if getattr(options, f.name) != getattr(IMPROVED, f.name)
-        }
+    assert names == [*MAIN, *BESIDE, *(c.name for c in ABLATIONS)]
+    ours = IMPROVED.beyond_paper()
+    for condition in ABLATIONS:
+        assert condition.recipe is not None
+        theirs = condition.recipe.beyond_paper()
+        changed = {k for k in ours.keys() | theirs.keys() if ours.get(k) != theirs.get(k)}
         pairs = (
-            {"guard", "safe_exploration"},
-            {"replay", "cross_replay"},
-            {"focus", "focus_goal", "cross_replay"},
+            {"rules.guard", "rules.safe_exploration"},
+            {"observe.replay", "observe.cross_replay"},
+            {"observe.focus", "observe.focus_goal", "observe.cross_replay"},
         )
-        assert changed and (len(changed) == 1 or changed in pairs), name
+        assert changed and (len(changed) == 1 or changed in pairs), condition.name
     records = [run_task(config, key) for key in tasks(config)]
     result = collect(config, records)
-    assert set(ABLATIONS) <= set(result.metrics)
+    assert {c.name for c in ABLATIONS} <= set(result.metrics)
     rows = EXPERIMENTS["wall-building"].compare({"metrics": result.metrics})
     assert sum(r.label.startswith("ablation") for r in rows) == len(ABLATIONS)
 
 
-def test_the_greedy_seconds_reach_the_steps_of_both_imitators() -> None:
-    assert IMPROVED.rules().greedy_for == 10.0
-    assert WallOptions().rules().greedy_for == 0.0
-    assert FullPlanningConfig(greedy_for=5.0).rules().greedy_for == 5.0
+def test_a_change_reaches_every_imitator_of_the_run() -> None:
+    config = WallBuildingConfig(changes=("rules.greedy_for=5", "timing.t0=300"))
+    recipes = [c.recipe for c in config.conditions.values() if c.recipe is not None]
+    assert recipes and all(r.rules.greedy_for == 5.0 and r.timing.t0 == 300.0 for r in recipes)
+    assert IMPROVED.rules.greedy_for == 10.0 and FAITHFUL.rules.greedy_for == 0.0
     with pytest.raises(ConfigError, match="greedy_for"):
-        WallOptions(greedy_for=-1.0)
+        tasks(WallBuildingConfig(changes=("rules.greedy_for=-1",)))

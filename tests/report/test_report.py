@@ -268,16 +268,14 @@ def test_full_planning_imitators_beside_are_shown_but_not_judged() -> None:
             "time_s": time_s,
             "plan_targets_met": dict.fromkeys(targets, 1),
             "improved": beside,
-            "ch_plans": beside,
+            "ch-plans": beside,
         },
     }
     rows = {r.label: r.ours for r in compare(doc)}
     assert rows["imitator that makes CH's plans: runs where plan 2 begins Op4 and uses Op8"] == (
         "10/10"
     )
-    assert "improved imitator (guard, safe exploration, action priming): runs where" not in (
-        " ".join(rows)
-    )
+    assert "improved imitator (guard, safe exploration): runs where" not in (" ".join(rows))
     judged = verdict(doc)
     assert judged.level == "not"  # judged on CH's imitator alone, not on those beside
     assert "the imitator that makes CH's plans: 10/10 reached the goal" in judged.reason

@@ -37,7 +37,8 @@ def add_commands(sub: Any) -> None:
         action="append",
         default=[],
         metavar="NAME=VALUE",
-        help="set a config field, e.g. --set runs=3 (repeatable; see the config in results.json)",
+        help="set a config field, e.g. --set runs=3, or for the imitator experiments a recipe "
+        "part, e.g. --set timing.t0=300 (repeatable; see the config in results.json)",
     )
     run.add_argument(
         "--json", action="store_true", help="print the whole metrics as JSON, not a summary"
@@ -68,9 +69,16 @@ def _run(args: argparse.Namespace) -> None:
     overrides: dict[str, object] = {"quick": args.quick}
     if args.seed is not None:
         overrides["seed"] = args.seed
+    changes: list[str] = []
+    takes_changes = "changes" in {f.name for f in dataclasses.fields(exp.config_type)}
     for item in args.set:
+        if takes_changes and "." in item.partition("=")[0]:
+            changes.append(item)  # PART.FIELD=VALUE: a change to the recipes it runs
+            continue
         name, value = config_setting(f"run {exp.name}", exp.config_type, item)
         overrides[name] = value
+    if changes:
+        overrides["changes"] = (*overrides.get("changes", ()), *changes)  # type: ignore[misc]
     config = make_config(exp, **overrides)
     progress = not args.no_progress and sys.stderr.isatty()
     doc = run_experiment(exp, config, args.out, progress=progress)

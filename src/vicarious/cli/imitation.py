@@ -3,27 +3,17 @@
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import sys
 from typing import Any
 
 from vicarious.cli import COMMANDS
-from vicarious.cli._args import config_setting, output_dir, output_file, seed
+from vicarious.cli._args import output_dir, output_file, seed
 from vicarious.demonstration import animate, annotation
 from vicarious.errors import ConfigError
 from vicarious.execution import MAX_TIME, event_panel, save_run
-from vicarious.experiments.full_planning import (
-    FullPlanningConfig,
-    ch_plans,
-    improved,
-    record_imitator_run,
-)
-from vicarious.experiments.wall_building import (
-    NEAREST_CONDITION,
-    WallBuildingConfig,
-    record_wall_run,
-)
-from vicarious.world import WALL_LENGTH
+from vicarious.execution.recipes import RECIPES, TASKS, recipe_named
+from vicarious.experiments.full_planning import FullPlanningConfig, record_imitator_run
+from vicarious.experiments.wall_building import WallBuildingConfig, WallCondition, record_wall_run
 
 __all__ = ["add_commands"]
 
@@ -35,30 +25,22 @@ def add_commands(sub: Any) -> None:
         help=COMMANDS["imitate"][1],
     )
     cmd.add_argument(
-        "--task",
-        choices=("full-planning", "wall-building"),
-        default="full-planning",
-        help="which experiment's imitator (default full-planning, CH §4.4)",
+        "--recipe",
+        choices=tuple(RECIPES),
+        help="the imitator (execution.recipes; default faithful, or faithful-wall with "
+        "--task wall-building); see docs/execution.md",
     )
     cmd.add_argument(
-        "--imitator",
-        choices=("faithful", "improved", "ch-plans"),
-        default="faithful",
-        help="CH's imitator, the improved one of the task, or (full-planning) the one that "
-        "makes CH's plans (docs/decisions/execution-trials.md; default faithful)",
+        "--task",
+        choices=TASKS,
+        help="which experiment's task (default: the recipe's own, else full-planning)",
     )
     cmd.add_argument(
         "--watched",
         type=int,
         default=1,
-        help="wall-building, improved imitator: cycles watched before building (default 1, "
-        "CH §4.3; more merge each step's instances, beyond the paper)",
-    )
-    cmd.add_argument(
-        "--nearest",
-        action="store_true",
-        help="wall-building, improved imitator: its modules read "
-        "the nearest loose block alone (WallOptions.nearest_block, beyond the paper)",
+        help="wall-building: cycles watched before building (default 1, CH §4.3; more "
+        "merge each step's instances, beyond the paper)",
     )
     cmd.add_argument("--out", type=output_dir, required=True, help="run directory to write")
     cmd.add_argument("--seed", type=seed, default=0, help="the experiment's root seed (default 0)")
@@ -75,9 +57,9 @@ def add_commands(sub: Any) -> None:
         "--set",
         action="append",
         default=[],
-        metavar="NAME=VALUE",
-        help="set a field of the task's config after the imitator's own settings, e.g. "
-        "--set t0=600 (repeatable; the fields of FullPlanningConfig or WallBuildingConfig)",
+        metavar="PART.FIELD=VALUE",
+        help="change the recipe, e.g. --set timing.t0=300 or --set observe.replay=3 "
+        "(repeatable; parts: observe, rules, sensors, timing)",
     )
     cmd.add_argument("--gif", type=output_file, help="also write the animation with its event log")
     cmd.add_argument("--every", type=int, default=300, help="GIF: every N-th frame (default 300)")
@@ -87,42 +69,31 @@ def add_commands(sub: Any) -> None:
 def _imitate(args: argparse.Namespace) -> None:
     if args.every < 1:
         raise ConfigError(f"imitate: --every must be ≥ 1, got {args.every}")
-    if args.watched != 1 and (args.task, args.imitator) != ("wall-building", "improved"):
-        raise ConfigError("imitate: --watched is for --task wall-building --imitator improved")
-    if args.nearest and (args.task, args.imitator) != ("wall-building", "improved"):
-        raise ConfigError("imitate: --nearest is for --task wall-building --imitator improved")
-    if args.imitator == "ch-plans" and args.task != "full-planning":
-        raise ConfigError("imitate: --imitator ch-plans is for --task full-planning")
-    config_type = WallBuildingConfig if args.task == "wall-building" else FullPlanningConfig
-    settings = dict(config_setting("imitate", config_type, item) for item in args.set)
-    if args.task == "wall-building":
+    task = args.task or (RECIPES[args.recipe].task if args.recipe else "full-planning")
+    name = args.recipe or ("faithful-wall" if task == "wall-building" else "faithful")
+    recipe = recipe_named(name, args.set)
+    if recipe.task != task:
+        raise ConfigError(f"imitate: recipe {name!r} is made for {recipe.task}, not {task}")
+    if args.watched != 1 and task != "wall-building":
+        raise ConfigError("imitate: --watched is for --task wall-building")
+    if task == "wall-building":
         wall = WallBuildingConfig(seed=args.seed, max_time=args.max_time)
-        wall = dataclasses.replace(wall, **settings)  # type: ignore[arg-type]
-        condition = args.imitator
-        if args.watched != 1:
-            if not 1 <= args.watched <= WALL_LENGTH:
-                raise ConfigError(f"imitate: --watched must be 1-{WALL_LENGTH}, got {args.watched}")
-            wall = dataclasses.replace(wall, watched_beside=args.watched)
-            condition = f"improved-watched-{args.watched}" + ("-nearest" if args.nearest else "")
-        elif args.nearest:
-            condition = NEAREST_CONDITION
+        watched = f"-watched-{args.watched}" if args.watched != 1 else ""
+        condition = WallCondition(f"{name}{watched}", recipe, watched=args.watched)
+        name = condition.name
         outcome, trace = record_wall_run(wall, args.run, condition)
-        what = f"{condition} imitator"
         done = "built the wall"
     else:
-        config = FullPlanningConfig(seed=args.seed, max_time=args.max_time)
-        if args.imitator == "improved":
-            config = improved(config)
-        elif args.imitator == "ch-plans":
-            config = ch_plans(config)
-        config = dataclasses.replace(config, **settings)  # type: ignore[arg-type]
+        config = FullPlanningConfig(
+            seed=args.seed, max_time=args.max_time, recipe=name, changes=tuple(args.set)
+        )
         outcome, trace = record_imitator_run(config, args.run)
-        what = f"{args.imitator} imitator"
         done = "reached the goal"
+    what = f"{name} imitator" + (f" ({len(args.set)} change(s))" if args.set else "")
     path = save_run(trace, outcome.log, args.out)
     status = done if outcome.success else "gave up"
     print(
-        f"{args.task} run {args.run} (seed {args.seed}): {status} after {outcome.time:.0f} s "
+        f"{task} run {args.run} (seed {args.seed}): {status} after {outcome.time:.0f} s "
         f"simulated, {what}: {outcome.log.summary()}"
     )
     print(f"wrote {path.parent.parent} ({len(trace)} frames)")

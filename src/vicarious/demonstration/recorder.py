@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -152,14 +153,16 @@ def record(
             if t + 1 < max_steps:
                 world.step(decision.actions)
     return _assemble(
-        robots[:length],
-        objects[:length],
-        action[:length],
-        signal[:length],
-        label[:length],
-        multi_hot[:length],
-        labels=labels,
-        condition_names=names,
+        _Frames(
+            robots[:length],
+            objects[:length],
+            action[:length],
+            signal[:length],
+            label[:length],
+            multi_hot[:length],
+            labels,
+            names,
+        ),
         scenario=demonstrator.name if scenario is None else scenario,
         seed=seed,
         robot=robot,
@@ -169,16 +172,23 @@ def record(
     )
 
 
+@dataclass(frozen=True)
+class _Frames:
+    """Per-frame rows of a recording, and the vocabularies of its label and condition columns."""
+
+    robots: npt.NDArray[np.float64]
+    objects: npt.NDArray[np.float64]
+    action: npt.NDArray[np.float64]
+    signal: npt.NDArray[np.int8]
+    label: npt.NDArray[np.int16]
+    multi_hot: npt.NDArray[np.bool_]
+    labels: tuple[str, ...]
+    condition_names: tuple[str, ...]
+
+
 def _assemble(
-    robots: npt.NDArray[np.float64],
-    objects: npt.NDArray[np.float64],
-    action: npt.NDArray[np.float64],
-    signal: npt.NDArray[np.int8],
-    label: npt.NDArray[np.int16],
-    multi_hot: npt.NDArray[np.bool_],
+    frames: _Frames,
     *,
-    labels: tuple[str, ...],
-    condition_names: tuple[str, ...],
     scenario: str,
     seed: int,
     robot: int,
@@ -187,10 +197,11 @@ def _assemble(
     episode_index: int,
 ) -> Trace:
     """A Trace from per-frame ``get_state`` rows: robots (T, n, ROBOT_FIELDS), objects (T, m, 4)."""
-    frames = np.arange(len(robots), dtype=np.int64)
+    robots, objects = frames.robots, frames.objects
+    index = np.arange(len(robots), dtype=np.int64)
     return Trace(
-        frame_index=frames,
-        timestamp=frames / FPS,
+        frame_index=index,
+        timestamp=index / FPS,
         robot_pose=robots[:, :, 0:3].copy(),
         robot_arm=robots[:, :, 3].astype(np.int8),
         robot_fingers=robots[:, :, 4].astype(np.int8),
@@ -198,12 +209,12 @@ def _assemble(
         object_xy=objects[:, :, 0:2].copy(),
         object_held_by=objects[:, :, 2].astype(np.int16),
         object_collected=objects[:, :, 3].astype(bool),
-        action=action.copy(),
-        signal=signal.copy(),
-        label=label.copy(),
-        conditions=multi_hot.copy(),
-        labels=labels,
-        condition_names=condition_names,
+        action=frames.action.copy(),
+        signal=frames.signal.copy(),
+        label=frames.label.copy(),
+        conditions=frames.multi_hot.copy(),
+        labels=frames.labels,
+        condition_names=frames.condition_names,
         scenario=scenario,
         seed=seed,
         demonstrator_robot=robot,
@@ -339,14 +350,16 @@ class RecordingWorld(World):
             if bad:
                 raise DataError(f"RecordingWorld.trace: signals {bad} are not -1, 0 or +1")
             return _assemble(
-                np.array(self._robots),
-                np.array(self._objects),
-                np.array(self._actions),
-                np.array(signals, dtype=np.int8),
-                np.array([index[name] for name in labels], dtype=np.int16),
-                np.array(self._conditions),
-                labels=vocabulary,
-                condition_names=self._names,
+                _Frames(
+                    np.array(self._robots),
+                    np.array(self._objects),
+                    np.array(self._actions),
+                    np.array(signals, dtype=np.int8),
+                    np.array([index[name] for name in labels], dtype=np.int16),
+                    np.array(self._conditions),
+                    vocabulary,
+                    self._names,
+                ),
                 scenario=scenario,
                 seed=self.seed,
                 robot=self.recorded_robot,

@@ -9,9 +9,9 @@ from dataclasses import dataclass
 from vicarious.errors import ConfigError
 from vicarious.execution.events import EventLog
 from vicarious.execution.modules import ReactiveModule
-from vicarious.execution.monitor import RHO, T0, StepMonitor
+from vicarious.execution.monitor import CH_TIMING, StepMonitor, Timing
 from vicarious.execution.observe import Observed, Perceive, completing
-from vicarious.execution.step import CH_RULES, StepRules, execute_step
+from vicarious.execution.step import CH_RULES, StepContext, StepRules, execute_step
 from vicarious.perception import conditions
 from vicarious.planning import D_MAX, Operator, Plan, Task, backtrack, dfid
 from vicarious.world import World
@@ -59,11 +59,9 @@ class Imitator:
         observed: Operators and primed modules from watching demonstrators.
         goal: The conditions to achieve.
         robot: The imitator's robot in the world.
-        t0, rho: Timeout and its shrink factor (spec §7).
+        timing: When a step is given up (spec §7).
         max_depth: The planner's depth bound.
         max_time: Give up after this many simulated seconds.
-        watch: Called after every motor primitive with the world and the imitator
-            (to draw an animation; ``current`` and ``plan`` say where it is).
         perceive: The conditions of a robot in a world (default: Figure 6's,
             ``perception.conditions``); completed with the negation facts of
             ``observed.negated``, if any (``completing``).
@@ -81,11 +79,9 @@ class Imitator:
         goal: frozenset[str],
         robot: int = 0,
         *,
-        t0: float = T0,
-        rho: float = RHO,
+        timing: Timing = CH_TIMING,
         max_depth: int = D_MAX,
         max_time: float = MAX_TIME,
-        watch: Callable[[World, Imitator], None] | None = None,
         perceive: Perceive = conditions,
         rules: StepRules = CH_RULES,
     ) -> None:
@@ -99,12 +95,19 @@ class Imitator:
             raise ConfigError(f"imitator: goal names unknown conditions {sorted(unknown)}")
         self.goal = frozenset(goal)
         self.robot = robot
-        self.t0, self.rho, self.max_depth, self.max_time = t0, rho, max_depth, max_time
+        if rules.success != "effects":
+            raise ConfigError(
+                f"imitator: a planned step waits for all its effects (CH §3.6); "
+                f"rules.success={rules.success!r} is for the sequence imitator"
+            )
+        self.timing, self.max_depth, self.max_time = timing, max_depth, max_time
         self.operators: list[Operator] = list(observed.operators)
         self.deprecated: list[Operator] = []
         self.modules: dict[str, ReactiveModule] = observed.modules
         self.log = EventLog()
-        self.watch = watch
+        #: Called after every motor primitive with the world and the imitator, if set (to
+        #: draw an animation; ``current`` and ``plan`` say where it is).
+        self.watch: Callable[[World, Imitator], None] | None = None
         self.perceive = completing(perceive, observed.negated)
         self.rules = rules
         self.plan: Plan | None = None
@@ -150,13 +153,14 @@ class Imitator:
             op,
             self.modules[op.name.rstrip(DEPRECATED_MARK)],
             world,
-            self.robot,
-            t0=self.t0,
-            rho=self.rho,
-            perceive=self.perceive,
-            log=self.log,
-            deadline=start + self.max_time,
-            watch=None if watch is None else (lambda w: watch(w, self)),
+            StepContext(
+                self.robot,
+                self.perceive,
+                self.log,
+                start + self.max_time,
+                None if watch is None else (lambda w: watch(w, self)),
+            ),
+            timing=self.timing,
             rules=self.rules,
         )
 

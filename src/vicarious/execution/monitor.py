@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
+from vicarious.errors import ConfigError
 from vicarious.planning import Operator
 
-__all__ = ["RHO", "T0", "StepMonitor"]
+__all__ = ["CH_TIMING", "RHO", "T0", "StepMonitor", "Timing"]
 
 #: Initial timeout of an operator, simulated seconds (spec §7 [P]).
 T0 = 600.0
@@ -14,6 +16,29 @@ T0 = 600.0
 #: (CH §3.6: "the timeout value is decreased whenever an expected effect of the operator
 #: becomes true"; the factor is spec §7's choice).
 RHO = 0.5
+
+
+@dataclass(frozen=True)
+class Timing:
+    """When an attempt is given up (spec §7): after ``t0`` seconds, times ``rho`` per
+    expected effect that comes true (CH §3.6).
+
+    Raises:
+        ConfigError: for a ``t0`` that is not a positive number or a ``rho`` outside (0, 1].
+    """
+
+    t0: float = T0
+    rho: float = RHO
+
+    def __post_init__(self) -> None:
+        if not (self.t0 > 0 and math.isfinite(self.t0)):
+            raise ConfigError(f"timing: t0 must be a positive number of seconds, got {self.t0!r}")
+        if not 0 < self.rho <= 1:
+            raise ConfigError(f"timing: rho must be in (0, 1], got {self.rho!r}")
+
+
+#: Spec §7's timing.
+CH_TIMING = Timing()
 
 
 @dataclass

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
@@ -50,11 +51,10 @@ __all__ = [
 
 #: A domain's conditions: the names that hold for a robot of a world.
 Perceive = Callable[[World, int], frozenset[str]]
-#: ``observe(effectors=…)``: every module drives all primitives (CH); or, beyond CH, only
-#: those whose motors the demonstrator used in the module's segment (``observed``), or
-#: the gripper both ways in a step whose demonstrator worked it and not at all in one
-#: that only drove (``gripper-steps``).
-EFFECTORS = ("all", "observed", "gripper-steps")
+#: ``ObserveOptions(effectors=…)``: every module drives all primitives (CH); or, beyond
+#: CH, the gripper both ways in a step whose demonstrator worked it and not at all in
+#: one that only drove (``gripper-steps``).
+EFFECTORS = ("all", "gripper-steps")
 #: How a signal primes a module (``observe(priming=…)``): every primitive, or the seen one.
 PRIMINGS = ("point", "action")
 _GRASP, _RELEASE = PRIMITIVES.index("grasp"), PRIMITIVES.index("release")
@@ -146,13 +146,11 @@ class ObserveOptions:
         shaping: Beyond the paper: the modules' similarity shaping toward the
             demonstrator's input at its +1 signal (``WatkinsQLambda``); 0 is off.
         effectors: ``"all"`` (CH): every module chooses among all five primitives;
-            ``"observed"``, beyond the paper: a module drives the gripper only as its
-            segment's demonstrator did (``observed_primitives``), so that a step shown
-            with the wheels alone cannot pick up or drop what it meets;
-            ``"gripper-steps"``, beyond the paper: as ``"observed"``, but a step whose
-            demonstrator worked the gripper may both grasp and release. A pick-up
-            shown only closing the claw otherwise has no way to open it again after a
-            grasp that missed, and every later grasp of the attempt closes nothing.
+            ``"gripper-steps"``, beyond the paper: a step shown with the wheels alone
+            (``observed_primitives``) drives only, so that it cannot pick up or drop
+            what it meets, and a step whose demonstrator worked the gripper may both
+            grasp and release: a pick-up shown only closing the claw otherwise has no
+            way to open it again after a grasp that missed.
         priming: ``"action"`` (spec §6, CH §3.2: VL observes "both the actions of and
             rewards to the other agent") primes only the primitive the demonstrator was
             seen taking last before the signal (``replay.infer_primitives``), as
@@ -223,6 +221,12 @@ class ObserveOptions:
                 raise ConfigError(f"observe: {name} must be ≥ 0 passes, got {getattr(self, name)}")
         if self.merge_every < 0:
             raise ConfigError(f"observe: merge_every must be ≥ 0, got {self.merge_every}")
+        if not 0.0 < self.gamma <= 1.0:
+            raise ConfigError(f"observe: gamma must be in (0, 1], got {self.gamma}")
+        if not (self.alpha > 0.0 and math.isfinite(self.alpha)):
+            raise ConfigError(f"observe: alpha must be a positive number, got {self.alpha}")
+        if not (self.shaping >= 0.0 and math.isfinite(self.shaping)):
+            raise ConfigError(f"observe: shaping must be a number ≥ 0, got {self.shaping}")
         if self.focus_goal and not self.focus:
             raise ConfigError("observe: focus_goal narrows the focus; it needs focus=True")
         if self.cross_replay and not self.focus:
@@ -419,7 +423,7 @@ def _primitives(effectors: str, shown: Sequence[tuple[Trace, range]]) -> tuple[i
     if effectors == "all":
         return ALL_PRIMITIVES
     seen = {p for t, sp in shown for p in observed_primitives(t, sp)}
-    if effectors == "observed" or seen <= set(DRIVE_PRIMITIVES):
+    if seen <= set(DRIVE_PRIMITIVES):
         return tuple(sorted(seen))
     return (*DRIVE_PRIMITIVES, _GRASP, _RELEASE)
 

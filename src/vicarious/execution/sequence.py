@@ -15,17 +15,14 @@ from collections.abc import Callable, Sequence
 from vicarious.errors import ConfigError
 from vicarious.execution.events import EventLog
 from vicarious.execution.imitator import MAX_TIME, ImitatorOutcome
-from vicarious.execution.monitor import RHO, T0
+from vicarious.execution.monitor import CH_TIMING, Timing
 from vicarious.execution.observe import Observed, Perceive, completing
-from vicarious.execution.step import StepRules, execute_step
+from vicarious.execution.step import SUCCESS_TESTS, StepContext, StepRules, execute_step
 from vicarious.planning import Operator
 from vicarious.world import World
 
 __all__ = ["SUCCESS_TESTS", "WALL_RULES", "SequenceImitator", "resume_step", "success_test"]
 
-#: When a step has succeeded: all its effects hold (CH §3.6), the ones it changes, or
-#: its goal, the changed ones that came true last (``goal_conditions``).
-SUCCESS_TESTS = ("effects", "changes", "goal")
 #: The sequence imitator's default rules: CH's, with drive primitives stopped on the
 #: world step at which the effects come true (``stop_early``).
 WALL_RULES = StepRules(stop_early=True)
@@ -91,15 +88,14 @@ class SequenceImitator:
             observed operator, in observation order).
         perceive: The domain's conditions (what the monitor checks effects against),
             completed with the negation facts of ``observed.negated`` (``completing``).
-        t0, rho: Timeout and its shrink factor (spec §7).
+        timing: When a step is given up (spec §7).
         max_time: Give up after this many simulated seconds.
-        success: Which effects a step waits for (``success_test``; CH: ``effects``).
-            The effects that ``rules.guard`` guards are kept under ``changes`` and
-            ``goal``; ``goal`` reads ``observed.goals``.
-        rules: What runs around each step's module (``StepRules``). The default stops
+        rules: What runs around each step's module (``StepRules``), and which effects a
+            step waits for (``rules.success``, ``success_test``; CH: ``effects``). The
+            effects that ``rules.guard`` guards are kept under ``changes`` and ``goal``;
+            ``goal`` reads ``observed.goals``. The default stops
             a drive primitive as soon as the step's effects hold (``stop_early``): a
             forward move of 4 cm would otherwise overshoot a wall slot of 1.5 cm.
-        watch: Called after every motor primitive with the world and the imitator.
 
     Raises:
         ConfigError: for an empty cycle or one naming operators that were not observed.
@@ -113,12 +109,9 @@ class SequenceImitator:
         *,
         cycle: Sequence[str] | None = None,
         perceive: Perceive,
-        t0: float = T0,
-        rho: float = RHO,
+        timing: Timing = CH_TIMING,
         max_time: float = MAX_TIME,
-        success: str = "effects",
         rules: StepRules = WALL_RULES,
-        watch: Callable[[World, SequenceImitator], None] | None = None,
     ) -> None:
         by_name = {op.name: op for op in observed.operators}
         names = list(by_name) if cycle is None else list(cycle)
@@ -129,15 +122,17 @@ class SequenceImitator:
             raise ConfigError(f"sequence imitator: steps {unknown} were not observed")
         self.cycle = tuple(by_name[n] for n in names)
         self.targets = tuple(
-            success_test(op, success, rules.guard, observed.goals.get(op.name)) for op in self.cycle
+            success_test(op, rules.success, rules.guarded, observed.goals.get(op.name))
+            for op in self.cycle
         )
         self.modules = observed.modules
         self.done = done
         self.robot = robot
         self.perceive = completing(perceive, observed.negated)
-        self.t0, self.rho, self.max_time = t0, rho, max_time
+        self.timing, self.max_time = timing, max_time
         self.rules = rules
-        self.watch = watch
+        #: Called after every motor primitive with the world and the imitator (None: not).
+        self.watch: Callable[[World, SequenceImitator], None] | None = None
         self.log = EventLog()
         self.current = ""
         self.cycles_completed = 0
@@ -161,13 +156,14 @@ class SequenceImitator:
                 op,
                 self.modules[op.name],
                 world,
-                self.robot,
-                t0=self.t0,
-                rho=self.rho,
-                perceive=self.perceive,
-                log=self.log,
-                deadline=deadline,
-                watch=None if watch is None else (lambda w: watch(w, self)),
+                StepContext(
+                    self.robot,
+                    self.perceive,
+                    self.log,
+                    deadline,
+                    None if watch is None else (lambda w: watch(w, self)),
+                ),
+                timing=self.timing,
                 rules=self.rules,
             )
             state = self.perceive(world, self.robot)

@@ -15,14 +15,14 @@ from vicarious.execution.modules import (
     ReactiveModule,
     execute_primitive,
 )
-from vicarious.execution.monitor import StepMonitor
+from vicarious.execution.monitor import CH_TIMING, StepMonitor, Timing
 from vicarious.execution.observe import Perceive
 from vicarious.execution.reflex import STALL_DISTANCE, back_off
 from vicarious.perception import is_gripper_condition
 from vicarious.planning import Operator
 from vicarious.world import World
 
-__all__ = ["CH_RULES", "GUARDS", "StepRules", "execute_step"]
+__all__ = ["CH_RULES", "GUARDS", "SUCCESS_TESTS", "StepContext", "StepRules", "execute_step"]
 
 #: The primitive whose stall sets off the reflex.
 _FORWARD = PRIMITIVES.index("forward")
@@ -35,6 +35,8 @@ GUARDS: dict[str, Callable[[str], bool] | None] = {
     "gripper": is_gripper_condition,
     "all": lambda name: True,
 }
+#: What a step of the sequence imitator waits for (``sequence.success_test``).
+SUCCESS_TESTS = ("effects", "changes", "goal")
 
 
 @dataclass(frozen=True)
@@ -47,12 +49,12 @@ class StepRules:
     Attributes:
         stop_early: Stop a drive primitive on the world step at which the effects come
             true rather than at its end.
-        guard: Beyond the paper: which conditions to guard. An effect that is also a
-            precondition, held when the attempt began and is guarded (a condition the
-            step must keep, such as holding the block it carries) ends the attempt as a
-            failure the moment it is lost, with reward −1 to the module, instead of
-            leaving the timeout to find out. None guards nothing (CH); ``GUARDS`` names
-            the usual ones.
+        guard: Beyond the paper: which conditions to guard, by name (``GUARDS``). An
+            effect that is also a precondition, held when the attempt began and is
+            guarded (a condition the step must keep, such as holding the block it
+            carries) ends the attempt as a failure the moment it is lost, with reward −1
+            to the module, instead of leaving the timeout to find out. ``off`` (CH)
+            guards nothing, ``gripper`` what the gripper holds, ``all`` every condition.
         safe_exploration: Beyond the paper: while a guarded condition is kept, the
             module's random exploration draws only drive primitives (no grasp or
             release that would lose it); its greedy choices still range over all.
@@ -76,37 +78,69 @@ class StepRules:
             module that wanders off green may close on blue; with no operator that
             puts blue down, every later plan would need an empty gripper, and the
             imitator would stop with no plan.
+        success: What a step of the sequence imitator waits for (``success_test``):
+            ``effects`` (CH), every effect; beyond the paper, ``changes``, the effects it
+            brought about, or ``goal``, those that came true last. The planning
+            imitator waits for every effect.
     """
 
     stop_early: bool = False
-    guard: Callable[[str], bool] | None = None
+    guard: str = "off"
     safe_exploration: bool = False
     reflex: bool = False
     gripper_final: bool = False
     greedy_for: float = 0.0
     undo_wrong_grasp: bool = False
+    success: str = "effects"
 
     def __post_init__(self) -> None:
+        if self.guard not in GUARDS:
+            raise ConfigError(f"rules: guard must be one of {tuple(GUARDS)}, got {self.guard!r}")
+        if self.success not in SUCCESS_TESTS:
+            raise ConfigError(
+                f"rules: success must be one of {SUCCESS_TESTS}, got {self.success!r}"
+            )
         if not 0.0 <= self.greedy_for < math.inf:
-            raise ConfigError(f"greedy_for must be a finite number ≥ 0, got {self.greedy_for!r}")
+            raise ConfigError(
+                f"rules: greedy_for must be a finite number ≥ 0, got {self.greedy_for!r}"
+            )
+
+    @property
+    def guarded(self) -> Callable[[str], bool] | None:
+        """The test of a guarded condition (None: nothing is guarded)."""
+        return GUARDS[self.guard]
 
 
 #: CH's attempt: the module alone until success or timeout.
 CH_RULES = StepRules()
 
 
+@dataclass(frozen=True)
+class StepContext:
+    """What an attempt shares with the run around it.
+
+    Attributes:
+        robot: The imitator's robot in the world.
+        perceive: The conditions the monitor checks effects against.
+        log: Where the attempt's events go.
+        deadline: Simulated time at which the whole run gives up.
+        watch: Called after every motor primitive (None: nothing is).
+    """
+
+    robot: int
+    perceive: Perceive
+    log: EventLog
+    deadline: float
+    watch: Callable[[World], None] | None = None
+
+
 def execute_step(
     op: Operator,
     module: ReactiveModule,
     world: World,
-    robot: int,
+    context: StepContext,
     *,
-    t0: float,
-    rho: float,
-    perceive: Perceive,
-    log: EventLog,
-    deadline: float,
-    watch: Callable[[World], None] | None = None,
+    timing: Timing = CH_TIMING,
     rules: StepRules = CH_RULES,
 ) -> StepMonitor:
     """Run ``op``'s module until its effects hold, its timeout runs out, or ``deadline``.
@@ -115,11 +149,18 @@ def execute_step(
     operator's effects hold, 0 otherwise (spec §6); a timeout abandons the attempt.
 
     Args:
-        deadline: Simulated time at which the whole run gives up.
-        watch: Called after every motor primitive.
+        context: The robot, perception, log, deadline and watcher of the run.
+        timing: When the attempt is given up (spec §7).
         rules: What runs around the module (``StepRules``; default: CH's, none).
     """
-    monitor = StepMonitor(op, world.time, t0, rho)
+    robot, perceive, log, deadline, watch = (
+        context.robot,
+        context.perceive,
+        context.log,
+        context.deadline,
+        context.watch,
+    )
+    monitor = StepMonitor(op, world.time, timing.t0, timing.rho)
     log.add(world.time, world.t, "step-started", operator=op.name)
 
     def effects_hold(w: World) -> bool:
@@ -131,7 +172,7 @@ def execute_step(
         if rules.gripper_final
         else frozenset()
     )
-    guard = rules.guard
+    guard = rules.guarded
     kept = frozenset(
         c for c in op.pre & op.add & perceive(world, robot) if guard is not None and guard(c)
     )

@@ -14,59 +14,40 @@ from matplotlib.figure import Figure
 from vicarious.demonstration import RecordingWorld, Trace
 from vicarious.errors import ConfigError
 from vicarious.execution import (
-    GUARDS,
     MAX_TIME,
-    RHO,
-    T0,
-    ColourSensor,
     Imitator,
     ImitatorOutcome,
     Observed,
-    ObserveOptions,
-    Perceive,
-    StepRules,
     observe,
     record_run,
 )
 from vicarious.execution.ch_task import (
-    COLOURS,
     FIGURE7,
     GOAL,
     distinct_plans,
     implied_aside,
     record_demonstration,
 )
-from vicarious.execution.settings import check_imitator_settings, check_step_options
+from vicarious.execution.recipes import Recipe, recipe_named
+from vicarious.execution.settings import check_imitator_settings
 from vicarious.fileio import atomic_path
-from vicarious.perception import (
-    HAND_EMPTY,
-    REACH_PREFIX,
-    conditions,
-    conditions_with_hand,
-    reach_conditions,
-)
+from vicarious.perception import HAND_EMPTY, REACH_PREFIX
 from vicarious.planning import NOT_PREFIX
-from vicarious.reactive import ALPHA, GAMMA
 from vicarious.runner.base import Experiment, ExperimentResult, register
 from vicarious.runner.judging import Doc, Row, Verdict, level_of, stat_row
 from vicarious.runner.stats import summarise
 from vicarious.world import Colour, World, WorldConfig, ch_demo2_scene
 
 __all__ = [
-    "CH_PLANS_T0",
     "FIGURE7",
     "ROUTES",
     "FullPlanningConfig",
     "figure7_rows",
-    "improved",
     "plan_targets",
     "record_imitator_run",
     "route",
     "run",
 ]
-
-#: The colours the imitator's modules see.
-
 
 #: The ways a run can end (``route``).
 ROUTES = ("green carried", "blue brought to green", "not reached")
@@ -82,77 +63,15 @@ class FullPlanningConfig:
     """Shrink for tests: 2 runs, a 1-hour cap."""
     runs: int = 10
     """Imitator runs (CH §4.4: 10)."""
-    t0: float = T0
-    """Initial operator timeout, simulated seconds (spec §7)."""
-    rho: float = RHO
-    """Timeout factor per newly true effect (spec §7)."""
     max_time: float = MAX_TIME
     """A run gives up after this many simulated seconds."""
-    effectors: str = "all"
-    """Which primitives each module drives (``execution.EFFECTORS``): ``all`` is CH's;
-    ``observed``, beyond the paper, lets a module work the gripper only as its segment's
-    demonstrator did, so that a go-to step cannot pick up or drop what it meets;
-    ``gripper-steps``, beyond the paper, as ``observed`` but a step that worked the
-    gripper may grasp and release, so that a pick-up can open the claw after a miss."""
-    guard: str = "off"
-    """Beyond the paper, as in ``wall-building`` (``execution.GUARDS``): ``off`` (CH),
-    ``gripper``, a step that drops what it must carry ends at once with reward −1, or
-    ``all`` kept conditions."""
-    safe_exploration: bool = False
-    """Beyond the paper, as in ``wall-building``: no random grasp or release while a
-    guarded condition is kept."""
-    beside_improved: bool = True
-    """Also run the improved imitator (``improved``: guard, safe exploration, action
-    priming) on the same runs, and report it beside this one under ``metrics["improved"]``."""
-    beside_ch_plans: bool = True
-    """Also run the imitator that makes CH's plans (``ch_plans``) on the same runs, and
-    report it beside this one under ``metrics["ch_plans"]``."""
-    priming: str = "action"
-    """How a demonstrator's signal primes a module (``execution.PRIMINGS``): ``action``,
-    the primitive the demonstrator was seen taking (spec §6, CH §3.2), or ``point``,
-    every primitive alike (spec §6's first form)."""
-    focus: bool = False
-    """Beyond the paper, as in ``wall-building``: each module reads only the colours its
-    operator's changed effects name (``ObserveOptions(focus=…)``)."""
-    focus_goal: bool = False
-    """Beyond the paper, with ``focus``: each module reads only the colours of its
-    step's goal, the changed effects that came true last (``ObserveOptions(focus_goal=…)``)."""
-    gamma: float = GAMMA
-    """The modules' discount per decision (CH §4.2: 0.8)."""
-    alpha: float = ALPHA
-    """The modules' step size (CH §4.2: 0.15)."""
-    reflex: bool = False
-    """Beyond the paper, as in ``wall-building``: the back-off reflex after a stalled
-    forward primitive (``execution.reflex``)."""
-    gripper_final: bool = False
-    """Beyond the paper, as in ``wall-building``: a step's gripper change ends it, as a
-    failure unless its effects hold (``execute_step``)."""
-    greedy_for: float = 0.0
-    """Beyond the paper, as in ``wall-building``: seconds of each attempt in which the
-    module chooses greedily before it explores (``StepRules.greedy_for``)."""
-    front_sides: bool = False
-    """Beyond the paper, as in ``wall-building``: the modules also read on which side of
-    "dead ahead" an object in front lies (``ColourSensor(sides=True)``)."""
-    reach: bool = False
-    """Beyond the paper: the imitator perceives which objects are within the claw's
-    reach, so close that a block set down from the claw would stand with them: as an
-    input of its modules (``ColourSensor(reach=True)``) and, while it holds a block, as
-    conditions ``Reach-X`` (``perception.reach_conditions``). Go-Blue then learns from
-    the demonstrator to carry green up to blue, not just to Near-Blue."""
-    gripper_replay: int = 0
-    """Beyond the paper: replay passes for each segment whose demonstrator worked the
-    gripper (``ObserveOptions(gripper_replay=…)``); 0 is CH's priming alone."""
-    hand_empty: bool = False
-    """Beyond the paper: the imitator also perceives ``Hand-Empty``
-    (``perception.conditions_with_hand``), so that its operators learn whether a step
-    needs an empty gripper; CH's imitator knows Figure 6's conditions only."""
-    negative_preconditions: bool = False
-    """Beyond the paper: each operator also needs false what the step before it in its
-    demonstration made false (``ObserveOptions(negative_preconditions=…)``), so that Drop-Red
-    needs red taken away from green first, and Pull-Away is planned to do it."""
-    undo_wrong_grasp: bool = False
-    """Beyond the paper: a grasp that takes an object the step is not meant to hold is
-    undone at once by a release (``StepRules.undo_wrong_grasp``)."""
+    recipe: str = "faithful"
+    """The imitator judged against the paper (``execution.recipes.RECIPES``; CH's)."""
+    beside: tuple[str, ...] = ("improved", "ch-plans")
+    """Recipes also run on the same runs, each reported under ``metrics[name]``."""
+    changes: tuple[str, ...] = ()
+    """``PART.FIELD=VALUE`` changes made to every recipe the run runs
+    (``recipes.Recipe``), e.g. ``timing.t0=300``."""
 
     @property
     def n_runs(self) -> int:
@@ -167,73 +86,26 @@ class FullPlanningConfig:
             max_time=min(self.max_time, 3600.0) if self.quick else self.max_time,
         )
 
-    def rules(self) -> StepRules:
-        """What runs around each step's module under these settings (all off: CH)."""
-        return StepRules(
-            guard=GUARDS[self.guard],
-            safe_exploration=self.safe_exploration,
-            reflex=self.reflex,
-            gripper_final=self.gripper_final,
-            greedy_for=self.greedy_for,
-            undo_wrong_grasp=self.undo_wrong_grasp,
-        )
+    def recipes(self) -> dict[str, Recipe]:
+        """The recipes this config runs, the judged one first, each with ``changes``.
 
-
-def improved(config: FullPlanningConfig) -> FullPlanningConfig:
-    """``config`` with the improved imitator, measured beside CH's.
-
-    The measurements are in docs/decisions/execution-trials.md.
-
-    The gripper's load guarded (``guard="gripper"``), no random grasp or release
-    while carrying (``safe_exploration``) and each module primed for the primitive the
-    demonstrator was seen taking (``priming="action"``), as in the improved wall builder.
-    """
-    return dataclasses.replace(config, guard="gripper", safe_exploration=True, priming="action")
+        Raises:
+            ConfigError: for an unknown recipe, one made for another task, or a bad change.
+        """
+        out: dict[str, Recipe] = {}
+        for name in (self.recipe, *self.beside):
+            recipe = recipe_named(name, self.changes)
+            if recipe.task != "full-planning":
+                raise ConfigError(
+                    f"full-planning: recipe {name!r} is made for {recipe.task}, not full-planning"
+                )
+            out.setdefault(name, recipe)
+        return out
 
 
 def _figure6_only(names: frozenset[str]) -> frozenset[str]:
     beyond = (NOT_PREFIX, REACH_PREFIX)
     return frozenset(c for c in names if c != HAND_EMPTY and not c.startswith(beyond))
-
-
-#: ``ch_plans``'s timeout: every attempt gets this long, however many effects come true.
-CH_PLANS_T0 = 2400.0
-
-
-def ch_plans(config: FullPlanningConfig) -> FullPlanningConfig:
-    """``config`` with the imitator that makes CH's sequence of plans.
-
-    The measurements are in docs/decisions/execution-trials.md.
-
-    The improved imitator's three parts (``improved``), and eight more, all beyond the
-    paper: the imitator perceives ``Hand-Empty``; a module works the gripper only in a
-    step whose demonstrator did, both ways there (``effectors="gripper-steps"``);
-    operators need false what the step before them made false
-    (``negative_preconditions``), so that Pull-Away is planned and red is set down away
-    from green; a wrong grasp is undone; the imitator perceives the claw's reach
-    (``reach``), so that Go-Blue carries green up to blue; the steps that work the
-    gripper are replayed 10 passes (``gripper_replay``), so that Pickup-Green has learnt
-    a grasp before its first attempt; a stalled forward move is followed by the back-off
-    reflex (``reflex``), so that a module pressed against a wall with its target behind
-    it gets free; and every attempt has ``CH_PLANS_T0`` (2400 s) whatever comes true
-    (``rho=1``). Plan 3 succeeds only if Pickup-Green, Go-Blue and Drop-Green, none of
-    them practised before, each succeed at their first attempt; spec §7's shrinking
-    timeout (ρ = 0.5: a seven-effect Go-Red has 9.4 s) ends most of those attempts
-    first. The cost is the two timeouts CH's sequence needs to run out, Op0's in plan 1
-    and Op8's in plan 2: 2400 s each.
-    """
-    return dataclasses.replace(
-        improved(config),
-        hand_empty=True,
-        effectors="gripper-steps",
-        t0=CH_PLANS_T0,
-        rho=1.0,
-        negative_preconditions=True,
-        undo_wrong_grasp=True,
-        reach=True,
-        gripper_replay=10,
-        reflex=True,
-    )
 
 
 def figure7_rows(observed_ops: Any, sources: dict[str, tuple[str, str]]) -> list[dict[str, Any]]:
@@ -288,46 +160,18 @@ def plan_targets(
 
 def _check(config: FullPlanningConfig) -> None:
     check_imitator_settings("full-planning", config)
-    check_step_options(
-        "full-planning",
-        config.guard,
-        config.effectors,
-        config.priming,
-        config.gamma,
-        config.alpha,
-    )
-    if config.focus_goal and not config.focus:
-        raise ConfigError("full-planning: focus_goal narrows the focus; it needs focus=true")
+    config.recipes()
 
 
-def _perceive(config: FullPlanningConfig) -> Perceive:
-    base = conditions_with_hand if config.hand_empty else conditions
-    if not config.reach:
-        return base
-
-    def with_reach(world: World, robot: int) -> frozenset[str]:
-        return base(world, robot) | reach_conditions(world, robot)
-
-    return with_reach
-
-
-def _observe(config: FullPlanningConfig, traces: list[Trace], seed: int) -> Observed:
-    """The operators and primed modules from both demonstrations under ``config``."""
+def _observe(recipe: Recipe, traces: list[Trace], seed: int) -> Observed:
+    """The operators and primed modules from both demonstrations under ``recipe``."""
+    beyond = recipe.sensors.hand_empty or recipe.sensors.reach
     return observe(
         traces,
-        ColourSensor(COLOURS, sides=config.front_sides, reach=config.reach),
+        recipe.sensor(),
         seed=seed,
-        perceive=_perceive(config) if config.hand_empty or config.reach else None,
-        options=ObserveOptions(
-            effectors=config.effectors,
-            priming=config.priming,
-            focus=config.focus,
-            focus_goal=config.focus_goal,
-            gamma=config.gamma,
-            alpha=config.alpha,
-            negative_preconditions=config.negative_preconditions,
-            gripper_replay=config.gripper_replay,
-        ),
+        perceive=recipe.perceive() if beyond else None,
+        options=recipe.observe,
     )
 
 
@@ -336,10 +180,10 @@ def _demonstrations(seed: int) -> list[Trace]:
 
 
 def _imitator_and_scene(
-    config: FullPlanningConfig, traces: list[Trace], k: int
+    config: FullPlanningConfig, recipe: Recipe, traces: list[Trace], k: int
 ) -> tuple[Imitator, WorldConfig, int]:
     """Run k's imitator (its modules primed by both demonstrations) and blocked scene."""
-    observed = _observe(config, traces, config.seed * 1000 + k)
+    observed = _observe(recipe, traces, config.seed * 1000 + k)
     rng = np.random.default_rng(np.random.SeedSequence([config.seed, 44, k]))
     scene = ch_demo2_scene(rng)
     world_seed = int(rng.integers(2**63 - 1))
@@ -347,20 +191,19 @@ def _imitator_and_scene(
     imitator = Imitator(
         observed,
         GOAL,
-        t0=config.t0,
-        rho=config.rho,
+        timing=recipe.timing,
         max_time=cap,
-        perceive=_perceive(config),
-        rules=config.rules(),
+        perceive=recipe.perceive(),
+        rules=recipe.rules,
     )
     return imitator, scene, world_seed
 
 
 def _run_once(
-    config: FullPlanningConfig, traces: list[Trace], k: int
+    config: FullPlanningConfig, recipe: Recipe, traces: list[Trace], k: int
 ) -> tuple[ImitatorOutcome, dict[str, Any]]:
     """Run k's outcome, and what it did with the objects: held green, how far each moved."""
-    imitator, scene, world_seed = _imitator_and_scene(config, traces, k)
+    imitator, scene, world_seed = _imitator_and_scene(config, recipe, traces, k)
     world = World(scene, seed=world_seed)
     green = next(j for j, o in enumerate(scene.objects) if o.colour is Colour.GREEN)
     held_green = False
@@ -390,7 +233,7 @@ def route(success: bool, held_green: bool) -> str:
 
 
 def record_imitator_run(config: FullPlanningConfig, k: int = 0) -> tuple[ImitatorOutcome, Trace]:
-    """Run k of ``full-planning`` with every frame kept: its outcome and its Trace.
+    """Run k of ``full-planning``'s judged recipe with every frame kept: outcome and Trace.
 
     The run is the experiment's own run k (same demonstrations, scene and seeds), so
     ``save_run`` on the result lets ``vicarious show`` draw it with its event log.
@@ -398,18 +241,20 @@ def record_imitator_run(config: FullPlanningConfig, k: int = 0) -> tuple[Imitato
     _check(config)
     if k < 0:
         raise ConfigError(f"full-planning: run index must be ≥ 0, got {k}")
-    imitator, scene, world_seed = _imitator_and_scene(config, _demonstrations(config.seed), k)
+    recipe = config.recipes()[config.recipe]
+    traces = _demonstrations(config.seed)
+    imitator, scene, world_seed = _imitator_and_scene(config, recipe, traces, k)
     world = RecordingWorld(scene, world_seed, robot=imitator.robot)
     return record_run(imitator, world, f"full-planning run {k}")
 
 
 def _run_records(
-    config: FullPlanningConfig, traces: list[Trace], condition: str
+    config: FullPlanningConfig, recipe: Recipe, traces: list[Trace]
 ) -> list[dict[str, Any]]:
-    """One record per run of the imitator ``config`` describes, labelled ``condition``."""
+    """One record per run of ``recipe``, labelled with its name."""
     records: list[dict[str, Any]] = []
     for k in range(config.n_runs):
-        out, handled = _run_once(config, traces, k)
+        out, handled = _run_once(config, recipe, traces, k)
         deletions = out.log.of("effect-deleted")
         first_deletion = (
             (deletions[0].detail["operator"], tuple(deletions[0].detail["effects"]))
@@ -423,7 +268,7 @@ def _run_records(
         ]
         records.append(
             {
-                "condition": condition,
+                "condition": recipe.name,
                 "seed": k,
                 "success": out.success,
                 "time_s": out.time,
@@ -454,14 +299,15 @@ def _outcomes(records: list[dict[str, Any]], stats_rng: np.random.Generator) -> 
 def run(config: FullPlanningConfig) -> ExperimentResult:
     """Observe both demonstrators, then run the imitator ``n_runs`` times in the blocked scene.
 
-    With ``beside_improved`` the improved imitator (``improved``) runs the same runs
-    too, reported under ``metrics["improved"]``; with ``beside_ch_plans`` the imitator
-    that makes CH's plans (``ch_plans``), under ``metrics["ch_plans"]``.
+    The judged recipe's metrics are at the top; each recipe ``beside`` runs the same
+    runs too, reported under ``metrics[name]``.
     """
     _check(config)
+    recipes = config.recipes()
+    judged = recipes.pop(config.recipe)
     traces = _demonstrations(config.seed)
-    observed = _observe(config, traces, config.seed)
-    records = _run_records(config, traces, "imitator")
+    observed = _observe(judged, traces, config.seed)
+    records = _run_records(config, judged, traces)
     rows = figure7_rows(observed.operators, observed.sources)
     metrics: dict[str, Any] = {
         "operators": rows,
@@ -469,16 +315,11 @@ def run(config: FullPlanningConfig) -> ExperimentResult:
         **_outcomes(records, np.random.default_rng(np.random.SeedSequence([config.seed, 45]))),
         "first_run_plans": records[0]["plans"] if records else [],
     }
-    if config.beside_improved and improved(config) != config:
-        better = _run_records(improved(config), traces, "improved")
-        rng = np.random.default_rng(np.random.SeedSequence([config.seed, 46]))
-        metrics["improved"] = _outcomes(better, rng)
-        records += better
-    if config.beside_ch_plans and ch_plans(config) != config:
-        planned = _run_records(ch_plans(config), traces, "ch-plans")
-        rng = np.random.default_rng(np.random.SeedSequence([config.seed, 47]))
-        metrics["ch_plans"] = _outcomes(planned, rng)
-        records += planned
+    for i, (name, recipe) in enumerate(recipes.items()):
+        beside = _run_records(config, recipe, traces)
+        rng = np.random.default_rng(np.random.SeedSequence([config.seed, 46 + i]))
+        metrics[name] = _outcomes(beside, rng)
+        records += beside
     paper = {
         "figure7": [
             {"operator": name, "step": step, "preconditions": list(pre), "effects": list(eff)}
@@ -503,7 +344,7 @@ def run(config: FullPlanningConfig) -> ExperimentResult:
 #: CH §4.4: the imitator's mean time to the goal over its 10 runs.
 PAPER_TIME_S = 3496.3
 #: The imitators of the figure, in order, by their records' condition and a label.
-_DRAWN = (("imitator", "CH's imitator"), ("improved", "improved"), ("ch-plans", "makes CH's plans"))
+_DRAWN = (("faithful", "CH's imitator"), ("improved", "improved"), ("ch-plans", "makes CH's plans"))
 
 
 def _figure(records: list[dict[str, Any]], paper_time: float) -> Callable[[str], None]:
@@ -587,8 +428,8 @@ def _full_rows(doc: Doc) -> list[Row]:
             )
         )
     beside = (
-        ("improved", "improved imitator (guard, safe exploration, action priming)", False),
-        ("ch_plans", "imitator that makes CH's plans", True),
+        ("improved", "improved imitator (guard, safe exploration)", False),
+        ("ch-plans", "imitator that makes CH's plans", True),
     )
     for key, label, with_targets in beside:
         other = m.get(key)
@@ -633,7 +474,7 @@ def _full_verdict(doc: Doc) -> Verdict:
         if routes is None
         else f", {routes['blue brought to green']} of them by bringing blue to the blocked green"
     )
-    planned = m.get("ch_plans")
+    planned = m.get("ch-plans")
     beside = ""
     if planned is not None:
         held = sum(v >= 0.8 * planned["runs"] for v in planned["plan_targets_met"].values())

@@ -10,20 +10,17 @@ Each run k builds in one scene: the demonstrator builds the whole wall there, an
 imitator condition builds it there from scratch after watching the same one-cycle
 demonstration (recorded in a scene of its own). Conditions:
 
-- ``faithful``: CH's imitator — priming at the demonstrator's signals only (spec §6);
-- ``improved``: beyond the paper, vicarious replay of the demonstrator's inferred
-  primitives, similarity shaping, guarding the conditions a step must keep, priming
-  the primitive the demonstrator was seen taking, and modules that read only the
-  objects their step changes (``IMPROVED``), compared beside it;
-- ``demonstrator-primitives`` (beside, diagnostic): the demonstrator's own policy held
-  to the imitator's motor primitives (``primitive_bound``), which tells the time the
+- ``faithful-wall``: CH's imitator (recipe ``faithful-wall``, ``execution.recipes``);
+- ``improved-wall``: ours, beyond the paper, measured beside it (recipe ``improved-wall``);
+- beside them (``BESIDE``): ours reading the nearest block alone, after two watched
+  cycles, both; and ``demonstrator-primitives``, the demonstrator's own policy held to
+  the imitator's motor primitives (``primitive_bound``), which tells the time the
   primitives cost from the time the imitator's learning costs.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Self
@@ -35,29 +32,22 @@ from vicarious.behaviours import run_demonstration, wall_builder
 from vicarious.demonstration import RecordingWorld, Trace, record
 from vicarious.errors import ConfigError
 from vicarious.execution import (
-    GUARDS,
     MAX_TIME,
-    RHO,
-    SUCCESS_TESTS,
-    T0,
     ImitatorOutcome,
     Observed,
-    ObserveOptions,
     SequenceImitator,
-    StepRules,
-    WallSensor,
     observe,
     record_run,
     segments_of,
 )
 from vicarious.execution.primitive_bound import PrimitiveDemonstrator
-from vicarious.execution.settings import check_imitator_settings, check_step_options
+from vicarious.execution.recipes import RECIPES, Recipe, ablate, parse_change
+from vicarious.execution.settings import check_imitator_settings
 from vicarious.perception import (
     wall_complete,
     wall_condition_vocabulary,
     wall_conditions,
 )
-from vicarious.reactive import ALPHA, GAMMA
 from vicarious.runner.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.runner.judging import Doc, Row, Verdict, level_of, stat_row
 from vicarious.runner.stats import summarise
@@ -72,13 +62,12 @@ from vicarious.world import (
 from vicarious.world import constants as WC
 
 __all__ = [
+    "ABLATED",
     "ABLATIONS",
+    "BESIDE",
     "CONDITIONS",
-    "IMPROVED",
-    "NEAREST_CONDITION",
-    "PRIMITIVES_CONDITION",
     "WallBuildingConfig",
-    "WallOptions",
+    "WallCondition",
     "build_scene",
     "collect",
     "imitator_for",
@@ -98,169 +87,92 @@ PAPER_IMITATOR_S = 1596.9
 
 
 @dataclass(frozen=True)
-class WallOptions:
-    """How the imitator learns its steps (all off: CH's imitator)."""
+class WallCondition:
+    """Who builds the wall in a condition, and how.
 
-    replay: int = 0
-    """Passes of vicarious replay of each demonstrated step (``observe``)."""
-    cross_replay: int = 0
-    """With ``focus``, passes of each approach step's module on its siblings' segments
-    ("go to a block" and "move to the end of the wall", ``ObserveOptions(cross_replay=…)``)."""
-    shaping: float = 0.0
-    """Similarity shaping toward the demonstrator's input at its +1 (``WatkinsQLambda``)."""
-    success: str = "effects"
-    """What a step waits for (``success_test``): all its ``effects``, its ``changes`` or
-    its ``goal`` (the changes that came true last)."""
-    safe_exploration: bool = False
-    """No random grasp or release while carrying (``execute_step``)."""
-    guard: str = "off"
-    """Guarded conditions (``execute_step``): ``off``, ``gripper`` (what it holds) or ``all``."""
-    effectors: str = "all"
-    """Which primitives each module drives (``observe``): ``all`` or the ``observed`` ones."""
-    priming: str = "action"
-    """How a signal primes a module (``observe``): the primitive the demonstrator was
-    seen taking (``action``, spec §6) or every primitive alike (``point``)."""
-    focus: bool = False
-    """Each module reads only the objects its step changes (``ObserveOptions(focus=…)``)."""
-    focus_goal: bool = False
-    """With ``focus``, each module reads only the objects of its step's goal, the
-    changed effects that came true last (``ObserveOptions(focus_goal=…)``)."""
-    gamma: float = GAMMA
-    """The modules' discount per decision (CH §4.2: 0.8)."""
-    alpha: float = ALPHA
-    """The modules' step size (CH §4.2: 0.15)."""
-    reflex: bool = False
-    """The back-off reflex after a stalled forward primitive (``execution.reflex``)."""
-    gripper_final: bool = False
-    """A step's gripper change ends it, as a failure unless its effects hold (``execute_step``)."""
-    front_sides: bool = False
-    """The modules also read on which side of "dead ahead" an object in front lies
-    (``WallSensor(sides=True)``, ``execution.inputs.SIDE_PARTS``)."""
-    nearest_block: bool = False
-    """The modules read the nearest loose block alone instead of every loose block
-    (``WallSensor(nearest=True)``): far faster walls, but fewer finished after one
-    watched cycle (docs/decisions/execution-trials.md), so not part of ``IMPROVED``."""
-    greedy_for: float = 0.0
-    """Seconds of each attempt in which the module chooses greedily before it explores
-    (``StepRules.greedy_for``; 0: CH, exploring throughout)."""
+    Attributes:
+        name: The condition's name in the records, metrics and report.
+        recipe: The imitator's recipe (``execution.recipes``); None for a demonstrator.
+        watched: Cycles the imitator watches (CH §4.3: one). Beyond the paper, more:
+            the same step seen in each cycle makes one operator of what all its
+            instances share and one module primed on all of them
+            (``ObserveOptions(merge_every=…)``).
+        primitives: For a demonstrator: its own policy held to the imitator's motor
+            primitives (``PrimitiveDemonstrator``), which tells the time the primitives
+            cost from the time the imitator's learning costs.
+    """
+
+    name: str
+    recipe: Recipe | None = None
     watched: int = 1
-    """Cycles watched (CH §4.3: one). Beyond the paper, more: the same step seen in
-    each cycle makes one operator of what all its instances share and one module
-    primed on all of them (``ObserveOptions(merge_every=…)``)."""
-
-    def rules(self) -> StepRules:
-        """What runs around each step's module: these options, and drive primitives
-        stopped as soon as the step's effects hold (a 4 cm move overshoots a slot)."""
-        return StepRules(
-            stop_early=True,
-            guard=GUARDS[self.guard],
-            safe_exploration=self.safe_exploration,
-            reflex=self.reflex,
-            gripper_final=self.gripper_final,
-            greedy_for=self.greedy_for,
-        )
+    primitives: bool = False
 
     def __post_init__(self) -> None:
-        check_step_options(
-            "wall-building", self.guard, self.effectors, self.priming, self.gamma, self.alpha
-        )
-        if self.success not in SUCCESS_TESTS:
-            raise ConfigError(f"wall-building: success must be one of {SUCCESS_TESTS}")
-        if self.focus_goal and not self.focus:
-            raise ConfigError("wall-building: focus_goal narrows the focus; it needs focus=true")
-        if self.replay < 0 or self.cross_replay < 0 or not self.shaping >= 0:
-            raise ConfigError(
-                f"wall-building: replay, cross_replay and shaping must be ≥ 0, got {self}"
-            )
-        if self.cross_replay and not self.focus:
-            raise ConfigError(
-                "wall-building: cross_replay reads each step's target with its own focused "
-                "sensor; it needs focus=true"
-            )
-        if not 0.0 <= self.greedy_for < math.inf:
-            raise ConfigError(
-                f"wall-building: greedy_for must be a finite number ≥ 0, got {self.greedy_for!r}"
-            )
         if not 1 <= self.watched <= WALL_LENGTH:
             raise ConfigError(
-                f"wall-building: watched must be 1-{WALL_LENGTH} cycles, got {self.watched}"
+                f"wall-building: {self.name} watches 1-{WALL_LENGTH} cycles, not {self.watched}"
             )
 
 
-#: The improved imitator (our choice, measured beside the faithful one): 10 replay
-#: passes, shaping 1.0, steps waiting for the effects they change, the gripper's load
-#: guarded, no random grasp or release while carrying (chosen on runs of root seed
-#: 100), each module primed for the primitive the demonstrator was seen taking (added
-#: later: as many walls over root seeds 0, 100 and 200, in about half the time), and
-#: each module focused on the objects its step changes (chosen on root seeds 0-900 and
-#: checked on 1000-1400: as many walls, in about half the time), and last the back-off
-#: reflex with half CH's step size (chosen on root seeds 0-400 and checked on 500-1400:
-#: as many walls or more, in about half the time again), the gripper's change final
-#: (the same walls, the median time a few per cent lower on every set of seeds), and
-#: a discount of 0.95 instead of CH's 0.8 (chosen on root seeds 0-400 and checked
-#: on 500-1400: one wall more of 300, the median time lower on every set of seeds), and
-#: the front's sides as inputs (chosen on root seeds 0-1400 and checked on
-#: 1500-1900: the median time lower in 7 of 8 sets of seeds and watched cycles, three
-#: walls fewer of 400), then the first 10 s of each attempt greedy (chosen on
-#: root seeds 0-4900 in steps of 100 with one and two watched cycles and the nearest
-#: block alone: more or as many walls, the mean 8-23 % lower; checked on 5000-9900),
-#: and last each step's goal, waited for and read instead of all its changes (chosen
-#: on root seeds 0-4900 in steps of 100 with one and two watched cycles: after one,
-#: 498 walls of 500 against 449 in half the time; checked on 5000-9900), then each
-#: approach step also replayed 5 passes on the other's segment (chosen on root seeds
-#: 0-4900 in steps of 100: after one watched cycle the mean 22 % lower, 18 % with the
-#: nearest block alone, after two about the same; checked on 5000-9900).
-IMPROVED = WallOptions(
-    replay=10,
-    cross_replay=5,
-    shaping=1.0,
-    success="goal",
-    guard="gripper",
-    safe_exploration=True,
-    priming="action",
-    focus=True,
-    reflex=True,
-    alpha=ALPHA / 2,
-    gripper_final=True,
-    gamma=0.95,
-    front_sides=True,
-    greedy_for=10.0,
-    focus_goal=True,
+_IMPROVED = RECIPES["improved-wall"]
+_NEAREST = {"sensors.nearest": True}
+#: The conditions every run has: the demonstrator, CH's imitator and ours.
+CONDITIONS = (
+    WallCondition("demonstrator"),
+    WallCondition("faithful-wall", RECIPES["faithful-wall"]),
+    WallCondition("improved-wall", _IMPROVED),
 )
-#: The improved imitator reading the nearest loose block alone after one watched cycle
-#: (``WallBuildingConfig.nearest_beside``).
-NEAREST_CONDITION = "improved-nearest"
-#: The demonstrator held to the imitator's primitives (``WallBuildingConfig.primitives_beside``).
-PRIMITIVES_CONDITION = "demonstrator-primitives"
-#: The conditions: who builds the wall, and how (None: a demonstrator).
-CONDITIONS: dict[str, WallOptions | None] = {
-    "demonstrator": None,
-    "faithful": WallOptions(),
-    "improved": IMPROVED,
+#: Conditions beside them (``WallBuildingConfig.beside``): the improved imitator
+#: reading the nearest loose block alone (far faster walls, but fewer finished after
+#: one watched cycle: docs/decisions/execution-trials.md), after two watched cycles,
+#: both, and the demonstrator held to the imitator's primitives.
+BESIDE = {
+    c.name: c
+    for c in (
+        WallCondition(
+            "improved-wall-nearest", _IMPROVED.changed(_NEAREST, "improved-wall-nearest")
+        ),
+        WallCondition("improved-wall-watched-2", _IMPROVED, watched=2),
+        WallCondition(
+            "improved-wall-watched-2-nearest",
+            _IMPROVED.changed(_NEAREST, "improved-wall-watched-2-nearest"),
+            watched=2,
+        ),
+        WallCondition("demonstrator-primitives", primitives=True),
+    )
 }
-#: With ``ablation``: the improved imitator with one part taken out at a time (the
-#: guard goes with safe exploration, which works through it, and the goal focus with
-#: the focus it narrows).
-ABLATIONS: dict[str, WallOptions] = {
-    "improved-point-priming": dataclasses.replace(IMPROVED, priming="point"),
-    "improved-no-replay": dataclasses.replace(IMPROVED, replay=0, cross_replay=0),
-    "improved-no-cross-replay": dataclasses.replace(IMPROVED, cross_replay=0),
-    "improved-no-shaping": dataclasses.replace(IMPROVED, shaping=0.0),
-    "improved-all-effects": dataclasses.replace(IMPROVED, success="effects"),
-    "improved-changes-test": dataclasses.replace(IMPROVED, success="changes"),
-    "improved-changes-focus": dataclasses.replace(IMPROVED, focus_goal=False),
-    "improved-no-safe-exploration": dataclasses.replace(IMPROVED, safe_exploration=False),
-    "improved-no-guard": dataclasses.replace(IMPROVED, guard="off", safe_exploration=False),
-    "improved-no-focus": dataclasses.replace(
-        IMPROVED, focus=False, focus_goal=False, cross_replay=0
+#: The improved imitator's parts that ``ablation`` puts back as CH has them, one at a
+#: time (``recipes.ablate``; a guard goes with safe exploration, the focus with its
+#: goal focus and replay across siblings).
+ABLATED = (
+    "observe.replay",
+    "observe.cross_replay",
+    "observe.shaping",
+    "rules.success",
+    "observe.focus_goal",
+    "rules.safe_exploration",
+    "rules.guard",
+    "observe.focus",
+    "rules.reflex",
+    "observe.alpha",
+    "rules.gripper_final",
+    "observe.gamma",
+    "sensors.sides",
+    "rules.greedy_for",
+)
+#: With ``ablation``: each part of ``ABLATED`` put back, and two variations: every
+#: primitive primed alike (spec §6's first form) and the changes waited for.
+ABLATIONS = (
+    WallCondition(
+        "improved-wall-point-priming",
+        _IMPROVED.changed({"observe.priming": "point"}, "improved-wall-point-priming"),
     ),
-    "improved-no-reflex": dataclasses.replace(IMPROVED, reflex=False),
-    "improved-ch-alpha": dataclasses.replace(IMPROVED, alpha=ALPHA),
-    "improved-gripper-not-final": dataclasses.replace(IMPROVED, gripper_final=False),
-    "improved-ch-gamma": dataclasses.replace(IMPROVED, gamma=GAMMA),
-    "improved-no-front-sides": dataclasses.replace(IMPROVED, front_sides=False),
-    "improved-explore-throughout": dataclasses.replace(IMPROVED, greedy_for=0.0),
-}
+    WallCondition(
+        "improved-wall-changes-test",
+        _IMPROVED.changed({"rules.success": "changes"}, "improved-wall-changes-test"),
+    ),
+    *(WallCondition(r.name, r) for r in (ablate(_IMPROVED, field) for field in ABLATED)),
+)
 
 
 @dataclass(frozen=True)
@@ -273,40 +185,30 @@ class WallBuildingConfig:
     """Shrink for tests: 1 run, a 1-hour cap."""
     runs: int = 10
     """Runs per condition (CH §4.3: 10)."""
-    t0: float = T0
-    """Initial step timeout, simulated seconds (spec §7)."""
-    rho: float = RHO
-    """Timeout factor per newly true effect (spec §7)."""
     max_time: float = MAX_TIME
     """An imitator gives up after this many simulated seconds."""
+    changes: tuple[str, ...] = ()
+    """``PART.FIELD=VALUE`` changes made to every imitator's recipe (``recipes.Recipe``),
+    e.g. ``timing.t0=300``."""
+    beside: tuple[str, ...] = tuple(BESIDE)
+    """Conditions run beside the demonstrator, CH's imitator and ours (``BESIDE``)."""
     ablation: bool = False
-    """Also run the improved imitator with each of its parts taken out (``ABLATIONS``)."""
-    watched_beside: int = 2
-    """Also run the improved imitator after watching this many cycles instead of one
-    (``WallOptions.watched``), as condition ``improved-watched-N``; 1 or 0: not."""
-    nearest_beside: bool = True
-    """Also run the improved imitator reading the nearest loose block alone
-    (``WallOptions.nearest_block``), as ``improved-nearest``, and with
-    ``watched_beside`` the same after N watched cycles, as ``improved-watched-N-nearest``."""
-    primitives_beside: bool = True
-    """Also run the demonstrator held to the imitator's motor primitives
-    (``PrimitiveDemonstrator``), as ``demonstrator-primitives``."""
+    """Also run the improved imitator with each of its parts put back as CH has it
+    (``ABLATIONS``)."""
 
     @property
-    def conditions(self) -> dict[str, WallOptions | None]:
-        """The conditions this config runs, in order."""
-        out: dict[str, WallOptions | None] = dict(CONDITIONS)
-        if self.nearest_beside:
-            out[NEAREST_CONDITION] = dataclasses.replace(IMPROVED, nearest_block=True)
-        if self.watched_beside > 1:
-            watched = dataclasses.replace(IMPROVED, watched=self.watched_beside)
-            out[f"improved-watched-{self.watched_beside}"] = watched
-            if self.nearest_beside:
-                nearest = dataclasses.replace(watched, nearest_block=True)
-                out[f"improved-watched-{self.watched_beside}-nearest"] = nearest
-        if self.primitives_beside:
-            out[PRIMITIVES_CONDITION] = None
-        return {**out, **ABLATIONS} if self.ablation else out
+    def conditions(self) -> dict[str, WallCondition]:
+        """The conditions this config runs, in order, each recipe with ``changes``."""
+        chosen = [*CONDITIONS, *(BESIDE[name] for name in self.beside)]
+        if self.ablation:
+            chosen += ABLATIONS
+        changes = dict(parse_change(c, "wall-building") for c in self.changes)
+        return {
+            c.name: c
+            if c.recipe is None
+            else dataclasses.replace(c, recipe=c.recipe.changed(changes))
+            for c in chosen
+        }
 
     @property
     def n_runs(self) -> int:
@@ -325,10 +227,10 @@ class WallBuildingConfig:
 
 def _check(config: WallBuildingConfig) -> None:
     check_imitator_settings("wall-building", config)
-    if not 0 <= config.watched_beside <= WALL_LENGTH:
-        raise ConfigError(
-            f"wall-building: watched_beside must be 0-{WALL_LENGTH}, got {config.watched_beside}"
-        )
+    unknown = [name for name in config.beside if name not in BESIDE]
+    if unknown:
+        raise ConfigError(f"wall-building: beside names {unknown}; known: {list(BESIDE)}")
+    config.conditions  # noqa: B018 - the recipes' changes check themselves
 
 
 def _seeded(config: WallBuildingConfig, purpose: int, k: int) -> tuple[WorldConfig, int]:
@@ -352,58 +254,43 @@ def build_scene(config: WallBuildingConfig, k: int) -> tuple[WorldConfig, int]:
     return _seeded(config, 62, k)
 
 
-def learn_from(trace: Trace, options: WallOptions, seed: int) -> Observed:
-    """The imitator's operators and modules from the watched cycles (``options.watched``)."""
-    steps, rest = divmod(len(segments_of(trace)), options.watched)
+def learn_from(trace: Trace, recipe: Recipe, seed: int, watched: int = 1) -> Observed:
+    """The imitator's operators and modules from ``watched`` cycles in ``trace``."""
+    steps, rest = divmod(len(segments_of(trace)), watched)
     if rest:
         raise ConfigError(
             f"wall-building: the demonstration shows {len(segments_of(trace))} steps, not "
-            f"{options.watched} whole cycles"
+            f"{watched} whole cycles"
         )
+    merge = steps if watched > 1 else 0
     return observe(
         [trace],
-        WallSensor(sides=options.front_sides, nearest=options.nearest_block),
+        recipe.sensor(),
         seed,
-        perceive=wall_conditions,
-        options=ObserveOptions(
-            replay=options.replay,
-            cross_replay=options.cross_replay,
-            shaping=options.shaping,
-            effectors=options.effectors,
-            priming=options.priming,
-            merge_every=steps if options.watched > 1 else 0,
-            focus=options.focus,
-            focus_goal=options.focus_goal,
-            gamma=options.gamma,
-            alpha=options.alpha,
-        ),
+        perceive=recipe.perceive(),
+        options=dataclasses.replace(recipe.observe, merge_every=merge),
     )
 
 
-def imitator_for(
-    config: WallBuildingConfig,
-    k: int,
-    options: WallOptions,
-    watch: Callable[[World, SequenceImitator], None] | None = None,
-) -> SequenceImitator:
-    """Run k's imitator with ``options``, its modules primed by run k's watched cycle."""
+def imitator_for(config: WallBuildingConfig, k: int, condition: WallCondition) -> SequenceImitator:
+    """Run k's imitator of ``condition``, its modules primed by run k's watched cycles."""
+    recipe = condition.recipe
+    if recipe is None:
+        raise ConfigError(f"wall-building: {condition.name} is a demonstrator, not an imitator")
     seed = int(np.random.SeedSequence([config.seed, 63, k]).generate_state(1)[0])
-    observed = learn_from(watch_cycles(config, k, options.watched), options, seed)
+    trace = watch_cycles(config, k, condition.watched)
     return SequenceImitator(
-        observed,
+        learn_from(trace, recipe, seed, condition.watched),
         wall_complete,
-        perceive=wall_conditions,
-        t0=config.t0,
-        rho=config.rho,
+        perceive=recipe.perceive(),
+        timing=recipe.timing,
         max_time=config.cap,
-        success=options.success,
-        rules=options.rules(),
-        watch=watch,
+        rules=recipe.rules,
     )
 
 
 def record_wall_run(
-    config: WallBuildingConfig, k: int = 0, condition: str = "faithful"
+    config: WallBuildingConfig, k: int = 0, condition: str | WallCondition = "faithful-wall"
 ) -> tuple[ImitatorOutcome, Trace]:
     """Run k of an imitator condition with every frame kept: its outcome and its Trace.
 
@@ -414,13 +301,13 @@ def record_wall_run(
         ConfigError: for a bad config, a negative run or a condition that is not an imitator.
     """
     _check(config)
-    options = config.conditions.get(condition)
-    if options is None:
-        imitators = [name for name, o in config.conditions.items() if o is not None]
+    chosen = config.conditions.get(condition) if isinstance(condition, str) else condition
+    if chosen is None or chosen.recipe is None:
+        imitators = [name for name, c in config.conditions.items() if c.recipe is not None]
         raise ConfigError(f"wall-building: condition must be one of {imitators}, got {condition!r}")
     if k < 0:
         raise ConfigError(f"wall-building: run index must be ≥ 0, got {k}")
-    imitator = imitator_for(config, k, options)
+    imitator = imitator_for(config, k, chosen)
     scene, world_seed = build_scene(config, k)
     world = RecordingWorld(
         scene,
@@ -429,7 +316,7 @@ def record_wall_run(
         perceive=wall_conditions,
         vocabulary=wall_condition_vocabulary(),
     )
-    return record_run(imitator, world, f"wall-building {condition} run {k}")
+    return record_run(imitator, world, f"wall-building {chosen.name} run {k}")
 
 
 def _blocks(world: World) -> list[list[float]]:
@@ -462,17 +349,15 @@ def run_task(config: WallBuildingConfig, key: TaskKey) -> dict[str, Any]:
     _check(config)
     if key.condition not in config.conditions:
         raise ConfigError(f"wall-building: unknown condition {key.condition!r}")
-    options = config.conditions[key.condition]
+    condition = config.conditions[key.condition]
     scene, world_seed = build_scene(config, key.seed)
-    if options is None:
+    if condition.recipe is None:
         builder = wall_builder()
-        demonstrator = (
-            PrimitiveDemonstrator(builder) if key.condition == PRIMITIVES_CONDITION else builder
-        )
+        demonstrator = PrimitiveDemonstrator(builder) if condition.primitives else builder
         world, steps = run_demonstration(scene, demonstrator, world_seed, DEMO_MAX_STEPS)
         rec: dict[str, Any] = {"success": wall_complete(world), "time_s": steps * WC.DT}
     else:
-        imitator = imitator_for(config, key.seed, options)
+        imitator = imitator_for(config, key.seed, condition)
         world = World(scene, seed=world_seed)
         rec = _imitator_record(imitator.run(world), imitator)
     return {"condition": key.condition, "seed": key.seed, **rec, "blocks": _blocks(world)}
@@ -502,6 +387,13 @@ def _walls_figure(
         Image.fromarray(compose_panels(panels, captions)).save(path, format="PNG")
 
     return write
+
+
+def _kind(name: str) -> str:
+    """A condition's place in the report: ``main``, ``beside`` or ``ablation``."""
+    if any(c.name == name for c in CONDITIONS):
+        return "main"
+    return "beside" if name in BESIDE else "ablation"
 
 
 def _ratio_same_runs(recs: list[dict[str, Any]], demo: list[dict[str, Any]]) -> float | None:
@@ -543,9 +435,11 @@ def collect(config: WallBuildingConfig, task_records: list[dict[str, Any]]) -> E
         ok = metrics[name]["succeeded"] > 0 and demo_mean > 0
         metrics[name]["ratio_to_demonstrator"] = mean / demo_mean if ok else None
         metrics[name]["ratio_same_runs"] = _ratio_same_runs(by[name], by["demonstrator"])
-        if config.conditions[name] is not None:
+        if config.conditions[name].recipe is not None:
             metrics[name]["cycles_mean"] = float(np.mean([r["cycles"] for r in by[name]]))
-    metrics["operators"] = by["faithful"][0]["operators"] if by["faithful"] else []
+    for name in config.conditions:
+        metrics[name]["kind"] = _kind(name)
+    metrics["operators"] = by["faithful-wall"][0]["operators"] if by["faithful-wall"] else []
     metrics["max_time_s"] = config.cap
     paper = {
         "demonstrator": {"time_s_mean": PAPER_DEMONSTRATOR_S},
@@ -553,7 +447,7 @@ def collect(config: WallBuildingConfig, task_records: list[dict[str, Any]]) -> E
         "ratio": PAPER_IMITATOR_S / PAPER_DEMONSTRATOR_S,
         "runs": 10,
     }
-    first = {name: by[name][0] for name in CONDITIONS if by[name]}
+    first = {c.name: by[c.name][0] for c in CONDITIONS if by[c.name]}
     records = [{k: v for k, v in r.items() if k != "operators"} for r in task_records]
     return ExperimentResult(
         metrics=metrics,
@@ -586,9 +480,10 @@ def _wall_rows(doc: Doc) -> list[Row]:
             f"{m['demonstrator']['succeeded']}/{m['demonstrator']['runs']}",
         ),
     ]
-    for name, label in (("faithful", "imitator (CH)"), ("improved", "imitator, improved")):
+    mains = (("faithful-wall", "imitator (CH)"), ("improved-wall", "imitator, improved"))
+    for name, label in mains:
         c = m[name]
-        faithful = name == "faithful"
+        faithful = name == "faithful-wall"
         rows += [
             Row(
                 f"{label}: walls completed",
@@ -607,9 +502,8 @@ def _wall_rows(doc: Doc) -> list[Row]:
             ),
         ]
     for name, c in m.items():
-        if name.startswith("improved-"):
-            beside = name.startswith("improved-watched-") or name == "improved-nearest"
-            kind = "beside" if beside else "ablation"
+        kind = c.get("kind") if isinstance(c, dict) else None
+        if kind == "ablation" or (kind == "beside" and c.get("cycles_mean") is not None):
             ratio = c.get("ratio_to_demonstrator")
             times = "—" if ratio is None else f"{ratio:.2f}×"
             rows.append(
@@ -638,7 +532,7 @@ def _wall_verdict(doc: Doc) -> Verdict:
     """CH's imitator against the paper: its 10 walls, at most its ratio to the
     demonstrator (1596.9 s / 1015.2 s = 1.57) in the same scenes."""
     m, paper = doc["metrics"], doc["paper_values"]
-    faithful, improved = m["faithful"], m["improved"]
+    faithful, improved = m["faithful-wall"], m["improved-wall"]
     ratio = faithful["ratio_to_demonstrator"]
     bar = paper["ratio"]
     ok = [

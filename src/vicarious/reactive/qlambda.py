@@ -75,7 +75,8 @@ class WatkinsQLambda:
         primed_: (φ(x_m), σ) of every priming signal received.
     """
 
-    def __init__(
+    # One keyword per hyperparameter, as scikit-learn's estimators take them.
+    def __init__(  # noqa: PLR0913
         self,
         n_inputs: int,
         n_actions: int,

@@ -19,6 +19,7 @@ from vicarious.world.sensors import IR_MOUNTS
 from vicarious.world.types import Arm, Colour, Fingers, FoodType
 
 if TYPE_CHECKING:
+    from vicarious.world.bodies import Robot
     from vicarious.world.world import World
 
 __all__ = ["COLOUR_RGB", "compose_panels", "render_world", "with_side_panel", "write_gif"]
@@ -107,21 +108,20 @@ def render_world(
         c, s = math.cos(r.theta), math.sin(r.theta)
         nose = (r.x + C.ROBOT_RADIUS * 0.9 * c, r.y + C.ROBOT_RADIUS * 0.9 * s)
         draw.line([px(r.x, r.y), px(*nose)], fill=(255, 255, 255), width=2 * line)
-        _draw_claws(draw, px, r.x, r.y, c, s, r.arm, r.fingers, line)
+        _draw_claws(draw, px, r, (c, s), line)
     return np.asarray(image, dtype=np.uint8)
 
 
 def _draw_claws(
     draw: ImageDraw.ImageDraw,
     px: object,
-    x: float,
-    y: float,
-    c: float,
-    s: float,
-    arm: Arm,
-    fingers: Fingers,
+    robot: Robot,
+    heading: tuple[float, float],
     line: int,
 ) -> None:
+    """The claw of ``robot``, whose heading is ``(cos, sin)``."""
+    x, y, arm, fingers = robot.x, robot.y, robot.arm, robot.fingers
+    c, s = heading
     # Two fingers either side of the grasp point; wide apart when open, grey when the arm is up.
     assert callable(px)
     half = C.CLAW_BOX_HALF_WIDTH + (0.006 if fingers is Fingers.OPEN else 0.0)

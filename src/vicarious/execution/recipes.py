@@ -1,0 +1,331 @@
+"""Recipes: an imitator described whole, in one frozen value, and the few that matter.
+
+A ``Recipe`` joins what the imitator learns from its demonstrations
+(``ObserveOptions``), what runs around each step's module (``StepRules``), what it
+perceives (``SensorOptions``) and when it gives a step up (``Timing``). Each part checks
+itself when made. ``RECIPES`` names the imitators the experiments run:
+
+- ``faithful``, ``faithful-wall``: CH's imitator, for planning (§4.4) and for the wall
+  (§4.3); every part at the paper's or spec's value;
+- ``improved``, ``improved-wall``: ours, measured beside CH's (docs/decisions/);
+- ``ch-plans``: the one that makes CH §4.4's sequence of plans.
+
+A variation of a recipe is a mapping ``{"part.field": value}`` (``Recipe.changed``,
+``vicarious imitate --set observe.replay=3``); ``ablate`` puts one part back as CH has it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from vicarious.errors import ConfigError
+from vicarious.execution.ch_task import COLOURS
+from vicarious.execution.inputs import ColourSensor, ModuleSensor, WallSensor
+from vicarious.execution.monitor import CH_TIMING, Timing
+from vicarious.execution.observe import ObserveOptions, Perceive
+from vicarious.execution.step import CH_RULES, StepRules
+from vicarious.perception import (
+    conditions,
+    conditions_with_hand,
+    reach_conditions,
+    wall_conditions,
+)
+from vicarious.reactive import ALPHA
+from vicarious.world import World
+
+__all__ = [
+    "COUPLED",
+    "PARTS",
+    "RECIPES",
+    "TASKS",
+    "Recipe",
+    "SensorOptions",
+    "ablate",
+    "parse_change",
+    "recipe_named",
+]
+
+#: The tasks a recipe is made for: CH §4.4's planning and CH §4.3's wall.
+TASKS = ("full-planning", "wall-building")
+#: The parts of a recipe, as ``--set PART.FIELD=VALUE`` names them.
+PARTS = ("observe", "rules", "sensors", "timing")
+
+
+@dataclass(frozen=True)
+class SensorOptions:
+    """What the imitator perceives beyond CH's sensors; all off is CH (§3.2, Figure 6).
+
+    Attributes:
+        sides: The modules also read on which side of "dead ahead" an object in front
+            lies (``ColourSensor(sides=True)``, ``WallSensor(sides=True)``).
+        nearest: Wall only: the modules read the nearest loose block alone instead of
+            every loose block (``WallSensor(nearest=True)``).
+        reach: Planning only: the imitator perceives which objects are within the
+            claw's reach, as a module input (``ColourSensor(reach=True)``) and, while it
+            holds a block, as conditions ``Reach-X`` (``perception.reach_conditions``).
+        hand_empty: Planning only: the imitator also perceives ``Hand-Empty``
+            (``perception.conditions_with_hand``), so that its operators learn whether a
+            step needs an empty gripper.
+    """
+
+    sides: bool = False
+    nearest: bool = False
+    reach: bool = False
+    hand_empty: bool = False
+
+
+_CH_OBSERVE = ObserveOptions()
+_CH_SENSORS = SensorOptions()
+
+
+@dataclass(frozen=True)
+class Recipe:
+    """One imitator, whole: its name, the task it was made for, and its four parts.
+
+    Raises:
+        ConfigError: for an unknown task or a sensor option the task's sensors lack.
+    """
+
+    name: str
+    summary: str
+    task: str = "full-planning"
+    observe: ObserveOptions = _CH_OBSERVE
+    rules: StepRules = CH_RULES
+    sensors: SensorOptions = _CH_SENSORS
+    timing: Timing = CH_TIMING
+
+    def __post_init__(self) -> None:
+        if self.task not in TASKS:
+            raise ConfigError(
+                f"recipe {self.name!r}: task must be one of {TASKS}, got {self.task!r}"
+            )
+        wall = self.task == "wall-building"
+        if not wall and self.rules.success != "effects":
+            raise ConfigError(
+                f"recipe {self.name!r}: a planned step waits for all its effects (CH §3.6); "
+                f"rules.success={self.rules.success!r} is for wall-building"
+            )
+        for option, planning_only in (("nearest", False), ("reach", True), ("hand_empty", True)):
+            if getattr(self.sensors, option) and planning_only == wall:
+                where = "full-planning" if planning_only else "wall-building"
+                raise ConfigError(
+                    f"recipe {self.name!r}: sensors.{option} is for {where}, not {self.task}"
+                )
+
+    def changed(self, changes: Mapping[str, object], name: str | None = None) -> Recipe:
+        """This recipe with ``{"part.field": value}`` set, named ``name`` (default: its own).
+
+        Raises:
+            ConfigError: naming the change at fault: an unknown part or field, a value
+                of the wrong type, or one its part rejects.
+        """
+        parts: dict[str, dict[str, object]] = {}
+        for key, value in changes.items():
+            part, field = _split(key)
+            parts.setdefault(part, {})[field] = _typed(key, _default_of(part, field), value)
+        replaced = {
+            part: dataclasses.replace(getattr(self, part), **fields)
+            for part, fields in parts.items()
+        }
+        return dataclasses.replace(self, name=self.name if name is None else name, **replaced)
+
+    def sensor(self) -> ModuleSensor:
+        """The modules' sensor on the recipe's task (CH §3.2's input, with ``sensors``)."""
+        if self.task == "wall-building":
+            return WallSensor(sides=self.sensors.sides, nearest=self.sensors.nearest)
+        return ColourSensor(COLOURS, sides=self.sensors.sides, reach=self.sensors.reach)
+
+    def perceive(self) -> Perceive:
+        """The conditions the imitator perceives on its task (Figure 6's, with ``sensors``)."""
+        if self.task == "wall-building":
+            return wall_conditions
+        base = conditions_with_hand if self.sensors.hand_empty else conditions
+        if not self.sensors.reach:
+            return base
+
+        def with_reach(world: World, robot: int) -> frozenset[str]:
+            return base(world, robot) | reach_conditions(world, robot)
+
+        return with_reach
+
+    def beyond_paper(self) -> dict[str, object]:
+        """``{"part.field": value}`` for every part that differs from CH's on the task."""
+        ch = RECIPES[_FAITHFUL[self.task]]
+        return {
+            f"{part}.{f.name}": getattr(getattr(self, part), f.name)
+            for part in PARTS
+            for f in dataclasses.fields(getattr(self, part))
+            if getattr(getattr(self, part), f.name) != getattr(getattr(ch, part), f.name)
+        }
+
+    def to_json(self) -> dict[str, Any]:
+        """The recipe as a JSON-ready dict: its name, task and every part's fields."""
+        out: dict[str, Any] = {"name": self.name, "task": self.task}
+        out.update({part: dataclasses.asdict(getattr(self, part)) for part in PARTS})
+        return out
+
+
+#: Fields that go out with another in an ablation: safe exploration works through the
+#: guard, the goal focus narrows the focus, and replay across siblings is replay that
+#: reads a focused sensor.
+COUPLED: dict[str, tuple[str, ...]] = {
+    "rules.guard": ("rules.safe_exploration",),
+    "observe.focus": ("observe.focus_goal", "observe.cross_replay"),
+    "observe.replay": ("observe.cross_replay",),
+}
+
+
+def ablate(recipe: Recipe, field: str) -> Recipe:
+    """``recipe`` with ``field`` (``"part.field"``) and those ``COUPLED`` to it as CH has
+    them on the recipe's task, named ``{recipe}-ch-{field}``.
+
+    Raises:
+        ConfigError: for an unknown field, or one that is already CH's.
+    """
+    ch = RECIPES[_FAITHFUL[recipe.task]]
+    fields = (field, *COUPLED.get(field, ()))
+    for key in fields:
+        _default_of(*_split(key))
+    part, name = _split(field)
+    if getattr(getattr(recipe, part), name) == getattr(getattr(ch, part), name):
+        raise ConfigError(f"ablate: {recipe.name}'s {field} is CH's already")
+    values = {key: getattr(getattr(ch, p), n) for key in fields for p, n in [_split(key)]}
+    return recipe.changed(values, name=f"{recipe.name}-ch-{name.replace('_', '-')}")
+
+
+def parse_change(text: str, where: str = "recipe") -> tuple[str, object]:
+    """``PART.FIELD=VALUE`` as a recipe change: the key and the value of the field's type.
+
+    Raises:
+        ConfigError: naming ``where`` for a malformed item, an unknown part or field, or
+            a value of the wrong type.
+    """
+    key, sep, raw = text.partition("=")
+    if not sep:
+        raise ConfigError(f"{where}: a recipe change is PART.FIELD=VALUE, got {text!r}")
+    default = _default_of(*_split(key))
+    try:
+        value: object = json.loads(raw)
+    except json.JSONDecodeError:
+        value = raw
+    if isinstance(default, str):
+        value = raw
+    return key, _typed(key, default, value)
+
+
+def recipe_named(name: str, changes: Iterable[str] = ()) -> Recipe:
+    """The recipe ``name`` of ``RECIPES`` with ``changes`` (``PART.FIELD=VALUE`` each) set.
+
+    Raises:
+        ConfigError: for an unknown name or a bad change.
+    """
+    if name not in RECIPES:
+        raise ConfigError(f"unknown recipe {name!r}; known: {sorted(RECIPES)}")
+    return RECIPES[name].changed(dict(parse_change(c, f"recipe {name}") for c in changes))
+
+
+def _split(key: str) -> tuple[str, str]:
+    part, dot, field = key.partition(".")
+    if not dot or part not in PARTS:
+        raise ConfigError(f"recipe: {key!r} is not PART.FIELD with PART one of {PARTS}")
+    return part, field
+
+
+_PART_TYPES: dict[str, type] = {
+    "observe": ObserveOptions,
+    "rules": StepRules,
+    "sensors": SensorOptions,
+    "timing": Timing,
+}
+
+
+def _default_of(part: str, field: str) -> object:
+    fields = {f.name: f.default for f in dataclasses.fields(_PART_TYPES[part])}
+    if field not in fields:
+        raise ConfigError(f"recipe: {part} has no field {field!r}; known: {sorted(fields)}")
+    return fields[field]
+
+
+def _typed(key: str, default: object, value: object) -> object:
+    """``value`` as the type of ``default``, or ConfigError naming ``key``."""
+    if isinstance(default, bool):
+        ok = isinstance(value, bool)
+    elif isinstance(default, int):
+        ok = isinstance(value, int) and not isinstance(value, bool)
+    elif isinstance(default, float):
+        ok = isinstance(value, int | float) and not isinstance(value, bool)
+        value = float(value) if ok else value  # type: ignore[arg-type]
+    else:
+        ok = isinstance(value, str)
+    if not ok:
+        raise ConfigError(f"recipe: {key} takes a {type(default).__name__}, got {value!r}")
+    return value
+
+
+#: CH's imitator on each task.
+_FAITHFUL = {"full-planning": "faithful", "wall-building": "faithful-wall"}
+#: The sequence imitator's drive primitives stop on the world step at which the effects
+#: come true: a forward move of 4 cm would otherwise overshoot a wall slot of 1.5 cm.
+_WALL_RULES = StepRules(stop_early=True)
+_IMPROVED = Recipe(
+    "improved",
+    "the gripper's load guarded, no random grasp or release while carrying",
+    rules=StepRules(guard="gripper", safe_exploration=True),
+)
+#: ``ch-plans``'s timeout: every attempt gets this long, however many effects come true.
+CH_PLANS_T0 = 2400.0
+
+#: The imitators that matter, by name (docs/execution.md has the table; the evidence for
+#: each part beyond the paper is in docs/decisions/).
+RECIPES: dict[str, Recipe] = {
+    "faithful": Recipe("faithful", "CH's imitator for planning (§3, §4.4)"),
+    "faithful-wall": Recipe(
+        "faithful-wall", "CH's imitator for the wall (§4.3)", "wall-building", rules=_WALL_RULES
+    ),
+    "improved": _IMPROVED,
+    "improved-wall": Recipe(
+        "improved-wall",
+        "replay, shaping, the goal waited for and read, the gripper's load guarded, the reflex",
+        "wall-building",
+        observe=ObserveOptions(
+            replay=10,
+            cross_replay=5,
+            shaping=1.0,
+            focus=True,
+            focus_goal=True,
+            gamma=0.95,
+            alpha=ALPHA / 2,
+        ),
+        rules=StepRules(
+            stop_early=True,
+            guard="gripper",
+            safe_exploration=True,
+            reflex=True,
+            gripper_final=True,
+            greedy_for=10.0,
+            success="goal",
+        ),
+        sensors=SensorOptions(sides=True),
+    ),
+    "ch-plans": _IMPROVED.changed(
+        {
+            "sensors.hand_empty": True,
+            "sensors.reach": True,
+            "observe.effectors": "gripper-steps",
+            "observe.negative_preconditions": True,
+            "observe.gripper_replay": 10,
+            "rules.undo_wrong_grasp": True,
+            "rules.reflex": True,
+            "timing.t0": CH_PLANS_T0,
+            "timing.rho": 1.0,
+        },
+        name="ch-plans",
+    ),
+}
+RECIPES["ch-plans"] = dataclasses.replace(
+    RECIPES["ch-plans"], summary="the improved recipe, and what makes CH §4.4's plans"
+)

@@ -1,0 +1,107 @@
+"""Recipes: each part checks itself, changes are typed, ablations put one part back as CH has it."""
+
+from __future__ import annotations
+
+import pytest
+
+from vicarious.errors import ConfigError
+from vicarious.execution import ColourSensor, WallSensor
+from vicarious.execution.recipes import (
+    RECIPES,
+    Recipe,
+    SensorOptions,
+    ablate,
+    parse_change,
+    recipe_named,
+)
+from vicarious.perception import conditions, wall_conditions
+from vicarious.reactive import ALPHA
+
+
+def test_the_faithful_recipes_are_chs_on_each_task() -> None:
+    assert RECIPES["faithful"].beyond_paper() == {}
+    assert RECIPES["faithful-wall"].beyond_paper() == {}
+    # The wall's drive primitives stop as the effects come true: CH's on that task.
+    assert RECIPES["faithful-wall"].rules.stop_early
+    assert not RECIPES["faithful"].rules.stop_early
+    assert RECIPES["improved"].beyond_paper() == {
+        "rules.guard": "gripper",
+        "rules.safe_exploration": True,
+    }
+    planned = RECIPES["ch-plans"].beyond_paper()
+    assert planned["timing.t0"] == 2400.0 and planned["timing.rho"] == 1.0
+    assert planned["rules.guard"] == "gripper"  # the improved recipe's parts stay
+    assert {r.task for r in RECIPES.values()} == {"full-planning", "wall-building"}
+    assert all(name == r.name for name, r in RECIPES.items())
+
+
+def test_a_recipe_builds_its_tasks_sensor_and_perception() -> None:
+    planning = RECIPES["ch-plans"]
+    sensor = planning.sensor()
+    assert isinstance(sensor, ColourSensor) and sensor.reach and not sensor.sides
+    assert planning.perceive() is not conditions  # Hand-Empty and Reach-X besides
+    assert RECIPES["faithful"].perceive() is conditions
+    wall = RECIPES["improved-wall"]
+    assert isinstance(wall.sensor(), WallSensor) and wall.sensor().sides
+    assert wall.perceive() is wall_conditions
+
+
+def test_changes_are_typed_and_every_bad_one_is_named() -> None:
+    assert parse_change("observe.replay=3") == ("observe.replay", 3)
+    assert parse_change("observe.alpha=1") == ("observe.alpha", 1.0)
+    assert parse_change("rules.guard=gripper") == ("rules.guard", "gripper")
+    assert parse_change("sensors.sides=true") == ("sensors.sides", True)
+    changed = recipe_named("faithful", ["timing.t0=300", "rules.reflex=true"])
+    assert changed.timing.t0 == 300.0 and changed.rules.reflex and changed.name == "faithful"
+    assert RECIPES["faithful"].timing.t0 == 600.0  # the registry's recipe is untouched
+    for bad, message in (
+        ("replay=3", "not PART.FIELD"),
+        ("observe.replays=3", "observe has no field 'replays'"),
+        ("observe.replay=many", "observe.replay takes a int"),
+        ("rules.reflex=1", "rules.reflex takes a bool"),
+        ("observe.replay", "PART.FIELD=VALUE"),
+        ("rules.guard=sometimes", "guard must be one of"),
+        ("timing.t0=-1", "t0 must be a positive number"),
+        ("observe.priming=telepathy", "priming must be one of"),
+    ):
+        with pytest.raises(ConfigError, match=message):
+            recipe_named("faithful", [bad])
+    with pytest.raises(ConfigError, match="unknown recipe 'best'"):
+        recipe_named("best")
+
+
+def test_sensor_options_belong_to_their_task() -> None:
+    with pytest.raises(ConfigError, match=r"sensors\.nearest is for wall-building"):
+        Recipe("x", "", sensors=SensorOptions(nearest=True))
+    with pytest.raises(ConfigError, match=r"sensors\.reach is for full-planning"):
+        Recipe("x", "", "wall-building", sensors=SensorOptions(reach=True))
+    with pytest.raises(ConfigError, match="task must be one of"):
+        Recipe("x", "", "juggling")
+    with pytest.raises(ConfigError, match="waits for all its effects"):
+        recipe_named("faithful", ["rules.success=goal"])
+
+
+def test_ablate_puts_one_part_back_with_the_parts_that_work_through_it() -> None:
+    improved = RECIPES["improved-wall"]
+    no_alpha = ablate(improved, "observe.alpha")
+    assert no_alpha.name == "improved-wall-ch-alpha"
+    assert no_alpha.observe.alpha == ALPHA and improved.observe.alpha == ALPHA / 2
+    assert no_alpha.observe.replay == improved.observe.replay  # nothing else moves
+    no_guard = ablate(improved, "rules.guard")
+    assert no_guard.rules.guard == "off" and not no_guard.rules.safe_exploration
+    no_focus = ablate(improved, "observe.focus")
+    assert not no_focus.observe.focus and not no_focus.observe.focus_goal
+    assert no_focus.observe.cross_replay == 0
+    # Put back as CH has it on the wall: drive primitives still stop early.
+    assert ablate(improved, "rules.reflex").rules.stop_early
+    with pytest.raises(ConfigError, match="CH's already"):
+        ablate(improved, "rules.stop_early")
+    with pytest.raises(ConfigError, match="no field"):
+        ablate(improved, "rules.patience")
+
+
+def test_a_recipe_is_json_ready() -> None:
+    doc = RECIPES["improved-wall"].to_json()
+    assert doc["name"] == "improved-wall" and doc["task"] == "wall-building"
+    assert doc["observe"]["replay"] == 10 and doc["rules"]["guard"] == "gripper"
+    assert set(doc) == {"name", "task", "observe", "rules", "sensors", "timing"}
