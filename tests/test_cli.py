@@ -93,6 +93,32 @@ def test_run_sets_config_fields(tmp_path: Path, capsys: pytest.CaptureFixture[st
         assert err.count("\n") == 1 and says in err
 
 
+def test_run_takes_a_recipe_and_changes_to_its_parts(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    args = ["run", "full-planning", "--quick", "--out", str(tmp_path), "--set", "runs=1"]
+    changes = ["--set", "recipe=improved", "--set", "beside=[]", "--set", "timing.t0=300"]
+    assert main([*args, *changes]) == 0
+    doc = json.loads((tmp_path / "full-planning" / "results.json").read_text())
+    config = doc["config"]
+    assert (config["recipe"], config["beside"], config["changes"]) == (
+        "improved",
+        [],
+        ["timing.t0=300"],
+    )
+    records = (tmp_path / "full-planning" / "records.jsonl").read_text().splitlines()
+    assert {json.loads(line)["condition"] for line in records} == {"improved"}
+    capsys.readouterr()
+    for bad, says in (
+        ("timing.t0=soon", "timing.t0 takes a float"),
+        ("observe.replays=1", "observe has no field 'replays'"),
+        ("recipe=best", "unknown recipe 'best'"),
+    ):
+        assert main([*args, "--set", bad]) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and says in err, err
+
+
 def test_run_unsets_an_optional_field_with_none(tmp_path: Path) -> None:
     args = ["run", "negative-signal", "--quick", "--out", str(tmp_path)]
     assert main([*args, "--set", "beside=none"]) == 0
