@@ -69,3 +69,11 @@ def test_a_learner_that_only_approaches_fails_to_orient_next_to_food() -> None:
     rng = np.random.default_rng(3)
     out = recall_episode(learner, gmmh_recall_scene(rng), 5, rng, 600)
     assert out.collected == 0 and out.orienting_failures >= 1
+
+
+def test_the_behaviour_share_counts_heard_and_true_steps(episode: TrainingEpisode) -> None:
+    slow = noise.behaviour_share([episode], Behaviour.MOVE_SLOWLY)
+    heard = sum(b is Behaviour.MOVE_SLOWLY for b in episode.heard) / len(episode.heard)
+    true = sum(b is Behaviour.MOVE_SLOWLY for b in episode.truth) / len(episode.truth)
+    assert slow == {"heard": heard, "true": true} and 0.0 < heard < 1.0
+    assert noise.behaviour_share([], Behaviour.MOVE_SLOWLY) == {"heard": 0.0, "true": 0.0}

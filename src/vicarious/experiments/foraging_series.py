@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
+from vicarious.behaviours import Behaviour
 from vicarious.errors import ConfigError
 from vicarious.fileio import atomic_path
 from vicarious.foraging import (
@@ -230,6 +231,8 @@ def _pool(
         "incomplete": incomplete,
         "vectors_per_file_mean": float(np.mean([len(f) for f in files])),
         "training_steps_mean": float(np.mean([e.steps for e in episodes])),
+        # GMMH §7's approach-for-orient confusion needs orientation in the files at all.
+        "orient_share": noise.behaviour_share(episodes, Behaviour.ORIENT_WITH_FOOD),
     }
     return tuple(files), summary
 
@@ -637,6 +640,16 @@ def _forage_rows(doc: Doc) -> list[Row]:
                     f"{100 * paired['identical_share']:.0f} %",
                 )
             )
+    orient = doc["metrics"].get("pool", {}).get("orient_share")
+    if orient is not None:
+        # GMMH §7 confuses approaching with orienting: it needs orientation in the files.
+        rows.append(
+            Row(
+                "training steps at which the teacher orients, heard / true",
+                None,
+                f"{100 * orient['heard']:.1f} % / {100 * orient['true']:.1f} %",
+            )
+        )
     beyond = doc["metrics"].get("beyond")
     if beyond:
         for n, ours in beyond["by_n"].items():

@@ -22,7 +22,7 @@ from vicarious.errors import ConfigError
 from vicarious.foraging.training import TrainingEpisode
 from vicarious.perception import StateVariant
 
-__all__ = ["APPROACH_VS_ORIENT", "noisy_pairs", "noisy_rows", "noisy_share"]
+__all__ = ["APPROACH_VS_ORIENT", "behaviour_share", "noisy_pairs", "noisy_rows", "noisy_share"]
 
 #: The pair GMMH §7 names first: the approach behaviour heard where orienting was right.
 APPROACH_VS_ORIENT = (Behaviour.MOVE_SLOWLY, Behaviour.ORIENT_WITH_FOOD)
@@ -83,4 +83,18 @@ def noisy_pairs(
     return {
         f"{Behaviour(h).name} heard, {Behaviour(t).name} true": counts[(h, t)] / max(total, 1)
         for h, t in order
+    }
+
+
+def behaviour_share(episodes: Sequence[TrainingEpisode], behaviour: Behaviour) -> dict[str, float]:
+    """The share of training steps at which ``behaviour`` was shouted and was right.
+
+    GMMH §7's confusion of approach with orientation needs orientation in the files:
+    with none heard and none true, no vector can be "noisy" that way.
+    """
+    heard = [b for e in episodes for b in e.heard]
+    truth = [b for e in episodes for b in e.truth]
+    return {
+        "heard": sum(b is behaviour for b in heard) / max(len(heard), 1),
+        "true": sum(b is behaviour for b in truth) / max(len(truth), 1),
     }
