@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import compileall
 import logging
 import math
 import re
@@ -104,12 +105,20 @@ def _process_seconds(cmd: list[str], cwd: Path, repeats: int) -> float:
     return best
 
 
+#: The package's source, compiled before it is timed as a process.
+_SOURCE = Path(__file__).resolve().parents[1] / "src" / "vicarious"
+
+
 def _whole_processes(domain: Path, problem: Path, repeats: int) -> dict[str, float]:
     """``vicarious plan`` against pyperplan's BFS and its GBF with h_FF, as commands.
 
     Start-up, parsing and grounding count, as a user meets them. pyperplan writes its
-    plan beside the problem, so both run on copies in a scratch folder.
+    plan beside the problem, so both run on copies in a scratch folder. pip compiled
+    pyperplan to bytecode when it installed it; our editable source is compiled here
+    the same way, so that a process with ``PYTHONDONTWRITEBYTECODE`` set does not
+    compile it again on every start.
     """
+    compileall.compile_dir(str(_SOURCE), quiet=1)
     with tempfile.TemporaryDirectory() as scratch:
         where = Path(scratch)
         shutil.copy(domain, where / "domain.pddl")
