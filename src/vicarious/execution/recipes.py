@@ -311,21 +311,21 @@ RECIPES: dict[str, Recipe] = {
         ),
         sensors=SensorOptions(sides=True),
     ),
-    "ch-plans": _IMPROVED.changed(
-        {
-            "sensors.hand_empty": True,
-            "sensors.reach": True,
-            "observe.effectors": "gripper-steps",
-            "observe.negative_preconditions": True,
-            "observe.gripper_replay": 10,
-            "rules.undo_wrong_grasp": True,
-            "rules.reflex": True,
-            "timing.t0": CH_PLANS_T0,
-            "timing.rho": 1.0,
-        },
+    "ch-plans": dataclasses.replace(
+        _IMPROVED.changed(
+            {
+                "sensors.hand_empty": True,
+                "sensors.reach": True,
+                "observe.effectors": "gripper-steps",
+                "observe.negative_preconditions": True,
+                "observe.gripper_replay": 10,
+                "rules.undo_wrong_grasp": True,
+                "rules.reflex": True,
+                "timing.t0": CH_PLANS_T0,
+                "timing.rho": 1.0,
+            }
+        ),
         name="ch-plans",
+        summary="the improved recipe, and what makes CH §4.4's plans",
     ),
 }
-RECIPES["ch-plans"] = dataclasses.replace(
-    RECIPES["ch-plans"], summary="the improved recipe, and what makes CH §4.4's plans"
-)
