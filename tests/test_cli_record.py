@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import imageio.v3 as iio
@@ -191,3 +192,28 @@ def test_imitate_set_changes_the_recipe(
     assert "'nope' is not PART.FIELD" in err and len(err.strip().splitlines()) == 1
     assert main([*args, "--set", "timing.rho=fast", "--out", str(tmp_path / "bad")]) == 2
     assert "timing.rho takes a float" in capsys.readouterr().err
+
+
+def test_recipes_lists_the_imitators_and_shows_one_part_by_part(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    assert main(["recipes"]) == 0
+    listed = capsys.readouterr().out.splitlines()
+    assert [line.split()[0] for line in listed] == [
+        "faithful",
+        "faithful-wall",
+        "improved",
+        "improved-wall",
+        "ch-plans",
+    ]
+    assert main(["recipes", "improved"]) == 0
+    out = capsys.readouterr().out
+    assert "rules.guard = gripper" in out and "timing: t0=600.0 rho=0.5" in out
+    assert main(["recipes", "faithful", "--set", "timing.t0=300"]) == 0
+    assert "timing.t0 = 300.0" in capsys.readouterr().out
+    assert main(["recipes", "ch-plans", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["name"] == "ch-plans" and doc["timing"]["t0"] == 2400.0
+    for bad in (["recipes", "best"], ["recipes", "--set", "timing.t0=1"]):
+        assert main(bad) == 2
+        assert capsys.readouterr().err.count("\n") == 1

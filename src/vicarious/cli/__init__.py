@@ -27,6 +27,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "learn": ("planning", "learn STRIPS operators from demonstrations (CH §3.3)"),
     "plan": ("plan", "plan for a STRIPS PDDL task by goal regression"),
     "imitate": ("imitation", "run a CH imitator once and keep the run (draw it with `show`)"),
+    "recipes": ("imitation", "list the imitators' recipes, or show one part by part"),
     "reproduce": ("reproduce", "run every experiment (resumable) and write DIR/report/index.html"),
     "report": ("reproduce", "write DIR/report/index.html and REPORT.md from a reproduce run"),
 }

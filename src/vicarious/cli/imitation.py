@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from typing import Any
 
@@ -19,7 +20,18 @@ __all__ = ["add_commands"]
 
 
 def add_commands(sub: Any) -> None:
-    """Add ``imitate`` to the subparsers ``sub``."""
+    """Add ``imitate`` and ``recipes`` to the subparsers ``sub``."""
+    recipes = sub.add_parser("recipes", help=COMMANDS["recipes"][1])
+    recipes.add_argument("name", nargs="?", help="a recipe to show part by part")
+    recipes.add_argument("--json", action="store_true", help="print the recipe(s) as JSON")
+    recipes.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="PART.FIELD=VALUE",
+        help="show the recipe with this change (repeatable), as imitate --set makes it",
+    )
+    recipes.set_defaults(handler=_recipes)
     cmd = sub.add_parser(
         "imitate",
         help=COMMANDS["imitate"][1],
@@ -64,6 +76,33 @@ def add_commands(sub: Any) -> None:
     cmd.add_argument("--gif", type=output_file, help="also write the animation with its event log")
     cmd.add_argument("--every", type=int, default=300, help="GIF: every N-th frame (default 300)")
     cmd.set_defaults(handler=_imitate)
+
+
+def _recipes(args: argparse.Namespace) -> None:
+    if args.name is None:
+        if args.set:
+            raise ConfigError("recipes: --set changes a named recipe; give its name")
+        if args.json:
+            print(json.dumps({name: r.to_json() for name, r in RECIPES.items()}, indent=1))
+            return
+        width = max(len(name) for name in RECIPES)
+        for name, recipe in RECIPES.items():
+            print(f"{name:<{width}}  {recipe.task:<13}  {recipe.summary}")
+        return
+    recipe = recipe_named(args.name, args.set)
+    if args.json:
+        print(json.dumps(recipe.to_json(), indent=1))
+        return
+    beyond = recipe.beyond_paper()
+    print(f"{recipe.name} ({recipe.task}): {recipe.summary}")
+    print(f"beyond CH's imitator on {recipe.task}:")
+    if not beyond:
+        print("  (nothing)")
+    for key, value in beyond.items():
+        print(f"  {key} = {value}")
+    for part, fields in recipe.to_json().items():
+        if isinstance(fields, dict):
+            print(f"{part}: " + " ".join(f"{k}={v}" for k, v in fields.items()))
 
 
 def _imitate(args: argparse.Namespace) -> None:
