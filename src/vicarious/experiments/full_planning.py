@@ -314,6 +314,8 @@ def run(config: FullPlanningConfig) -> ExperimentResult:
         "figure7_rows_matching": sum(r["pre_matches"] and r["effects_match"] for r in rows),
         **_outcomes(records, np.random.default_rng(np.random.SeedSequence([config.seed, 45]))),
         "first_run_plans": records[0]["plans"] if records else [],
+        # Every part of every recipe run, so that the results say what ran.
+        "recipes": {r.name: r.to_json() for r in config.recipes().values()},
     }
     for i, (name, recipe) in enumerate(recipes.items()):
         beside = _run_records(config, recipe, traces)

@@ -447,6 +447,10 @@ def collect(config: WallBuildingConfig, task_records: list[dict[str, Any]]) -> E
         metrics[name]["kind"] = _kind(name)
     metrics["operators"] = by["faithful-wall"][0]["operators"] if by["faithful-wall"] else []
     metrics["max_time_s"] = config.cap
+    # Every part of every recipe run, so that the results say what ran.
+    metrics["recipes"] = {
+        c.name: c.recipe.to_json() for c in config.conditions.values() if c.recipe is not None
+    }
     paper = {
         "demonstrator": {"time_s_mean": PAPER_DEMONSTRATOR_S},
         "imitator": {"time_s_mean": PAPER_IMITATOR_S},
