@@ -28,12 +28,11 @@ __all__ = ["CH_RULES", "GUARDS", "SUCCESS_TESTS", "StepContext", "StepRules", "e
 _FORWARD = PRIMITIVES.index("forward")
 _GRASP, _RELEASE = PRIMITIVES.index("grasp"), PRIMITIVES.index("release")
 _HOLDING = "Holding-"
-#: Named guards for ``StepRules(guard=…)``: nothing (CH), what the gripper holds
-#: (Holding-X, Hand-Empty), or every condition a step must keep.
+#: Named guards for ``StepRules(guard=…)``: nothing (CH), or what the gripper holds
+#: (Holding-X, Hand-Empty).
 GUARDS: dict[str, Callable[[str], bool] | None] = {
     "off": None,
     "gripper": is_gripper_condition,
-    "all": lambda name: True,
 }
 #: What a step of the sequence imitator waits for (``sequence.success_test``).
 SUCCESS_TESTS = ("effects", "changes", "goal")
@@ -54,7 +53,7 @@ class StepRules:
             guarded (a condition the step must keep, such as holding the block it
             carries) ends the attempt as a failure the moment it is lost, with reward −1
             to the module, instead of leaving the timeout to find out. ``off`` (CH)
-            guards nothing, ``gripper`` what the gripper holds, ``all`` every condition.
+            guards nothing, ``gripper`` what the gripper holds.
         safe_exploration: Beyond the paper: while a guarded condition is kept, the
             module's random exploration draws only drive primitives (no grasp or
             release that would lose it); its greedy choices still range over all.
