@@ -97,7 +97,7 @@ def test_run_takes_a_recipe_and_changes_to_its_parts(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     args = ["run", "full-planning", "--quick", "--out", str(tmp_path), "--set", "runs=1"]
-    changes = ["--set", "recipe=improved", "--set", "beside=[]", "--set", "timing.t0=300"]
+    changes = ["--recipe", "improved", "--set", "beside=[]", "--set", "timing.t0=300"]
     assert main([*args, *changes]) == 0
     doc = json.loads((tmp_path / "full-planning" / "results.json").read_text())
     config = doc["config"]
@@ -117,6 +117,9 @@ def test_run_takes_a_recipe_and_changes_to_its_parts(
         assert main([*args, "--set", bad]) == 2
         err = capsys.readouterr().err
         assert err.count("\n") == 1 and says in err, err
+    wall = ["run", "wall-building", "--quick", "--out", str(tmp_path), "--recipe", "faithful"]
+    assert main(wall) == 2
+    assert "runs its recipes by condition" in capsys.readouterr().err
 
 
 def test_run_unsets_an_optional_field_with_none(tmp_path: Path) -> None:

@@ -41,6 +41,12 @@ def add_commands(sub: Any) -> None:
         "part, e.g. --set timing.t0=300 (repeatable; see the config in results.json)",
     )
     run.add_argument(
+        "--recipe",
+        metavar="NAME",
+        help="full-planning: the recipe judged against the paper (`vicarious recipes`; "
+        "default faithful), as --set recipe=NAME",
+    )
+    run.add_argument(
         "--json", action="store_true", help="print the whole metrics as JSON, not a summary"
     )
     run.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
@@ -70,7 +76,15 @@ def _run(args: argparse.Namespace) -> None:
     if args.seed is not None:
         overrides["seed"] = args.seed
     changes: list[str] = []
-    takes_changes = "changes" in {f.name for f in dataclasses.fields(exp.config_type)}
+    fields = {f.name for f in dataclasses.fields(exp.config_type)}
+    takes_changes = "changes" in fields
+    if args.recipe is not None:
+        if "recipe" not in fields:
+            raise VicariousError(
+                f"run {exp.name}: --recipe is for an experiment that judges one recipe "
+                "(full-planning); this one runs its recipes by condition"
+            )
+        overrides["recipe"] = args.recipe
     for item in args.set:
         if takes_changes and "." in item.partition("=")[0]:
             changes.append(item)  # PART.FIELD=VALUE: a change to the recipes it runs
