@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from vicarious.errors import ConfigError
@@ -105,3 +107,14 @@ def test_a_recipe_is_json_ready() -> None:
     assert doc["name"] == "improved-wall" and doc["task"] == "wall-building"
     assert doc["observe"]["replay"] == 10 and doc["rules"]["guard"] == "gripper"
     assert set(doc) == {"name", "task", "observe", "rules", "sensors", "timing"}
+
+
+def test_the_docs_table_names_every_recipe_and_every_part() -> None:
+    # docs/execution.md describes each recipe and each part.field; a new one must be added.
+    docs = (Path(__file__).resolve().parents[2] / "docs" / "execution.md").read_text()
+    for name in RECIPES:
+        assert f"| `{name}` |" in docs, name
+    for part, fields in RECIPES["faithful"].to_json().items():
+        if isinstance(fields, dict):
+            for field in fields:
+                assert f"`{part}.{field}`" in docs, f"{part}.{field}"
