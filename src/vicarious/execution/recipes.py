@@ -27,6 +27,7 @@ from vicarious.execution.ch_task import COLOURS
 from vicarious.execution.inputs import ColourSensor, ModuleSensor, WallSensor
 from vicarious.execution.monitor import CH_TIMING, Timing
 from vicarious.execution.observe import ObserveOptions, Perceive
+from vicarious.execution.sequence import WALL_RULES
 from vicarious.execution.step import CH_RULES, StepRules
 from vicarious.perception import (
     conditions,
@@ -268,9 +269,6 @@ def _typed(key: str, default: object, value: object) -> object:
 
 #: CH's imitator on each task.
 _FAITHFUL = {"full-planning": "faithful", "wall-building": "faithful-wall"}
-#: The sequence imitator's drive primitives stop on the world step at which the effects
-#: come true: a forward move of 4 cm would otherwise overshoot a wall slot of 1.5 cm.
-_WALL_RULES = StepRules(stop_early=True)
 _IMPROVED = Recipe(
     "improved",
     "the gripper's load guarded, no random grasp or release while carrying",
@@ -284,7 +282,7 @@ CH_PLANS_T0 = 2400.0
 RECIPES: dict[str, Recipe] = {
     "faithful": Recipe("faithful", "CH's imitator for planning (§3, §4.4)"),
     "faithful-wall": Recipe(
-        "faithful-wall", "CH's imitator for the wall (§4.3)", "wall-building", rules=_WALL_RULES
+        "faithful-wall", "CH's imitator for the wall (§4.3)", "wall-building", rules=WALL_RULES
     ),
     "improved": _IMPROVED,
     "improved-wall": Recipe(

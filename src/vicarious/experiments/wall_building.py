@@ -164,20 +164,18 @@ ABLATED = (
 #: primitive primed alike (spec §6's first form) and the changes waited for instead of
 #: the goal (beside the goal test's ablation). The order is the report's, and the
 #: bootstrap intervals are drawn in it.
-_PUT_BACK = {
-    field: WallCondition(r.name, r) for field in ABLATED for r in [ablate(_IMPROVED, field)]
-}
+_PUT_BACK = {field: ablate(_IMPROVED, field) for field in ABLATED}
 ABLATIONS = (
     WallCondition(
         "improved-wall-point-priming",
         _IMPROVED.changed({"observe.priming": "point"}, "improved-wall-point-priming"),
     ),
-    *(_PUT_BACK[field] for field in ABLATED[:4]),
+    *(WallCondition(_PUT_BACK[f].name, _PUT_BACK[f]) for f in ABLATED[:4]),
     WallCondition(
         "improved-wall-changes-test",
         _IMPROVED.changed({"rules.success": "changes"}, "improved-wall-changes-test"),
     ),
-    *(_PUT_BACK[field] for field in ABLATED[4:]),
+    *(WallCondition(_PUT_BACK[f].name, _PUT_BACK[f]) for f in ABLATED[4:]),
 )
 
 
