@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from vicarious.planning.forward import ff, ff_value
+from vicarious.planning.forward import ff
+from vicarious.planning.relaxed import ff_value
 from vicarious.planning.learning import OperatorLearner, Segment, operator_table
 from vicarious.planning.lifted import LearnedAction, LiftedOperatorLearner, domain_text
 from vicarious.planning.negation import (
