@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -24,6 +23,8 @@ def atomic_path(target: str | Path) -> Iterator[Path]:
     On any error the temporary file is removed and ``target`` is left as it was.
     The result gets the permissions a plain ``open()`` would give it.
     """
+    import tempfile  # noqa: PLC0415  (here: a command that writes nothing starts 3 ms sooner)
+
     final = Path(target)
     final.parent.mkdir(parents=True, exist_ok=True)
     fd, name = tempfile.mkstemp(prefix=f".{final.name}.", suffix=final.suffix, dir=final.parent)

@@ -57,7 +57,12 @@ def _command(argv: Sequence[str]) -> str | None:
 
 
 def _parser(command: str | None) -> argparse.ArgumentParser:
-    """The parser, with ``command``'s module loaded and every other command a name only."""
+    """The parser: ``command``'s module loaded, or, when no known command is named, every
+    command as a name only (for the help and the error that list them).
+
+    The other commands' stubs are left out when one is named: each is an argparse parser
+    of its own, and twelve of them cost ``vicarious plan`` 10 ms of its start-up.
+    """
     parser = _OneLineParser(
         prog="vicarious",
         description="Robots that learn by watching: the CH and GMMH reproductions.",
@@ -65,10 +70,10 @@ def _parser(command: str | None) -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"vicarious {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     wanted = COMMANDS[command][0] if command in COMMANDS else None
-    for name, (module, text) in COMMANDS.items():
-        if module != wanted:
+    if wanted is None:
+        for name, (_, text) in COMMANDS.items():
             sub.add_parser(name, help=text)
-    if wanted is not None:
+    else:
         importlib.import_module(f"vicarious.cli.{wanted}").add_commands(sub)
     return parser
 

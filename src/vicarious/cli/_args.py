@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
 import os
 import typing
 from pathlib import Path
@@ -86,6 +85,8 @@ def config_setting(where: str, config_type: type, item: str) -> tuple[str, objec
         ConfigError: naming ``where`` (the command) for a malformed item, an unknown
             field or a value of the wrong type.
     """
+    import json  # noqa: PLC0415  (here: the commands without --set start without it)
+
     name, sep, text = item.partition("=")
     if not sep or not name:
         raise ConfigError(f"{where}: --set takes NAME=VALUE, got {item!r}")
