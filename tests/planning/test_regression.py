@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
-
 import pytest
 
 from vicarious.planning import (
@@ -26,7 +24,7 @@ AFTER_OP0 = frozenset({"Near-Green", "Nextto-Green", "Facing-Green"})
 
 def _without_clear_green(ops: list[Operator]) -> list[Operator]:
     ops = list(ops)
-    ops[0] = dataclasses.replace(ops[0], add=ops[0].add - {"Clear-Green"})
+    ops[0] = ops[0].replace(add=ops[0].add - {"Clear-Green"})
     return ops
 
 

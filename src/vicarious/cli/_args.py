@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import os
 import typing
 from pathlib import Path
@@ -85,7 +84,9 @@ def config_setting(where: str, config_type: type, item: str) -> tuple[str, objec
         ConfigError: naming ``where`` (the command) for a malformed item, an unknown
             field or a value of the wrong type.
     """
-    import json  # noqa: PLC0415  (here: the commands without --set start without it)
+    # Here, not at the top: the commands without --set (plan, show) start without them.
+    import dataclasses  # noqa: PLC0415
+    import json  # noqa: PLC0415
 
     name, sep, text = item.partition("=")
     if not sep or not name:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -121,7 +120,7 @@ class Imitator:
     def _plan(self, state: frozenset[str], world: World) -> Plan | None:
         # CH §3.6: the deprecated originals are "a last resort when no other plan can be found".
         spare = [
-            dataclasses.replace(o, name=o.name + DEPRECATED_MARK * (k + 1))
+            o.replace(name=o.name + DEPRECATED_MARK * (k + 1))
             for k, o in enumerate(self.deprecated)
         ]
         for ops, which in ((self.operators, "current"), (self.operators + spare, "all")):
@@ -167,7 +166,7 @@ class Imitator:
     def _repair_operator(self, op: Operator, suspects: frozenset[str], world: World) -> None:
         """CH §3.6: keep a copy of the original as deprecated, delete the effects never seen."""
         self.deprecated.append(op)
-        fixed = dataclasses.replace(op, add=op.add - suspects)
+        fixed = op.replace(add=op.add - suspects)
         self.operators[self.operators.index(op)] = fixed
         self.log.add(world.time, world.t, "operator-deprecated", operator=op.name)
         self.log.add(

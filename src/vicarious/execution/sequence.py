@@ -9,7 +9,6 @@ by its operator's module until the operator's effects hold or its timeout runs o
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Callable, Sequence
 
 from vicarious.errors import ConfigError
@@ -61,7 +60,7 @@ def success_test(
             )
         changed = goal
     kept = frozenset(c for c in op.add & op.pre if keep is not None and keep(c))
-    return dataclasses.replace(op, add=changed | kept)
+    return op.replace(add=changed | kept)
 
 
 def resume_step(cycle: Sequence[Operator], failed: int, state: frozenset[str]) -> int:

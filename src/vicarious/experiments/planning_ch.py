@@ -63,7 +63,7 @@ def _plans(ops: list[Operator]) -> dict[str, Any]:
     plan1 = regression_plan(Task.of(ops, (), GOAL))
     out["plan1"] = None if plan1 is None else list(plan1.names)
     repaired = list(ops)
-    repaired[0] = dataclasses.replace(ops[0], add=ops[0].add - {"Clear-Green"})
+    repaired[0] = ops[0].replace(add=ops[0].add - {"Clear-Green"})
     plan2 = regression_plan(Task.of(repaired, (), GOAL))
     out["plan2"] = None if plan2 is None else list(plan2.names)
     after_op0 = repaired[0].add | {"Near-Green"}

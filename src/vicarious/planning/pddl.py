@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from vicarious.planning.reader import read_strips
+from vicarious.planning.records import Frozen
 from vicarious.planning.strips import Operator, PDDLError, PlanningError, State, Task
 
 # unified-planning is imported where it is used (export, validation): reading a task
@@ -43,8 +43,7 @@ def sanitise(name: str) -> str:
     return out
 
 
-@dataclass(frozen=True)
-class PDDLTask:
+class PDDLTask(Frozen):
     """A STRIPS task together with the unified-planning problem it came from or went to.
 
     Attributes:
@@ -55,10 +54,20 @@ class PDDLTask:
         source: The (domain, problem) files a read task came from.
     """
 
+    __slots__ = ("actions", "problem", "source", "task")
     task: Task
     problem: Any
     actions: dict[str, tuple[Any, tuple[Any, ...]]]
-    source: tuple[Path, Path] | None = None
+    source: tuple[Path, Path] | None
+
+    def __init__(
+        self,
+        task: Task,
+        problem: Any,
+        actions: dict[str, tuple[Any, tuple[Any, ...]]],
+        source: tuple[Path, Path] | None = None,
+    ) -> None:
+        self._set(task=task, problem=problem, actions=actions, source=source)
 
     def _unified_planning(self) -> tuple[Any, dict[str, tuple[Any, tuple[Any, ...]]]]:
         """The problem and actions for the validator, read with unified-planning once."""

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
 
 from vicarious.planning.strips import Operator, PDDLError, PlanningError, Task
@@ -36,12 +35,14 @@ _BEYOND = {
 }
 
 
-@dataclass
 class _List:
     """A parenthesised expression: its items and the line it opens on."""
 
-    items: list[_List | str]
-    line: int
+    __slots__ = ("items", "line")
+
+    def __init__(self, items: list[_List | str], line: int) -> None:
+        self.items = items
+        self.line = line
 
     def head(self) -> str:
         first = self.items[0] if self.items else ""
@@ -110,22 +111,33 @@ def _sections(top: _List, path: Path) -> Iterator[_List]:
         yield item
 
 
-@dataclass
 class _Action:
-    name: str
-    params: list[tuple[str, str]]
-    pre: list[tuple[str, ...]]
-    add: list[tuple[str, ...]]
-    delete: list[tuple[str, ...]]
+    __slots__ = ("add", "delete", "name", "params", "pre")
+
+    def __init__(
+        self,
+        name: str,
+        params: list[tuple[str, str]],
+        pre: list[tuple[str, ...]],
+        add: list[tuple[str, ...]],
+        delete: list[tuple[str, ...]],
+    ) -> None:
+        self.name = name
+        self.params = params
+        self.pre = pre
+        self.add = add
+        self.delete = delete
 
 
-@dataclass
 class _Domain:
-    name: str
-    types: dict[str, str] = field(default_factory=dict)  # type -> parent
-    constants: list[tuple[str, str]] = field(default_factory=list)
-    predicates: dict[str, int] = field(default_factory=dict)  # name -> arity
-    actions: list[_Action] = field(default_factory=list)
+    __slots__ = ("actions", "constants", "name", "predicates", "types")
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+        self.types: dict[str, str] = {}  # type -> parent
+        self.constants: list[tuple[str, str]] = []
+        self.predicates: dict[str, int] = {}  # name -> arity
+        self.actions: list[_Action] = []
 
 
 def _atoms(expr: _List | str, path: Path, beyond: set[str], effect: bool) -> Iterator[_List]:
@@ -245,7 +257,6 @@ def _escape(word: str) -> str:
     return word.replace("{", "{{").replace("}", "}}")
 
 
-@dataclass
 class _Check:
     """A static precondition, tested as soon as a parameter it names is bound.
 
@@ -254,8 +265,11 @@ class _Check:
     the atom false whatever the later parameters are, so the whole subtree is pruned.
     """
 
-    slots: _Slots
-    keys: set[tuple[str, ...]]
+    __slots__ = ("keys", "slots")
+
+    def __init__(self, slots: _Slots, keys: set[tuple[str, ...]]) -> None:
+        self.slots = slots
+        self.keys = keys
 
 
 def _checks(

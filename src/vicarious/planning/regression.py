@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
 
+from vicarious.planning.records import Frozen
 from vicarious.planning.strips import Operator, PlanningError, State, Task, as_conditions
 
 __all__ = [
@@ -27,8 +27,7 @@ D_MAX = 12
 _CLOCK_EVERY = 1024
 
 
-@dataclass(frozen=True)
-class ChoicePoint:
+class ChoicePoint(Frozen):
     """A node of the search tree on the plan's path, where one operator was chosen.
 
     Attributes:
@@ -40,15 +39,27 @@ class ChoicePoint:
         ancestors: The goals from the root down to this node, inclusive (for pruning).
     """
 
+    __slots__ = ("alternatives", "ancestors", "chosen", "depth", "goal")
     goal: State
     chosen: Operator
     alternatives: tuple[Operator, ...]
     depth: int
     ancestors: tuple[State, ...]
 
+    def __init__(
+        self,
+        goal: State,
+        chosen: Operator,
+        alternatives: tuple[Operator, ...],
+        depth: int,
+        ancestors: tuple[State, ...],
+    ) -> None:
+        self._set(
+            goal=goal, chosen=chosen, alternatives=alternatives, depth=depth, ancestors=ancestors
+        )
 
-@dataclass(frozen=True)
-class SearchStats:
+
+class SearchStats(Frozen):
     """What a search cost.
 
     Attributes:
@@ -58,10 +69,14 @@ class SearchStats:
         bound: The last depth (or cost) bound searched.
     """
 
+    __slots__ = ("bound", "expansions", "generated", "seconds")
     expansions: int
     generated: int
     seconds: float
     bound: int
+
+    def __init__(self, expansions: int, generated: int, seconds: float, bound: int) -> None:
+        self._set(expansions=expansions, generated=generated, seconds=seconds, bound=bound)
 
     @property
     def expansions_per_second(self) -> float:
@@ -69,8 +84,7 @@ class SearchStats:
         return self.expansions / self.seconds if self.seconds > 0 else 0.0
 
 
-@dataclass(frozen=True)
-class Plan:
+class Plan(Frozen):
     """A plan: operators in execution order, their choice points and the search's cost.
 
     Attributes:
@@ -81,10 +95,20 @@ class Plan:
         search: Name of the search that found it.
     """
 
+    __slots__ = ("choice_points", "operators", "search", "stats")
     operators: tuple[Operator, ...]
     choice_points: tuple[ChoicePoint, ...]
     stats: SearchStats
     search: str
+
+    def __init__(
+        self,
+        operators: tuple[Operator, ...],
+        choice_points: tuple[ChoicePoint, ...],
+        stats: SearchStats,
+        search: str,
+    ) -> None:
+        self._set(operators=operators, choice_points=choice_points, stats=stats, search=search)
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -95,8 +119,7 @@ class Plan:
         return len(self.operators)
 
 
-@dataclass(frozen=True)
-class SearchOutcome:
+class SearchOutcome(Frozen):
     """A search's answer: the plan (None when there is none) and its statistics.
 
     Attributes:
@@ -105,9 +128,13 @@ class SearchOutcome:
         timed_out: The time limit stopped the search.
     """
 
+    __slots__ = ("plan", "stats", "timed_out")
     plan: Plan | None
     stats: SearchStats
-    timed_out: bool = False
+    timed_out: bool
+
+    def __init__(self, plan: Plan | None, stats: SearchStats, timed_out: bool = False) -> None:
+        self._set(plan=plan, stats=stats, timed_out=timed_out)
 
 
 class _TimeoutError(Exception):

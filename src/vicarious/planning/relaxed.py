@@ -11,7 +11,6 @@ work on it.
 
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Iterable
 
 from vicarious.planning.bitmasks import set_bits as _bits
@@ -298,7 +297,7 @@ def ff_value(task: Task, state: Iterable[str] | None = None) -> tuple[int, tuple
     h is -1 when the goal is not relaxed-reachable from ``state``.
     """
     if state is not None:
-        task = dataclasses.replace(task, init=frozenset(state))
+        task = task.replace(init=frozenset(state))
     r = Relaxed(task)
     h, preferred, _ = r.evaluate(r.init) if r.solvable else (-1, [], [])
     return h, tuple(r.operators[k] for k in sorted(preferred))

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass
+
+from vicarious.planning.records import Frozen
 
 __all__ = [
     "Operator",
@@ -43,8 +44,7 @@ def as_conditions(values: Iterable[str], what: str) -> State:
     return out
 
 
-@dataclass(frozen=True)
-class Operator:
+class Operator(Frozen):
     """A STRIPS operator (CH §3.3).
 
     ``delete`` is stored without the conditions that ``add`` also names: in STRIPS
@@ -58,19 +58,21 @@ class Operator:
         delete: Delete effects.
     """
 
+    __slots__ = ("add", "delete", "name", "pre")
     name: str
     pre: State
     add: State
-    delete: State = frozenset()
+    delete: State
 
-    def __post_init__(self) -> None:
-        if not isinstance(self.name, str) or not self.name:
-            raise PlanningError(f"operator name {self.name!r} is not a non-empty string")
-        for field in ("pre", "add", "delete"):
-            object.__setattr__(
-                self, field, as_conditions(getattr(self, field), f"operator {self.name} {field}")
-            )
-        object.__setattr__(self, "delete", self.delete - self.add)
+    def __init__(
+        self, name: str, pre: Iterable[str], add: Iterable[str], delete: Iterable[str] = ()
+    ) -> None:
+        if not isinstance(name, str) or not name:
+            raise PlanningError(f"operator name {name!r} is not a non-empty string")
+        pre_set = as_conditions(pre, f"operator {name} pre")
+        add_set = as_conditions(add, f"operator {name} add")
+        delete_set = as_conditions(delete, f"operator {name} delete") - add_set
+        self._set(name=name, pre=pre_set, add=add_set, delete=delete_set)
 
     @property
     def conditions(self) -> State:
@@ -105,8 +107,7 @@ class Operator:
         return (goal - self.add) | self.pre
 
 
-@dataclass(frozen=True)
-class Task:
+class Task(Frozen):
     """A STRIPS planning task.
 
     Attributes:
@@ -118,17 +119,28 @@ class Task:
         name: A name for messages.
     """
 
+    __slots__ = ("facts", "goal", "init", "name", "operators")
     facts: State
     init: State
     goal: State
     operators: tuple[Operator, ...]
-    name: str = "task"
+    name: str
 
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "facts", as_conditions(self.facts, f"{self.name} facts"))
-        object.__setattr__(self, "init", as_conditions(self.init, f"{self.name} start state"))
-        object.__setattr__(self, "goal", as_conditions(self.goal, f"{self.name} goal"))
-        object.__setattr__(self, "operators", tuple(self.operators))
+    def __init__(
+        self,
+        facts: Iterable[str],
+        init: Iterable[str],
+        goal: Iterable[str],
+        operators: Iterable[Operator],
+        name: str = "task",
+    ) -> None:
+        self._set(
+            facts=as_conditions(facts, f"{name} facts"),
+            init=as_conditions(init, f"{name} start state"),
+            goal=as_conditions(goal, f"{name} goal"),
+            operators=tuple(operators),
+            name=name,
+        )
         if not self.goal:
             raise PlanningError(f"{self.name}: the goal is empty")
         for what, conds in (("start state", self.init), ("goal", self.goal)):
