@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -224,6 +225,25 @@ def test_an_os_error_during_a_command_is_one_line_status_2(
     err = capsys.readouterr().err
     where = str(tmp_path / "results.json")
     assert err == f"vicarious: error: cannot use {where!r}: No space left on device\n"
+
+
+def test_a_reader_that_goes_away_is_not_an_error() -> None:
+    # ``vicarious plan … | head``: the pipe's reader is gone before the plan is printed.
+    data = Path(__file__).resolve().parents[1] / "data" / "pddl" / "blocks"
+    command = ["plan", str(data / "domain.pddl"), str(data / "task01.pddl")]
+    read_end, write_end = os.pipe()
+    os.close(read_end)
+    try:
+        proc = subprocess.run(
+            [sys.executable, "-m", "vicarious", *command],
+            stdout=write_end,
+            stderr=subprocess.PIPE,
+            text=True,
+            check=False,
+        )
+    finally:
+        os.close(write_end)
+    assert proc.returncode == 141 and proc.stderr == ""
 
 
 def test_negative_seeds_and_usage_errors_are_one_line_status_2(
