@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from vicarious.planning import PDDLError, load_pddl
+from vicarious.planning import PDDLError, PlanningError, load_pddl
 from vicarious.planning.pddl import load_pddl_unified_planning
 
 DATA = Path(__file__).resolve().parents[2] / "data" / "pddl"
@@ -28,6 +28,19 @@ def test_a_read_task_validates_through_unified_planning_when_asked() -> None:
     assert task.problem is None  # not read with unified-planning yet
     plan = ["pick-up b", "stack b a", "pick-up c", "stack c b", "pick-up d", "stack d c"]
     assert task.validate(plan) and not task.validate(plan[1:])
+
+
+def test_validation_finds_lifted_actions_by_name_without_grounding() -> None:
+    task = load_pddl(DATA / "gripper" / "domain.pddl", DATA / "gripper" / "task01.pddl")
+    assert task.validate(["PICK ball1 rooma right"]) is False  # applicable, goal not reached
+    assert task.validate(["pick rooma ball1 right"]) is False  # objects of the wrong types
+    assert task.actions == {}  # nothing was grounded
+    with pytest.raises(PlanningError, match="no object 'roomz'"):
+        task.validate(["pick ball1 roomz right"])
+    with pytest.raises(PlanningError, match="no action called 'fly ball1'"):
+        task.validate(["fly ball1"])
+    with pytest.raises(PlanningError, match="no action called 'move rooma'"):
+        task.validate(["move rooma"])  # one argument short
 
 
 def test_reading_a_task_loads_no_unified_planning() -> None:

@@ -69,33 +69,50 @@ class PDDLTask(Frozen):
     ) -> None:
         self._set(task=task, problem=problem, actions=actions, source=source)
 
-    def _unified_planning(self) -> tuple[Any, dict[str, tuple[Any, tuple[Any, ...]]]]:
-        """The problem and actions for the validator, read with unified-planning once."""
+    def _unified_planning(self) -> Any:
+        """The lifted unified-planning problem for the validator, read once."""
         if self.problem is None and self.source is not None:
-            other = load_pddl_unified_planning(*self.source)
-            object.__setattr__(self, "problem", other.problem)
-            object.__setattr__(self, "actions", other.actions)
-        return self.problem, self.actions
+            object.__setattr__(self, "problem", _parse(*self.source))
+        return self.problem
 
     def validate(self, plan: Iterable[Operator | str]) -> bool:
         """Whether unified-planning's sequential validator accepts ``plan``.
 
+        Each step is an action of the lifted problem applied to objects, found by name
+        (``board p1 slow1_0 n2 n0 n1``): no grounding, which is slow on large problems
+        and which unified-planning's grounder fails on for some domains (elevators,
+        nomystery). A step whose objects do not fit the action's parameter types makes
+        the plan invalid.
+
         Raises:
-            PlanningError: for a step that names no operator of the task.
+            PlanningError: for a step that names no action or object of the task.
         """
         from unified_planning.engines.plan_validator import SequentialPlanValidator
         from unified_planning.engines.results import ValidationResultStatus
+        from unified_planning.exceptions import UPTypeError
         from unified_planning.plans import ActionInstance, SequentialPlan
 
-        problem, actions = self._unified_planning()
+        problem = self._unified_planning()
+        lifted = {a.name.lower(): a for a in problem.actions}
+        objects = {o.name.lower(): o for o in problem.all_objects}
         steps = []
         for step in plan:
             name = step.name if isinstance(step, Operator) else step
+            known = self.actions.get(name)
+            if known is not None:
+                steps.append(ActionInstance(*known))
+                continue
+            head, *args = name.lower().split() or [""]
+            action = lifted.get(head)
+            if action is None or len(args) != len(action.parameters):
+                raise PlanningError(f"{self.task.name}: no action called {name!r}")
+            missing = [a for a in args if a not in objects]
+            if missing:
+                raise PlanningError(f"{self.task.name}: step {name!r}: no object {missing[0]!r}")
             try:
-                action, args = actions[name]
-            except KeyError:
-                raise PlanningError(f"{self.task.name}: no action called {name!r}") from None
-            steps.append(ActionInstance(action, args))
+                steps.append(ActionInstance(action, tuple(objects[a] for a in args)))
+            except UPTypeError:
+                return False
         result = SequentialPlanValidator().validate(problem, SequentialPlan(steps))
         return bool(result.status == ValidationResultStatus.VALID)
 
