@@ -110,13 +110,21 @@ def test_constants_lift_to_themselves() -> None:
     assert fetch["delete"] == {("at", "?b", "home")}
 
 
-def test_an_unobserved_action_has_no_preconditions_or_effects() -> None:
+def test_an_unobserved_action_keeps_every_literal_and_changes_nothing() -> None:
     trace = "(:trajectory (:state (robot home)) (:action (idle)) (:state (robot home)))"
     learner = _fit(trace)
     (move,) = [a for a in learner.actions_ if a.name == "move"]
-    assert (move.observed, move.pre, move.add, move.delete) == (0, (), (), ())
+    assert (move.observed, move.add, move.delete) == (0, (), ())
+    # SAM's safe rule: nothing refuted any literal over ?from, ?to and the constant home.
+    assert move.pre == tuple(
+        (p, t) for p in ("robot", "seen", "lit") for t in ("home", "?from", "?to")
+    )
     assert "(:action move\n    :parameters (?from - room ?to - room)\n" in learner.domain_
-    assert ":precondition (and)" in learner.domain_
+    # Written with a no-op effect: unified-planning drops an empty :effect, which Fast
+    # Downward's translator then rejects.
+    assert "    :effect (and (robot home)))" in learner.domain_
+    op = move.operator()
+    assert op.apply(op.pre) == op.pre
 
 
 def test_negative_preconditions_only_when_the_signatures_declare_them() -> None:

@@ -33,10 +33,11 @@ Two departures from SAM, both measured on AMLGym's 21 domains
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Self
 
+from vicarious.planning.invariants import ActionModel, Invariants
 from vicarious.planning.signatures import Signatures
 from vicarious.planning.strips import Operator, PDDLError
 from vicarious.planning.traces import Atom, Trace, Transition
@@ -114,6 +115,7 @@ class _Schema:
 
     def __init__(self, signatures: Signatures, action: str) -> None:
         self.signatures = signatures
+        self.action = action
         self.params = signatures.actions[action]
         self.applications: list[_Application] = []
 
@@ -191,8 +193,20 @@ class _Schema:
             for combo in itertools.product(*options):
                 yield (name, *combo)
 
+    def pre_and_effects(self) -> tuple[frozenset[Atom], set[Atom], set[Atom]]:
+        """Every literal that held before each application, and the effects."""
+        if not self.applications:
+            return frozenset(), set(), set()
+        pre = frozenset(set.intersection(*(set(a.before) for a in self.applications)))
+        return (pre, *self.effects())
+
     def learned(
-        self, name: str, negative: bool, fluents: set[str], states: _States
+        self,
+        name: str,
+        negative: bool,
+        fluents: set[str],
+        states: _States,
+        invariants: Invariants,
     ) -> LearnedAction:
         rank = {var: k for k, (var, _) in enumerate(self.params)}
         order = {p: k for k, p in enumerate(self.signatures.predicates)}
@@ -203,16 +217,31 @@ class _Schema:
             )
 
         if not self.applications:
-            return LearnedAction(name, self.params, (), (), (), (), 0)
-        pre = ranked(set.intersection(*(set(a.before) for a in self.applications)))
-        pre = states.without_implied(pre, fluents, name)
-        add, delete = self.effects()
+            # SAM's safe rule: no application refuted any literal, so every one stays
+            # (less the implied ones, as below), and the action is applicable only where
+            # all hold together, which in practice is nowhere.
+            safe = self._without_implied(ranked(self.universe()), fluents, states, invariants)
+            return LearnedAction(name, self.params, safe, (), (), (), 0)
+        before, add, delete = self.pre_and_effects()
+        pre = self._without_implied(ranked(before), fluents, states, invariants)
         neg: set[Atom] = set()
         if negative:
             ever = {lit for a in self.applications for lit in a.before}
             neg = {a for a in self.universe() if a[0] in fluents} - ever
         n = len(self.applications)
         return LearnedAction(name, self.params, pre, ranked(neg), ranked(add), ranked(delete), n)
+
+    def _without_implied(
+        self,
+        literals: tuple[Atom, ...],
+        fluents: set[str],
+        states: _States,
+        invariants: Invariants,
+    ) -> tuple[Atom, ...]:
+        kinds = dict(self.params)
+        return states.without_implied(
+            literals, fluents, self.action, lambda p, c: invariants.preserved(p, c, kinds)
+        )
 
 
 class _States:
@@ -279,7 +308,11 @@ class _States:
         return support
 
     def without_implied(
-        self, literals: tuple[Atom, ...], fluents: set[str], action: str
+        self,
+        literals: tuple[Atom, ...],
+        fluents: set[str],
+        action: str,
+        preserved: Callable[[Atom, Atom], bool] = lambda premise, conclusion: True,
     ) -> tuple[Atom, ...]:
         """``literals`` less those another kept one implies in every observed state.
 
@@ -302,8 +335,10 @@ class _States:
             if other == literal or not self.implies(other, literal):
                 return False
             if self.implies(literal, other):
-                return not (named(literal) and not named(other))
-            return literal[0] in fluents and other[0] in fluents
+                keep = named(literal) and not named(other)
+            else:
+                keep = literal[0] not in fluents or other[0] not in fluents
+            return not keep and preserved(other, literal)
 
         kept = list(literals)
         for literal in reversed(literals):
@@ -316,8 +351,11 @@ class LiftedOperatorLearner:
     """Learn a PDDL domain's action schemas from full-state traces (SAM's safe rules).
 
     The estimator shape: ``fit(traces)`` returns the learner, with the result in the
-    attributes below. An action never applied in the traces is learned with no
-    preconditions and no effects, so a planner never uses it.
+    attributes below. An action never applied in the traces keeps every literal over
+    its parameters as its precondition (SAM's safe rule: none was refuted), less the
+    implied ones, and has no effects; ``domain_`` writes an action without effects with
+    its first precondition as a no-op add effect, so that planners read through
+    unified-planning accept it.
 
     Args:
         signatures: The domain's types, constants, predicates and actions' parameters.
@@ -361,8 +399,13 @@ class LiftedOperatorLearner:
             for lit in g
         }
         states = _States(state for trace in traces for state in trace.states)
+        models: dict[str, ActionModel] = {}
+        for name, s in schemas.items():
+            before, add, delete = s.pre_and_effects()
+            models[name] = (s.params, before, frozenset(add), frozenset(delete))
+        invariants = Invariants(sig, models)
         self.actions_ = tuple(
-            s.learned(name, negative, fluents, states) for name, s in schemas.items()
+            s.learned(name, negative, fluents, states, invariants) for name, s in schemas.items()
         )
         self.operators_ = tuple(a.operator() for a in self.actions_)
         self.domain_ = domain_text(sig, self.actions_)
@@ -414,6 +457,12 @@ def domain_text(signatures: Signatures, actions: Iterable[LearnedAction]) -> str
     for action in learned:
         pre = _literals(action.pre) + _literals(action.neg_pre, negated=True)
         effect = _literals(action.add) + _literals(action.delete, negated=True)
+        if not effect and action.pre:
+            # No effect was seen. unified-planning writes such an action without its
+            # :effect, which Fast Downward's translator rejects for the whole domain
+            # (AMLGym's solving runs that way), so the first precondition is re-added:
+            # a no-op that changes no state.
+            effect = _literals(action.pre[:1])
         lines += [
             f"  (:action {action.name}",
             f"    :parameters ({_typed_list(action.parameters)})",
