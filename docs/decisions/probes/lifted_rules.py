@@ -15,7 +15,11 @@ parts of ``vicarious.planning.lifted``; nothing here is an option of the library
   over a delete of the same atom; no precondition dropped;
 - ``implied-any``: as the library, but any precondition another implies is dropped;
 - ``implied-fluent-premise``: dropped when the implying one is a fluent;
-- ``library``: the library's rule (both fluents, or equivalent).
+- ``library-unchecked``: the library's rule (both fluents, or equivalent) without its
+  test that no learned action can break the implication (``planning.invariants``);
+- ``library``: the library's rule, with that test.
+
+Every variant learns an action never applied by SAM's safe rule (every literal kept).
 """
 
 from __future__ import annotations
@@ -53,7 +57,7 @@ def _sam_effects(self: Any) -> tuple[set[Atom], set[Atom]]:
 
 def _implied_rule(premise_fluent_only: bool) -> Any:
     def without_implied(
-        self: Any, literals: tuple[Atom, ...], fluents: set[str], action: str
+        self: Any, literals: tuple[Atom, ...], fluents: set[str], action: str, *_: Any
     ) -> tuple[Atom, ...]:
         kept = list(literals)
         for literal in reversed(literals):
@@ -72,11 +76,19 @@ def _identity(self: Any, literals: tuple[Atom, ...], *_: Any) -> tuple[Atom, ...
     return literals
 
 
+def _unchecked(
+    self: Any, literals: tuple[Atom, ...], fluents: set[str], action: str, *_: Any
+) -> tuple[Atom, ...]:
+    """The library's rule without its invariant test (every implication trusted)."""
+    return LIBRARY_IMPLIED(self, literals, fluents, action)
+
+
 VARIANTS = {
     "sam": (_identity, _sam_effects, _every_reading),
     "readings": (_identity, LIBRARY_EFFECTS, LIBRARY_EXPLAINED),
     "implied-any": (_implied_rule(False), LIBRARY_EFFECTS, LIBRARY_EXPLAINED),
     "implied-fluent-premise": (_implied_rule(True), LIBRARY_EFFECTS, LIBRARY_EXPLAINED),
+    "library-unchecked": (_unchecked, LIBRARY_EFFECTS, LIBRARY_EXPLAINED),
     "library": (LIBRARY_IMPLIED, LIBRARY_EFFECTS, LIBRARY_EXPLAINED),
 }
 
