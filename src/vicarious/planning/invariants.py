@@ -111,34 +111,44 @@ class Invariants:
     ) -> bool:
         params, pre, add, delete = action
         kinds = dict(params)
-        for literal in add:
-            bind = self._match(premise, pattern_kinds, literal, kinds)
-            if bind is None:
-                continue
-            if isinstance(bind, str):
-                return False
+        made = self._bindings(premise, pattern_kinds, add, kinds)
+        unmade = self._bindings(conclusion, pattern_kinds, delete, kinds)
+        if made is None or unmade is None:
+            return False
+        for bind in made:  # a premise instance made true: its conclusion must hold after
             then = _bound(conclusion, bind)
             if then in add:
                 continue
-            if then in pre and not any(self._may_equal(d, then, kinds) for d in delete):
-                continue
-            return False
-        premise_vars = {t for t in premise[1:] if t.startswith("?")}
-        conclusion_vars = {t for t in conclusion[1:] if t.startswith("?")}
-        for literal in delete:
-            bind = self._match(conclusion, pattern_kinds, literal, kinds)
-            if bind is None:
-                continue
-            if isinstance(bind, str):
+            if then not in pre or any(self._may_equal(d, then, kinds) for d in delete):
                 return False
+        premise_vars = {t for t in premise[1:] if t.startswith("?")}
+        only_shared = premise_vars <= {t for t in conclusion[1:] if t.startswith("?")}
+        for bind in unmade:  # a conclusion instance made false: its premise must be too
             if _bound(conclusion, bind) in add:
                 continue  # deleted and added: the add wins
-            if premise_vars <= conclusion_vars:
-                gone = _bound(premise, bind)
-                if gone in delete and not any(self._may_equal(a, gone, kinds) for a in add):
-                    continue
-            return False
+            gone = _bound(premise, bind)
+            if not only_shared or gone not in delete:
+                return False
+            if any(self._may_equal(a, gone, kinds) for a in add):
+                return False
         return True
+
+    def _bindings(
+        self,
+        pattern: Atom,
+        pattern_kinds: Mapping[str, str],
+        literals: frozenset[Atom],
+        kinds: Mapping[str, str],
+    ) -> list[dict[str, str]] | None:
+        """The bindings that make ``pattern`` one of ``literals``; None if a match is unsure."""
+        out = []
+        for literal in literals:
+            bind = self._match(pattern, pattern_kinds, literal, kinds)
+            if isinstance(bind, str):
+                return None
+            if bind is not None:
+                out.append(bind)
+        return out
 
 
 def _bound(literal: Atom, bind: Mapping[str, str]) -> Atom:
