@@ -146,6 +146,16 @@ def test_a_problem_of_another_domain_and_an_untyped_object_are_named(tmp_path: P
         load_pddl(domain, untyped)
 
 
+def test_a_domain_name_written_with_underscores_is_the_same_name(tmp_path: Path) -> None:
+    # unified-planning writes grid-visit-all as grid_visit_all (AMLGym's problems).
+    domain, problem = _paths("gripper", 1)
+    hyphens = tmp_path / "domain.pddl"
+    hyphens.write_text(domain.read_text().replace("(domain gripper-strips)", "(domain grip-x)"))
+    renamed = tmp_path / "problem.pddl"
+    renamed.write_text(problem.read_text().replace("(:domain gripper-strips)", "(:domain GRIP_X)"))
+    assert load_pddl(hyphens, renamed).task.operators
+
+
 def test_unsupported_features_are_named(tmp_path: Path) -> None:
     domain, problem = _paths("blocks", 1)
     neg = tmp_path / "neg.pddl"

@@ -377,7 +377,9 @@ def read_strips(domain_path: Path, domain_text: str, problem_path: Path, problem
         head = section.head()
         if head == ":domain":
             wanted = _name_of(section, ":domain", problem_path)
-            if wanted != domain.name:
+            # unified-planning writes a hyphen in a name as an underscore, so AMLGym's
+            # problems name domain grid-visit-all as grid_visit_all: the same name.
+            if wanted.replace("_", "-") != domain.name.replace("_", "-"):
                 raise PDDLError(
                     f"{problem_path}: its :domain is {wanted!r}, but {domain_path} defines "
                     f"{domain.name!r}"
