@@ -335,7 +335,9 @@ def test_report_shows_every_spec_9_number_in_a_table(quick_report: Path) -> None
     }
     missing = [value for value in SPEC_9 if value not in cells and f"{value} s" not in cells]
     assert not missing, missing
-    assert "not run: experiment not implemented" in text
+    # Registered experiments left out by --only are named, with the command that runs them.
+    assert "not in this run: `vicarious reproduce --only" in text
+    assert "not implemented" not in text
 
 
 def test_report_has_deviations_verdicts_stats_and_figures(quick_report: Path) -> None:

@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 
+from vicarious.experiments import EXPERIMENTS
 from vicarious.report.criteria import Row, Verdict, compare, verdict
 from vicarious.report.figures import plot_comparison
 from vicarious.report.model import Report, Section, number
@@ -117,7 +118,13 @@ def build_report(out: Path, entries: Sequence[Finalized]) -> Report:
     not_run = []
     for item in NOT_RUN:
         match = sorted(n for n in done_names if any(h in n for h in item.hint))
-        where = f"see {', '.join(match)}" if match else "not run: experiment not implemented"
+        known = sorted(n for n in EXPERIMENTS if any(h in n for h in item.hint))
+        if match:
+            where = f"see {', '.join(match)}"
+        elif known:  # registered, but left out of this run (``--only``)
+            where = f"not in this run: `vicarious reproduce --only {' '.join(known)}`"
+        else:
+            where = "not run: no experiment reproduces it"
         not_run.append((item.group, item.label, item.paper, where))
     return Report(sections, not_run, quick)
 
