@@ -15,7 +15,7 @@ from vicarious.cli import main
 from vicarious.experiments import EXPERIMENTS, make_config
 from vicarious.report import Row, compare, verdict
 from vicarious.report.model import difference
-from vicarious.report.paper import DEVIATION_SCOPE, DEVIATIONS, deviations_of
+from vicarious.report.paper import DEVIATION_SCOPE, DEVIATIONS, PAPER_SUMMARIES, deviations_of
 from vicarious.runner.results import run_experiment
 
 #: Every number spec §9 reports, as the report prints it in the paper column.
@@ -394,3 +394,8 @@ def test_every_experiments_quick_results_get_a_judged_verdict(
     judged = verdict(doc)
     assert judged.level in ("reproduced", "partly", "not", "n/a"), (name, judged)
     assert judged.reason
+
+
+def test_every_experiment_says_what_the_paper_did_and_found() -> None:
+    # Without an entry a section would read "What it found. see the paper values".
+    assert sorted(set(EXPERIMENTS) - set(PAPER_SUMMARIES)) == []

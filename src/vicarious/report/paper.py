@@ -211,6 +211,15 @@ PAPER_SUMMARIES: dict[str, tuple[str, str]] = {
         "by reinforcement and repeats them until its own wall stands; 10 runs each.",
         "Demonstrator 1015.2 s, imitator 1596.9 s on average (1.57×); both walls complete.",
     ),
+    "amlgym": (
+        "Neither paper: AMLGym's action-model benchmark scores a learned PDDL domain "
+        "against the reference domain by syntactic precision and recall, and by how many "
+        "of 10 problems Fast Downward solves with it (10 s each, plans checked in the "
+        "reference), on 21 IPC domains.",
+        "Nothing of the papers to compare; SAM and OffLAM, the learners AMLGym ships, run "
+        "beside ours, and the goals are mean precision ≥ .95, recall ≥ .98, solving > .9 "
+        "and no false plan.",
+    ),
     "world-crossing": (
         "Neither paper: a check of our simulated world, timing a hand-driven robot "
         "across each arena.",
