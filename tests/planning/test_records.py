@@ -66,9 +66,15 @@ def test_copies_round_trip() -> None:
 
 
 def test_plan_command_starts_without_dataclasses() -> None:
-    code = (
-        "import sys, vicarious.cli.plan, vicarious.planning.pddl;"
-        "print('dataclasses' in sys.modules, 'vicarious.planning.lifted' in sys.modules)"
-    )
+    def loaded(imports: str) -> list[str]:
+        code = f"import sys, {imports}; print('dataclasses' in sys.modules)"
+        command = [sys.executable, "-c", code]
+        out = subprocess.run(command, capture_output=True, text=True, check=True)
+        return out.stdout.split()
+
+    if loaded("argparse, pathlib, re, typing") != ["False"]:
+        pytest.skip("this Python's standard library already imports dataclasses")
+    assert loaded("vicarious.cli.plan, vicarious.planning.pddl") == ["False"]
+    code = "import sys, vicarious.cli.plan; print('vicarious.planning.lifted' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.split() == ["False", "False"]
+    assert out.stdout.split() == ["False"]  # the learners load only when asked for
