@@ -201,13 +201,10 @@ class _Schema:
         return (pre, *self.effects())
 
     def learned(
-        self,
-        name: str,
-        negative: bool,
-        fluents: set[str],
-        states: _States,
-        invariants: Invariants,
+        self, negative: bool, fluents: set[str], states: _States, invariants: Invariants
     ) -> LearnedAction:
+        """The schema; ``invariants`` holds this action's evidence (``pre_and_effects``)."""
+        name = self.action
         rank = {var: k for k, (var, _) in enumerate(self.params)}
         order = {p: k for k, p in enumerate(self.signatures.predicates)}
 
@@ -222,7 +219,7 @@ class _Schema:
             # all hold together, which in practice is nowhere.
             safe = self._without_implied(ranked(self.universe()), fluents, states, invariants)
             return LearnedAction(name, self.params, safe, (), (), (), 0)
-        before, add, delete = self.pre_and_effects()
+        _, before, add, delete = invariants.actions[name]
         pre = self._without_implied(ranked(before), fluents, states, invariants)
         neg: set[Atom] = set()
         if negative:
@@ -405,7 +402,7 @@ class LiftedOperatorLearner:
             models[name] = (s.params, before, frozenset(add), frozenset(delete))
         invariants = Invariants(sig, models)
         self.actions_ = tuple(
-            s.learned(name, negative, fluents, states, invariants) for name, s in schemas.items()
+            s.learned(negative, fluents, states, invariants) for s in schemas.values()
         )
         self.operators_ = tuple(a.operator() for a in self.actions_)
         self.domain_ = domain_text(sig, self.actions_)

@@ -72,7 +72,7 @@ class PDDLTask(Frozen):
     def _unified_planning(self) -> Any:
         """The lifted unified-planning problem for the validator, read once."""
         if self.problem is None and self.source is not None:
-            object.__setattr__(self, "problem", _parse(*self.source))
+            self._set(problem=_parse(*self.source))
         return self.problem
 
     def validate(self, plan: Iterable[Operator | str]) -> bool:
