@@ -160,6 +160,12 @@ def run(quick: bool) -> dict[str, Any]:
             summary["fast_downward_solved"] = round(ratio * len(problems))
             fast_downward_solved += ratio * len(problems)
         per_domain[domain] = summary
+        print(
+            f"   {domain}: ours {summary['ours_solved_valid']}, pyperplan "
+            f"{summary['pyperplan_solved_valid']} of {len(problems)}",
+            file=sys.stderr,
+            flush=True,
+        )
         rows += domain_rows
     totals = _totals(rows)
     figures: dict[str, Any] = {"time_limit_s": TIME_LIMIT_S, "search": "ff", **totals}

@@ -132,6 +132,8 @@ def _format_value(value: Any) -> str:
         if value != 0.0 and (abs(value) >= 1e4 or abs(value) < 1e-3):
             return f"{value:,.0f}" if abs(value) >= 1e4 else f"{value:.3g}"
         return f"{value:.4g}"
+    if isinstance(value, list) and value and all(isinstance(v, dict) for v in value):
+        return f"[{len(value)} records, in the JSON file]"
     if isinstance(value, list) and all(isinstance(v, int | float) for v in value):
         return "[" + ", ".join(_format_value(v) for v in value) + "]"
     return str(value)
