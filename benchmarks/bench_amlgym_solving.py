@@ -61,7 +61,7 @@ def _outcome(
         return {"solved": False, "seconds": round(seconds, 3)}
     try:
         valid = load_pddl(domain, problem).validate(steps)
-    except (ValueError, KeyError):
+    except ValueError:  # PlanningError: a step naming no action or object of the task
         valid = False
     return {
         "solved": True,
