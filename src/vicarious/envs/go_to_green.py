@@ -11,7 +11,7 @@ import numpy.typing as npt
 
 from vicarious.errors import ActionError, ConfigError
 from vicarious.perception import sector_input
-from vicarious.world import Action, Colour, World, ch_vl_scene
+from vicarious.world import VL_LAYOUTS, Action, Colour, World, ch_vl_scene
 from vicarious.world import constants as WC
 
 __all__ = ["GO_TO_GREEN_ACTIONS", "GoToGreenEnv"]
@@ -41,6 +41,8 @@ class GoToGreenEnv(gym.Env[npt.NDArray[Any], np.int64]):
         continuous: Sector entries 1 − d/R instead of 0/1 (beyond the paper).
         motor_noise: Wheel noise of the world.
         render_mode: ``"rgb_array"`` or ``None``.
+        layout: The scene's layout (``world.VL_LAYOUTS``): every object at random, or
+            red on the robot's way to green (CH Figure 4's scene, spec §1 revised).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}  # noqa: RUF012
@@ -51,11 +53,15 @@ class GoToGreenEnv(gym.Env[npt.NDArray[Any], np.int64]):
         continuous: bool = False,
         motor_noise: float = WC.MOTOR_NOISE_SIGMA,
         render_mode: str | None = None,
+        layout: str = "random",
     ) -> None:
         if max_steps < 1:
             raise ConfigError(f"GoToGreen-v0: max_steps must be ≥ 1, got {max_steps}")
         if render_mode not in (None, "rgb_array"):
             raise ConfigError(f"GoToGreen-v0: unsupported render_mode {render_mode!r}")
+        if layout not in VL_LAYOUTS:
+            raise ConfigError(f"GoToGreen-v0: layout must be one of {VL_LAYOUTS}, got {layout!r}")
+        self.layout = layout
         self.max_steps = max_steps
         self.continuous = continuous
         self.motor_noise = motor_noise
@@ -86,7 +92,7 @@ class GoToGreenEnv(gym.Env[npt.NDArray[Any], np.int64]):
     ) -> tuple[npt.NDArray[np.float32], dict[str, Any]]:
         """Draw a new scene and put the robot in it."""
         super().reset(seed=seed)
-        config = ch_vl_scene(self.np_random, motor_noise=self.motor_noise)
+        config = ch_vl_scene(self.np_random, layout=self.layout, motor_noise=self.motor_noise)
         self.world = World(config, seed=int(self.np_random.integers(2**63 - 1)))
         self._touching_red = self._touch(Colour.RED)
         return self._obs(), self._info()

@@ -20,7 +20,7 @@ from vicarious.envs import GO_TO_GREEN_ACTIONS, GoToGreenEnv
 from vicarious.errors import ConfigError
 from vicarious.perception import sector_input
 from vicarious.reactive import WatkinsQLambda
-from vicarious.world import Action, Colour, World, ch_vl_scene
+from vicarious.world import VL_LAYOUTS, Action, Colour, World, ch_vl_scene
 from vicarious.world import constants as WC
 from vicarious.world.physics import wrap_angle
 
@@ -117,6 +117,14 @@ class GoToGreenConfig:
     beside: str | None = "point"
     """Also run the primed conditions with this priming on the same runs and scenes,
     reported under ``metrics["beside"]`` and drawn dashed (None: ``priming`` alone)."""
+    scene: str = "random"
+    """The scenes' layout (``world.VL_LAYOUTS``): ``random``, every object drawn at random
+    ≥ 15 cm apart (spec §1); or ``red-on-way``, CH Figure 4's scene (spec §1 revised),
+    red on the robot's way to green. The demonstrations are watched in the same layout."""
+    scene_beside: str | None = None
+    """``vl-curves``: also run every curve in this layout, reported under
+    ``metrics["scene_beside"]`` (spec §1 revised: Figure 3 runs in both scenes); None
+    runs ``scene`` alone."""
     greedy_evaluation: bool = True
     """After each learning episode, run one greedy episode (ε = 0, no learning) in a scene
     of its own and record its time as ``greedy_seconds``: what the module has learnt, apart
@@ -163,6 +171,7 @@ def demonstrate(
     max_steps: int = 4000,
     decision_steps: int = 10,
     graded: bool = False,
+    layout: str = "random",
 ) -> list[Signal]:
     """One demonstration in a scene of its own; the signals the imitator sees.
 
@@ -171,13 +180,14 @@ def demonstrate(
     red it signals −1, on touching green +1 (spec §3). The input paired with a signal is
     the imitator's own sensor model placed at the demonstrator's pose (CH §3.2); so are
     the inputs of its path, read every ``decision_steps`` world steps of each approach.
-    ``graded`` reads the graded sector input (``GoToGreenConfig.sector_input``).
+    ``graded`` reads the graded sector input (``GoToGreenConfig.sector_input``);
+    ``layout`` is the scene's (``GoToGreenConfig.scene``).
     """
 
     def sense(pose: tuple[float, float, float] | None = None) -> npt.NDArray[np.float64]:
         return sector_input(world, 0, pose=pose, continuous=graded)
 
-    world = World(ch_vl_scene(rng), seed=int(rng.integers(2**63 - 1)))
+    world = World(ch_vl_scene(rng, layout=layout), seed=int(rng.integers(2**63 - 1)))
     events: list[Signal] = []
     was_red = _touching(world, Colour.RED)
     for colour in (Colour.RED, Colour.GREEN) if bump_red else (Colour.GREEN,):
@@ -231,7 +241,11 @@ def make_imitator(
     if signals:
         for _ in range(config.demonstrations):
             for event in demonstrate(
-                rng, config.bump_red, decision_steps=config.decision_steps, graded=graded
+                rng,
+                config.bump_red,
+                decision_steps=config.decision_steps,
+                graded=graded,
+                layout=config.scene,
             ):
                 if event.sigma in signals:
                     path = event.path[-PATH_INPUTS:] if config.priming == "path" else None
@@ -301,7 +315,11 @@ def imitator_episode(
 
 def make_env(config: GoToGreenConfig) -> GoToGreenEnv:
     """The GoToGreen-v0 task with the experiment's episode cap and sector input."""
-    return GoToGreenEnv(max_steps=config.max_steps, continuous=config.sector_input == "graded")
+    return GoToGreenEnv(
+        max_steps=config.max_steps,
+        continuous=config.sector_input == "graded",
+        layout=config.scene,
+    )
 
 
 def greedy_episode(
@@ -353,6 +371,10 @@ def check_config(config: GoToGreenConfig, name: str = "vl-curves") -> None:
     for field, value in (("priming", config.priming), ("beside", config.beside)):
         if value not in PRIMING and not (field == "beside" and value is None):
             raise ConfigError(f"{name}: {field} must be one of {PRIMING}, got {value!r}")
+    for field in ("scene", "scene_beside"):
+        layout = getattr(config, field)
+        if layout not in VL_LAYOUTS and not (field == "scene_beside" and layout is None):
+            raise ConfigError(f"{name}: {field} must be one of {VL_LAYOUTS}, got {layout!r}")
     if config.sector_input not in SECTOR_INPUTS:
         raise ConfigError(
             f"{name}: sector_input must be one of {SECTOR_INPUTS}, got {config.sector_input!r}"

@@ -31,6 +31,7 @@ from vicarious.world.render import (
 from vicarious.world.scenes import (
     TRAINING_SETUPS,
     VL_COLOURS,
+    VL_LAYOUTS,
     WALL_LENGTH,
     ch_demo1_scene,
     ch_demo2_scene,
@@ -51,6 +52,7 @@ __all__ = [
     "IDLE",
     "TRAINING_SETUPS",
     "VL_COLOURS",
+    "VL_LAYOUTS",
     "WALL_LENGTH",
     "Action",
     "Arena",

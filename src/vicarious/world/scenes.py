@@ -8,12 +8,20 @@ import numpy as np
 
 from vicarious.errors import ConfigError
 from vicarious.world import constants as C
-from vicarious.world.arena import Room, ch_arena, gmmh_arena, gmmh_corridor, gmmh_twin_corridors
+from vicarious.world.arena import (
+    Arena,
+    Room,
+    ch_arena,
+    gmmh_arena,
+    gmmh_corridor,
+    gmmh_twin_corridors,
+)
 from vicarious.world.config import ObjectSpec, RobotSpec, WorldConfig
 from vicarious.world.types import Colour, FoodType, Kind
 
 __all__ = [
     "VL_COLOURS",
+    "VL_LAYOUTS",
     "WALL_LENGTH",
     "ch_demo1_scene",
     "ch_demo2_scene",
@@ -59,15 +67,44 @@ def random_free_point(
     )
 
 
+#: CH §4.2's scene layouts (``ch_vl_scene(layout=…)``): every object at random (spec §1),
+#: or, for CH Figure 4, red on the robot's way to green (spec §1 revised).
+VL_LAYOUTS = ("random", "red-on-way")
+#: Spec §1 revised, CH Fig. 4's scene: green at least this far from the robot's start …
+RED_ON_WAY_GREEN_DISTANCE = 0.60
+#: … red's centre this share of the way from the start to green …
+RED_ON_WAY_SHARE = (0.35, 0.65)
+#: … and at most this far off the line between them. Why: CH's +1-primed imitator
+#: touched red 3.2 times in 7 episodes and kept about half a random point's distance
+#: from it; with red at random ours touches it 0.1-1.1 times, so there is nothing to
+#: avoid (docs/decisions/negative-signal-scenes.md).
+RED_ON_WAY_OFFSET = 0.05
+
+
 def ch_vl_scene(
-    rng: np.random.Generator, *, motor_noise: float = C.MOTOR_NOISE_SIGMA, ir: bool = False
+    rng: np.random.Generator,
+    *,
+    layout: str = "random",
+    motor_noise: float = C.MOTOR_NOISE_SIGMA,
+    ir: bool = False,
 ) -> WorldConfig:
     """CH §4.2: the 4 ft arena with five objects of different colours and one robot.
 
-    Objects and the robot are re-drawn from ``rng`` for every run (spec §1).
+    Objects and the robot are re-drawn from ``rng`` for every run (spec §1). ``layout``
+    (``VL_LAYOUTS``): ``random`` draws every object, then the robot, ≥ 15 cm apart;
+    ``red-on-way`` (CH Fig. 4, spec §1 revised) draws the robot, then green ≥ 60 cm from
+    it, red on the segment between them at 35-65 % of the way and ≤ 5 cm off it, then
+    the other three objects at random.
+
+    Raises:
+        ConfigError: for an unknown layout.
     """
     arena = ch_arena()
     room = arena.rooms[0]
+    if layout == "red-on-way":
+        return _red_on_way(rng, arena, motor_noise, ir)
+    if layout != "random":
+        raise ConfigError(f"CH VL scene: layout must be one of {VL_LAYOUTS}, got {layout!r}")
     taken: list[tuple[float, float]] = []
     objects = []
     for colour in VL_COLOURS:
@@ -78,6 +115,38 @@ def ch_vl_scene(
     theta = float(rng.uniform(-math.pi, math.pi))
     return WorldConfig(
         arena, (RobotSpec(x, y, theta, name="imitator"),), tuple(objects), motor_noise, ir
+    )
+
+
+def _red_on_way(
+    rng: np.random.Generator, arena: Arena, motor_noise: float, ir: bool
+) -> WorldConfig:
+    """Spec §1 revised: robot, then green ≥ 60 cm away, red on the way, then the rest."""
+    room = arena.rooms[0]
+    margin = C.OBJECT_RADIUS + 0.005
+    for _ in range(_MAX_TRIES):
+        rx, ry = random_free_point(rng, room, C.ROBOT_RADIUS, [], 0.0)
+        gx, gy = random_free_point(rng, room, C.OBJECT_RADIUS, [], 0.0)
+        length = math.hypot(gx - rx, gy - ry)
+        if length < RED_ON_WAY_GREEN_DISTANCE:
+            continue
+        share = float(rng.uniform(*RED_ON_WAY_SHARE))
+        off = float(rng.uniform(-RED_ON_WAY_OFFSET, RED_ON_WAY_OFFSET))
+        ux, uy = (gx - rx) / length, (gy - ry) / length
+        x, y = rx + share * (gx - rx) - off * uy, ry + share * (gy - ry) + off * ux
+        if room.contains_disc(x, y, margin):
+            break
+    else:
+        raise ConfigError("CH VL scene: no red-on-way layout fits the room")
+    taken = [(gx, gy), (x, y), (rx, ry)]
+    objects = [ObjectSpec(Colour.GREEN, gx, gy), ObjectSpec(Colour.RED, x, y)]
+    for colour in VL_COLOURS[2:]:
+        ox, oy = random_free_point(rng, room, C.OBJECT_RADIUS, taken, VL_MIN_SPACING)
+        taken.append((ox, oy))
+        objects.append(ObjectSpec(colour, ox, oy))
+    theta = float(rng.uniform(-math.pi, math.pi))
+    return WorldConfig(
+        arena, (RobotSpec(rx, ry, theta, name="imitator"),), tuple(objects), motor_noise, ir
     )
 
 
