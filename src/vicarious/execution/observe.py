@@ -30,6 +30,7 @@ from vicarious.world import Colour, World
 __all__ = [
     "EFFECTORS",
     "GOAL_FRAMES",
+    "INPUTS",
     "PRIMINGS",
     "ConditionsAt",
     "ObserveOptions",
@@ -41,6 +42,7 @@ __all__ = [
     "conditions_reader",
     "goal_conditions",
     "learn_operators",
+    "module_sensor",
     "observe",
     "observed_primitives",
     "segment_demonstrations",
@@ -55,6 +57,9 @@ Perceive = Callable[[World, int], frozenset[str]]
 #: CH, the gripper both ways in a step whose demonstrator worked it and not at all in
 #: one that only drove (``gripper-steps``).
 EFFECTORS = ("all", "gripper-steps")
+#: Which objects a module reads (``ObserveOptions.inputs``): those its operator's
+#: conditions name (spec §6 revised), every object, its changed effects', its goal's.
+INPUTS = ("named", "every", "changed", "goal")
 #: How a signal primes a module (``observe(priming=…)``): every primitive, or the seen one.
 PRIMINGS = ("point", "action")
 _GRASP, _RELEASE = PRIMITIVES.index("grasp"), PRIMITIVES.index("release")
@@ -134,7 +139,7 @@ class ObserveOptions:
         replay: Beyond the paper: after priming, feed each segment to its module this
             many times with the demonstrator's primitives inferred from its motion
             (``replay_segment``); 0, the default, is CH's priming alone.
-        cross_replay: Beyond the paper, with ``focus``: after every module is primed
+        cross_replay: Beyond the paper, with focused ``inputs``: after every module is primed
             and replayed, each step whose segments show the wheels alone (an approach)
             is also replayed this many passes on every other such step's segments whose
             module reads an input of the same length, read with that step's own
@@ -164,20 +169,18 @@ class ObserveOptions:
             refinement "through resolving multiple instances", CH §3.3), and one module
             primed (and replayed) on every instance. 0, the default, is CH's one
             operator per segment.
-        focus: Beyond the paper: each module reads only the objects its operator's
-            changed effects (``op.add - op.pre``) are about (``ModuleSensor.focused``):
-            "go to a block" sees blocks, "move to the end of the wall" the wall's end
-            and the markers. With every object in its input, a linear module learns
-            weights for objects that have nothing to do with its step, and they move
-            its choices where those objects stand elsewhere. False, the default, is
-            one input for every module.
-        focus_goal: Beyond the paper, with ``focus``: a module reads only the objects
-            of its step's goal, the changed effects that came true last
-            (``goal_conditions``), rather than of every changed effect. "Move to the
-            end of the wall" also comes near a marker on its way there; read, the two
-            markers teach its linear module turns that depend on where the wall's end
-            lies between them. When the goal names none of the sensor's objects, the
-            changed effects are read as with ``focus``.
+        inputs: Which objects each module reads (``INPUTS``, ``ModuleSensor.focused``).
+            ``named`` (spec §6 revised [P]): the objects its operator's conditions
+            (preconditions and effects) name, and the gripper; CH §4.2's module reads
+            green and red, the two colours of its task. ``every``: every object of the
+            sensor (spec §6's first form, kept as a variation: the wall's "move to the
+            end of the wall" then reads 30 inputs). ``changed``: only the objects of
+            the changed effects (``op.add - op.pre``): "go to a block" sees blocks,
+            "move to the end of the wall" the wall's end and the markers. ``goal``: only
+            the objects of the step's goal, the changed effects that came true last
+            (``goal_conditions``); CH §3.2: "by concentrating on the final goal of the
+            step, the imitator can learn well from an inefficient demonstrator". When
+            the goal names none of the sensor's objects, the changed effects are read.
         gamma: The modules' discount per decision (CH §4.2: 0.8, the default).
         alpha: The modules' step size, in priming, replay and execution alike (CH §4.2:
             0.15, the default).
@@ -202,8 +205,7 @@ class ObserveOptions:
     effectors: str = "all"
     priming: str = "action"
     merge_every: int = 0
-    focus: bool = False
-    focus_goal: bool = False
+    inputs: str = "named"
     gamma: float = GAMMA
     alpha: float = ALPHA
     negative_preconditions: bool = False
@@ -227,12 +229,12 @@ class ObserveOptions:
             raise ConfigError(f"observe: alpha must be a positive number, got {self.alpha}")
         if not (self.shaping >= 0.0 and math.isfinite(self.shaping)):
             raise ConfigError(f"observe: shaping must be a number ≥ 0, got {self.shaping}")
-        if self.focus_goal and not self.focus:
-            raise ConfigError("observe: focus_goal narrows the focus; it needs focus=True")
-        if self.cross_replay and not self.focus:
+        if self.inputs not in INPUTS:
+            raise ConfigError(f"observe: inputs must be one of {INPUTS}, got {self.inputs!r}")
+        if self.cross_replay and self.inputs == "every":
             raise ConfigError(
                 "observe: cross_replay reads each step's target with its own focused sensor; "
-                "it needs focus=True"
+                "it needs inputs other than 'every'"
             )
         if self.negative_preconditions and self.merge_every:
             raise ConfigError(
@@ -320,10 +322,7 @@ def build_module(
         The module, not yet primed, and the step's goal (``goal_conditions``).
     """
     goal = goal_conditions(op.add - op.pre, shown, conditions_at)
-    read = sensor
-    if options.focus:
-        narrowed = sensor.focused(goal) if options.focus_goal else sensor
-        read = narrowed if narrowed is not sensor else sensor.focused(op.add - op.pre)
+    read = module_sensor(sensor, op, goal, options.inputs)
     module = ReactiveModule.create(
         op.name,
         read,
@@ -334,6 +333,27 @@ def build_module(
         alpha=options.alpha,
     )
     return module, goal
+
+
+def module_sensor(
+    sensor: ModuleSensor, op: Operator, goal: frozenset[str], inputs: str
+) -> ModuleSensor:
+    """What ``op``'s module reads of ``sensor`` under ``ObserveOptions.inputs``.
+
+    Raises:
+        ConfigError: for an unknown ``inputs``.
+    """
+    if inputs == "named":
+        return sensor.focused(op.pre | op.add)
+    if inputs == "every":
+        return sensor
+    if inputs == "goal":
+        narrowed = sensor.focused(goal)
+        if narrowed is not sensor:
+            return narrowed
+    elif inputs != "changed":
+        raise ConfigError(f"observe: inputs must be one of {INPUTS}, got {inputs!r}")
+    return sensor.focused(op.add - op.pre)
 
 
 def teach_module(module: ReactiveModule, shown: Sequence[Shown], options: ObserveOptions) -> None:
