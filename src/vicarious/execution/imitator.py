@@ -46,9 +46,12 @@ class ImitatorOutcome:
 
 
 def _telling(monitor: StepMonitor) -> bool:
-    """Whether a failed attempt says which effects are wrong: most of them came true."""
+    """Whether a failed attempt says which effects are wrong: most but not all of them came
+    true (CH §3.6). An attempt that saw every effect, though never all at once, names no
+    effect to remove."""
     effects = monitor.operator.add
-    return 2 * len(monitor.seen & effects) > len(effects)
+    seen = len(monitor.seen & effects)
+    return len(effects) > seen > len(effects) / 2
 
 
 class Imitator:

@@ -48,6 +48,10 @@ class StepMonitor:
     Attributes:
         operator: The operator under way (its effects are its add list).
         started: Simulated time the attempt began.
+        held: The conditions that held when it began. Its effects among them are seen,
+            but they did not *become* true, so they leave the timeout as it is (CH §3.6:
+            "the timeout value is decreased whenever an expected effect of the operator
+            becomes true"): a carrying step's Holding-X does not halve its time.
         timeout: The current timeout, seconds from ``started``.
         seen: Effects seen true at least once during the attempt.
     """
@@ -56,11 +60,13 @@ class StepMonitor:
     started: float
     t0: float = T0
     rho: float = RHO
+    held: frozenset[str] = frozenset()
     timeout: float = 0.0
     seen: set[str] = field(default_factory=set)
 
     def __post_init__(self) -> None:
         self.timeout = self.t0
+        self.seen = set(self.operator.add & self.held)
 
     def update(self, state: frozenset[str], now: float) -> str:
         """``"succeeded"``, ``"failed"`` or ``"running"`` given the state at time ``now``."""

@@ -22,7 +22,15 @@ from vicarious.perception import is_gripper_condition
 from vicarious.planning import Operator
 from vicarious.world import World
 
-__all__ = ["CH_RULES", "GUARDS", "SUCCESS_TESTS", "StepContext", "StepRules", "execute_step"]
+__all__ = [
+    "CH_RULES",
+    "GUARDS",
+    "RESUMES",
+    "SUCCESS_TESTS",
+    "StepContext",
+    "StepRules",
+    "execute_step",
+]
 
 #: The primitive whose stall sets off the reflex.
 _FORWARD = PRIMITIVES.index("forward")
@@ -36,6 +44,8 @@ GUARDS: dict[str, Callable[[str], bool] | None] = {
 }
 #: What a step of the sequence imitator waits for (``sequence.success_test``).
 SUCCESS_TESTS = ("effects", "changes", "goal")
+#: Where the sequence imitator picks up after a failure (``sequence.resume_step``).
+RESUMES = ("start", "nearest")
 
 
 @dataclass(frozen=True)
@@ -81,6 +91,9 @@ class StepRules:
             ``effects`` (CH), every effect; beyond the paper, ``changes``, the effects it
             brought about, or ``goal``, those that came true last. The planning
             imitator waits for every effect.
+        resume: Where the sequence imitator picks up after a failed step when no step
+            at or before it has its preconditions (``sequence.resume_step``):
+            ``start`` or ``nearest``. The planning imitator plans again instead.
     """
 
     stop_early: bool = False
@@ -91,6 +104,7 @@ class StepRules:
     greedy_for: float = 0.0
     undo_wrong_grasp: bool = False
     success: str = "effects"
+    resume: str = "start"
 
     def __post_init__(self) -> None:
         if self.guard not in GUARDS:
@@ -99,6 +113,8 @@ class StepRules:
             raise ConfigError(
                 f"rules: success must be one of {SUCCESS_TESTS}, got {self.success!r}"
             )
+        if self.resume not in RESUMES:
+            raise ConfigError(f"rules: resume must be one of {RESUMES}, got {self.resume!r}")
         if not 0.0 <= self.greedy_for < math.inf:
             raise ConfigError(
                 f"rules: greedy_for must be a finite number ≥ 0, got {self.greedy_for!r}"
@@ -159,7 +175,7 @@ def execute_step(
         context.deadline,
         context.watch,
     )
-    monitor = StepMonitor(op, world.time, timing.t0, timing.rho)
+    monitor = StepMonitor(op, world.time, timing.t0, timing.rho, perceive(world, robot))
     log.add(world.time, world.t, "step-started", operator=op.name)
 
     def effects_hold(w: World) -> bool:
