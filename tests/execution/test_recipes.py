@@ -8,8 +8,12 @@ import pytest
 
 from vicarious.errors import ConfigError
 from vicarious.execution import ColourSensor, WallSensor
+from vicarious.execution.parts import kind_of
 from vicarious.execution.recipes import (
+    IMITATORS,
+    JUDGED,
     RECIPES,
+    ROLES,
     Recipe,
     SensorOptions,
     ablate,
@@ -91,9 +95,11 @@ def test_ablate_puts_one_part_back_with_the_parts_that_work_through_it() -> None
     assert no_alpha.observe.replay == improved.observe.replay  # nothing else moves
     no_guard = ablate(improved, "rules.guard")
     assert no_guard.rules.guard == "off" and not no_guard.rules.safe_exploration
-    no_focus = ablate(improved, "observe.focus")
-    assert not no_focus.observe.focus and not no_focus.observe.focus_goal
-    assert no_focus.observe.cross_replay == 0
+    named = ablate(improved, "observe.inputs")
+    assert named.observe.inputs == "named" and improved.observe.inputs == "goal"
+    assert named.observe.cross_replay == improved.observe.cross_replay
+    no_replay = ablate(improved, "observe.replay")
+    assert no_replay.observe.replay == 0 and no_replay.observe.cross_replay == 0
     # Put back as CH has it on the wall: drive primitives still stop early.
     assert ablate(improved, "rules.reflex").rules.stop_early
     with pytest.raises(ConfigError, match="CH's already"):
@@ -118,3 +124,22 @@ def test_the_docs_table_names_every_recipe_and_every_part() -> None:
         if isinstance(fields, dict):
             for field in fields:
                 assert f"`{part}.{field}`" in docs, f"{part}.{field}"
+
+
+def test_every_part_has_a_standing_and_ch_completed_has_p_parts_only() -> None:
+    # Spec §10: CH, completed is as written plus [P] choices only; ours may go beyond.
+    for part, fields in RECIPES["faithful"].to_json().items():
+        if isinstance(fields, dict):
+            for field in fields:
+                assert kind_of(f"{part}.{field}", None).kind in ("P", "B")
+    for task, roles in IMITATORS.items():
+        assert set(roles) == set(ROLES)
+        assert RECIPES[roles["as written"]].departures() == {}
+        completed = RECIPES[roles["CH, completed"]]
+        assert completed.task == task and JUDGED[task] == completed.name
+        assert all(k.kind == "P" for k in completed.departures().values()), completed.name
+    # The timeout must shrink as effects come true (CH §3.6): rho = 1 is beyond the paper.
+    assert kind_of("timing.rho", 1.0).kind == "B" and kind_of("timing.rho", 0.9).kind == "P"
+    assert kind_of("observe.inputs", "goal").kind == "B"
+    with pytest.raises(ConfigError, match="no part 'rules\\.patience'"):
+        kind_of("rules.patience", 1)

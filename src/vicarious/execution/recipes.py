@@ -3,30 +3,37 @@
 A ``Recipe`` joins what the imitator learns from its demonstrations
 (``ObserveOptions``), what runs around each step's module (``StepRules``), what it
 perceives (``SensorOptions``) and when it gives a step up (``Timing``). Each part checks
-itself when made. ``RECIPES`` names the imitators the experiments run:
+itself when made. ``RECIPES`` names the imitators the experiments run; spec §10's three
+per task (``IMITATORS``) are
 
-- ``faithful``, ``faithful-wall``: CH's imitator, for planning (§4.4) and for the wall
-  (§4.3); every part at the paper's or spec's value;
-- ``improved``, ``improved-wall``: ours, measured beside CH's (docs/decisions/);
-- ``ch-plans``: the one that makes CH §4.4's sequence of plans.
+- *as written*: ``faithful`` (CH §4.4's planning) and ``faithful-wall`` (§4.3's wall),
+  every part at the paper's or spec's value;
+- *CH, completed*: ``ch-completed`` and ``ch-completed-wall``, as written with the
+  fewest further ``[P]`` choices (``parts``) that were measured to reach the paper's
+  result; the one the paper's claims are judged on (``JUDGED``);
+- *ours*: ``ch-plans`` and ``improved-wall``, ``[B]`` mechanisms included.
 
-A variation of a recipe is a mapping ``{"part.field": value}`` (``Recipe.changed``,
-``vicarious imitate --set observe.replay=3``); ``ablate`` puts one part back as CH has it.
+``improved`` runs beside them. A variation of a recipe is a mapping ``{"part.field":
+value}`` (``Recipe.changed``, ``vicarious imitate --set observe.replay=3``); ``ablate``
+puts one part back as written.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import json
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from vicarious.demonstration import Trace
 from vicarious.errors import ConfigError
 from vicarious.execution.ch_task import COLOURS
+from vicarious.execution.imitator import MAX_TIME, Imitator
 from vicarious.execution.inputs import ColourSensor, ModuleSensor, WallSensor
 from vicarious.execution.monitor import CH_TIMING, Timing
-from vicarious.execution.observe import ObserveOptions, Perceive
+from vicarious.execution.observe import Observed, ObserveOptions, Perceive, observe
+from vicarious.execution.parts import PartKind, kind_of
 from vicarious.execution.sequence import WALL_RULES
 from vicarious.execution.step import CH_RULES, StepRules
 from vicarious.perception import (
@@ -40,8 +47,11 @@ from vicarious.world import World
 
 __all__ = [
     "COUPLED",
+    "IMITATORS",
+    "JUDGED",
     "PARTS",
     "RECIPES",
+    "ROLES",
     "TASKS",
     "Recipe",
     "SensorOptions",
@@ -110,6 +120,11 @@ class Recipe:
                 f"recipe {self.name!r}: a planned step waits for all its effects (CH §3.6); "
                 f"rules.success={self.rules.success!r} is for wall-building"
             )
+        if not wall and self.rules.resume != "start":
+            raise ConfigError(
+                f"recipe {self.name!r}: the planning imitator plans again after a failure; "
+                f"rules.resume={self.rules.resume!r} is for wall-building"
+            )
         for option, planning_only in (("nearest", False), ("reach", True), ("hand_empty", True)):
             if getattr(self.sensors, option) and planning_only == wall:
                 where = "full-planning" if planning_only else "wall-building"
@@ -153,15 +168,61 @@ class Recipe:
 
         return with_reach
 
+    def observed(
+        self,
+        traces: Sequence[Trace],
+        seed: int,
+        *,
+        options: ObserveOptions | None = None,
+    ) -> Observed:
+        """What this imitator takes from ``traces`` (``observe`` with its sensor, its
+        perception and ``options``, default its own ``observe`` part).
+
+        Planning reads the conditions the traces recorded (Figure 6's) unless the
+        recipe perceives more; the wall always reads its own descriptives.
+        """
+        beyond = self.sensors.hand_empty or self.sensors.reach
+        wall = self.task == "wall-building"
+        return observe(
+            traces,
+            self.sensor(),
+            seed,
+            perceive=self.perceive() if wall or beyond else None,
+            options=self.observe if options is None else options,
+        )
+
+    def imitator(
+        self, observed: Observed, goal: frozenset[str], *, max_time: float = MAX_TIME
+    ) -> Imitator:
+        """The planning imitator of this recipe, with ``observed``'s operators and modules.
+
+        Raises:
+            ConfigError: for a recipe made for the wall (the sequence imitator's).
+        """
+        if self.task != "full-planning":
+            raise ConfigError(f"recipe {self.name!r}: the planning imitator is for full-planning")
+        return Imitator(
+            observed,
+            goal,
+            timing=self.timing,
+            max_time=max_time,
+            perceive=self.perceive(),
+            rules=self.rules,
+        )
+
     def beyond_paper(self) -> dict[str, object]:
         """``{"part.field": value}`` for every part that differs from CH's on the task."""
-        ch = RECIPES[_FAITHFUL[self.task]]
+        ch = RECIPES[IMITATORS[self.task]["as written"]]
         return {
             f"{part}.{f.name}": getattr(getattr(self, part), f.name)
             for part in PARTS
             for f in dataclasses.fields(getattr(self, part))
             if getattr(getattr(self, part), f.name) != getattr(getattr(ch, part), f.name)
         }
+
+    def departures(self) -> dict[str, PartKind]:
+        """``beyond_paper``'s parts with their standing: ``[P]`` or ``[B]`` (``parts``)."""
+        return {field: kind_of(field, value) for field, value in self.beyond_paper().items()}
 
     def to_json(self) -> dict[str, Any]:
         """The recipe as a JSON-ready dict: its name, task and every part's fields."""
@@ -171,11 +232,9 @@ class Recipe:
 
 
 #: Fields that go out with another in an ablation: safe exploration works through the
-#: guard, the goal focus narrows the focus, and replay across siblings is replay that
-#: reads a focused sensor.
+#: guard, and replay across siblings is replay.
 COUPLED: dict[str, tuple[str, ...]] = {
     "rules.guard": ("rules.safe_exploration",),
-    "observe.focus": ("observe.focus_goal", "observe.cross_replay"),
     "observe.replay": ("observe.cross_replay",),
 }
 
@@ -187,7 +246,7 @@ def ablate(recipe: Recipe, field: str) -> Recipe:
     Raises:
         ConfigError: for an unknown field, or one that is already CH's.
     """
-    ch = RECIPES[_FAITHFUL[recipe.task]]
+    ch = RECIPES[IMITATORS[recipe.task]["as written"]]
     fields = (field, *COUPLED.get(field, ()))
     for key in fields:
         _default_of(*_split(key))
@@ -267,8 +326,6 @@ def _typed(key: str, default: object, value: object) -> object:
     return value
 
 
-#: CH's imitator on each task.
-_FAITHFUL = {"full-planning": "faithful", "wall-building": "faithful-wall"}
 _IMPROVED = Recipe(
     "improved",
     "the gripper's load guarded, no random grasp or release while carrying",
@@ -293,8 +350,7 @@ RECIPES: dict[str, Recipe] = {
             replay=10,
             cross_replay=5,
             shaping=1.0,
-            focus=True,
-            focus_goal=True,
+            inputs="goal",
             gamma=0.95,
             alpha=ALPHA / 2,
         ),
@@ -327,3 +383,31 @@ RECIPES: dict[str, Recipe] = {
         summary="the improved recipe, and what makes CH §4.4's plans",
     ),
 }
+RECIPES["ch-completed"] = Recipe(
+    "ch-completed",
+    "CH's imitator for planning, completed with [P] choices only (spec §10)",
+)
+RECIPES["ch-completed-wall"] = Recipe(
+    "ch-completed-wall",
+    "CH's imitator for the wall, completed with [P] choices only (spec §10)",
+    "wall-building",
+    rules=WALL_RULES,
+)
+
+#: Spec §10's three imitators, in the report's order.
+ROLES = ("as written", "CH, completed", "ours")
+#: Each task's three imitators by role (``ROLES``), as recipe names.
+IMITATORS: dict[str, dict[str, str]] = {
+    "full-planning": {
+        "as written": "faithful",
+        "CH, completed": "ch-completed",
+        "ours": "ch-plans",
+    },
+    "wall-building": {
+        "as written": "faithful-wall",
+        "CH, completed": "ch-completed-wall",
+        "ours": "improved-wall",
+    },
+}
+#: The imitator each task's claims are judged on: CH, completed (spec §10).
+JUDGED = {task: roles["CH, completed"] for task, roles in IMITATORS.items()}

@@ -16,11 +16,18 @@ from vicarious.execution.events import EventLog
 from vicarious.execution.imitator import MAX_TIME, ImitatorOutcome
 from vicarious.execution.monitor import CH_TIMING, Timing
 from vicarious.execution.observe import Observed, Perceive, completing
-from vicarious.execution.step import SUCCESS_TESTS, StepContext, StepRules, execute_step
+from vicarious.execution.step import RESUMES, SUCCESS_TESTS, StepContext, StepRules, execute_step
 from vicarious.planning import Operator
 from vicarious.world import World
 
-__all__ = ["SUCCESS_TESTS", "WALL_RULES", "SequenceImitator", "resume_step", "success_test"]
+__all__ = [
+    "RESUMES",
+    "SUCCESS_TESTS",
+    "WALL_RULES",
+    "SequenceImitator",
+    "resume_step",
+    "success_test",
+]
 
 #: The sequence imitator's default rules: CH's, with drive primitives stopped on the
 #: world step at which the effects come true (``stop_early``).
@@ -63,17 +70,32 @@ def success_test(
     return op.replace(add=changed | kept)
 
 
-def resume_step(cycle: Sequence[Operator], failed: int, state: frozenset[str]) -> int:
+def resume_step(
+    cycle: Sequence[Operator], failed: int, state: frozenset[str], rule: str = "start"
+) -> int:
     """Where to pick the sequence up after step ``failed`` failed [P].
 
     The latest step at or before the failed one whose preconditions hold in ``state``
     (a step that merely ran out of time is tried again; a dropped block sends the
-    imitator back to fetch one); the sequence's start when none does.
+    imitator back to fetch one). When none does, ``rule`` decides (``RESUMES``):
+    ``start``, the sequence's start; ``nearest``, the step at or before the failed
+    one whose preconditions are the fewest short of holding, the latest of those
+    (CH §2: "the planning layer uses the conditions to determine where it is in the
+    plan"): a carrying step that ran out of time away from the wall, whose earlier
+    steps all need an empty gripper, is taken up again rather than "go to a block"
+    with a block in the claw.
+
+    Raises:
+        ConfigError: for an unknown rule.
     """
+    if rule not in RESUMES:
+        raise ConfigError(f"sequence imitator: resume must be one of {RESUMES}, got {rule!r}")
     for k in range(failed, -1, -1):
         if cycle[k].pre <= state:
             return k
-    return 0
+    if rule == "start":
+        return 0
+    return min(range(failed, -1, -1), key=lambda k: len(cycle[k].pre - state))
 
 
 class SequenceImitator:
@@ -173,7 +195,7 @@ class SequenceImitator:
                     self.cycles_completed += 1
                     self.log.add(world.time, world.t, "cycle-completed", n=self.cycles_completed)
                 continue
-            step = resume_step(self.cycle, step, state)
+            step = resume_step(self.cycle, step, state, self.rules.resume)
             self.log.add(world.time, world.t, "retry", operator=self.cycle[step].name)
         success = self.done(world)
         self.log.add(world.time, world.t, "goal-reached" if success else "gave-up")
