@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 
 from vicarious.experiments import EXPERIMENTS
-from vicarious.report.criteria import Row, Verdict, compare, verdict
+from vicarious.report.criteria import Row, Verdict, compare, verdict, verdict_over_seeds
 from vicarious.report.figures import plot_comparison
 from vicarious.report.model import Report, Section, number
 from vicarious.report.paper import NOT_RUN, PAPER_SUMMARIES
@@ -28,10 +28,16 @@ def _combine(label: str, rows: list[Row], rng: np.random.Generator) -> Row:
     if all(v is not None for v in values):
         s = summarise([v for v in values if v is not None], rng)
         return Row(
-            label, rows[0].paper, s["mean"], s["std"], (s["ci_low"], s["ci_high"]), len(rows)
+            label,
+            rows[0].paper,
+            s["mean"],
+            s["std"],
+            (s["ci_low"], s["ci_high"]),
+            len(rows),
+            headline=rows[0].headline,
         )
     texts = list(dict.fromkeys(str(r.ours) for r in rows))
-    return Row(label, rows[0].paper, " / ".join(texts))
+    return Row(label, rows[0].paper, " / ".join(texts), headline=rows[0].headline)
 
 
 def _section(name: str, docs: list[dict[str, Any]], out: Path, figdir: Path) -> Section:
@@ -45,7 +51,13 @@ def _section(name: str, docs: list[dict[str, Any]], out: Path, figdir: Path) -> 
         else [_combine(r.label, [rs[i] for rs in per_seed], rng) for i, r in enumerate(per_seed[0])]
     )
     verdicts = [verdict(d) for d in docs]
-    if len({v.level for v in verdicts}) == 1:
+    pooled = verdict_over_seeds(docs) if len(docs) > 1 else None
+    if pooled is not None:
+        good = sum(v.level == "reproduced" for v in verdicts)
+        final = Verdict(
+            pooled.level, f"{pooled.reason} (each seed alone: reproduced in {good} of {len(docs)})"
+        )
+    elif len({v.level for v in verdicts}) == 1:
         suffix = f" (same in all {len(docs)} root seeds)" if len(docs) > 1 else ""
         final = Verdict(verdicts[0].level, verdicts[0].reason + suffix)
     else:

@@ -13,7 +13,7 @@ from typing import Any
 from vicarious.experiments import EXPERIMENTS
 from vicarious.runner.judging import Doc, Row, Verdict
 
-__all__ = ["Row", "Verdict", "compare", "verdict"]
+__all__ = ["Row", "Verdict", "compare", "verdict", "verdict_over_seeds"]
 
 
 def _leaves(value: Any, prefix: str = "") -> list[tuple[str, Any]]:
@@ -51,5 +51,17 @@ def verdict(doc: Doc) -> Verdict:
         return Verdict("not judged", "no verdict criteria are coded for this experiment")
     try:
         return experiment.judge(doc)
+    except (KeyError, IndexError, TypeError, ZeroDivisionError) as exc:
+        return Verdict("not judged", f"its results lack what the criteria test ({exc!r})")
+
+
+def verdict_over_seeds(docs: list[Doc]) -> Verdict | None:
+    """The experiment's own verdict over several root seeds' ``docs`` (``judge_seeds``),
+    or None when it has none (the report then counts the seeds' own verdicts)."""
+    experiment = EXPERIMENTS.get(docs[0]["experiment"])
+    if experiment is None or experiment.judge_seeds is None:
+        return None
+    try:
+        return experiment.judge_seeds(docs)
     except (KeyError, IndexError, TypeError, ZeroDivisionError) as exc:
         return Verdict("not judged", f"its results lack what the criteria test ({exc!r})")

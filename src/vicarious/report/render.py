@@ -63,18 +63,29 @@ def _intro(report: Report) -> list[str]:
 _OVERVIEW = ("experiment", "reproduces", "headline", "paper", "ours", "verdict", "root seeds")
 
 
-def _headline(section: Section) -> Row | None:
-    """The first row of ``section`` with both the paper's value and ours."""
-    return next((r for r in section.rows if r.paper is not None and r.ours is not None), None)
+def _headlines(section: Section) -> list[Row]:
+    """The rows of ``section`` that state the paper's main claim (``Row.headline``: one
+    per imitator), else its first row with both the paper's value and ours."""
+    marked = [r for r in section.rows if r.headline]
+    if marked:
+        return marked
+    first = next((r for r in section.rows if r.paper is not None and r.ours is not None), None)
+    return [] if first is None else [first]
 
 
 def _overview(report: Report) -> list[list[str]]:
     rows = []
     for s in report.sections:
-        head = _headline(s)
-        label, paper, ours = ("—", "—", "—") if head is None else _cells(head)[:3]
         seeds = ", ".join(map(str, s.seeds))
-        rows.append([s.name, s.paper or "—", label, paper, ours, s.verdict.level, seeds])
+        heads = _headlines(s)
+        if not heads:
+            rows.append([s.name, s.paper or "—", "—", "—", "—", s.verdict.level, seeds])
+        # The verdict stands on the first row, the judged imitator's; the others show
+        # the imitators beside it.
+        for i, head in enumerate(heads):
+            label, paper, ours = _cells(head)[:3]
+            verdict = s.verdict.level if i == 0 else "(beside)"
+            rows.append([s.name, s.paper or "—", label, paper, ours, verdict, seeds])
     return rows
 
 

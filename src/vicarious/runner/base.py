@@ -77,6 +77,10 @@ class Experiment:
         compare: Optional: ``compare(results) -> list[Row]``, the quantities set beside
             the paper's (``experiments.judging``), from a written ``results.json``.
         judge: Optional: ``judge(results) -> Verdict``, the coded verdict.
+        judge_seeds: Optional: ``judge_seeds([results, …]) -> Verdict``, the verdict
+            over several root seeds' results, for claims judged on the runs pooled
+            (a mean time over every run, a paired interval over every pair). Without
+            it the report counts the root seeds whose own verdict is "reproduced".
         by_default: Whether ``vicarious reproduce`` runs it when no experiment is named.
             False for one that needs an extra (``amlgym``): it runs when named, or with
             ``reproduce --all``.
@@ -92,6 +96,7 @@ class Experiment:
     collect: Callable[[Any, list[dict[str, Any]]], ExperimentResult] | None = None
     compare: Callable[[dict[str, Any]], list[Row]] | None = None
     judge: Callable[[dict[str, Any]], Verdict] | None = None
+    judge_seeds: Callable[[list[dict[str, Any]]], Verdict] | None = None
     by_default: bool = True
 
     @property

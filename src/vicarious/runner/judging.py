@@ -8,10 +8,11 @@ hand-written conclusion.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
-__all__ = ["Doc", "Row", "Verdict", "level_of", "stat_row"]
+__all__ = ["Doc", "Row", "Verdict", "finite", "level_of", "pooled_mean", "stat_row"]
 
 
 @dataclass(frozen=True)
@@ -25,6 +26,9 @@ class Row:
         sd: Standard deviation over the runs behind ``ours``.
         ci: 95 % bootstrap interval of the mean.
         n: Runs behind ``ours``.
+        headline: The row states the paper's main claim for one imitator; the report's
+            overview lists every headline row of an experiment (else its first row with
+            both the paper's value and ours).
     """
 
     label: str
@@ -33,6 +37,7 @@ class Row:
     sd: float | None = None
     ci: tuple[float, float] | None = None
     n: int | None = None
+    headline: bool = False
 
 
 @dataclass(frozen=True)
@@ -56,6 +61,20 @@ def stat_row(
     ci = (low * scale, high * scale) if low is not None and high is not None else None
     sd = summary.get("std")
     return Row(label, paper, mean * scale, None if sd is None else sd * scale, ci, summary.get("n"))
+
+
+def finite(value: Any) -> float | None:
+    """``value`` as a float when it is a finite number (results write NaN as None)."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return None
+    return float(value) if math.isfinite(value) else None
+
+
+def pooled_mean(summaries: list[dict[str, Any]]) -> float | None:
+    """The mean over every value behind several ``summarise`` results (each mean × n)."""
+    pairs = [(finite(s.get("mean")), int(s.get("n") or 0)) for s in summaries]
+    n = sum(k for m, k in pairs if m is not None)
+    return sum(m * k for m, k in pairs if m is not None) / n if n else None
 
 
 def level_of(ok: list[bool]) -> str:
