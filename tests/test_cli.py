@@ -94,33 +94,36 @@ def test_run_sets_config_fields(tmp_path: Path, capsys: pytest.CaptureFixture[st
         assert err.count("\n") == 1 and says in err
 
 
-def test_run_takes_a_recipe_and_changes_to_its_parts(
+def test_run_takes_a_recipe_beside_and_changes_to_every_recipe(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     args = ["run", "full-planning", "--quick", "--out", str(tmp_path), "--set", "runs=1"]
-    changes = ["--recipe", "improved", "--set", "beside=[]", "--set", "timing.t0=300"]
+    changes = ["--set", "beside=[]", "--recipe", "improved", "--set", "timing.t0=300"]
     assert main([*args, *changes]) == 0
     doc = json.loads((tmp_path / "full-planning" / "results.json").read_text())
     config = doc["config"]
-    assert (config["recipe"], config["beside"], config["changes"]) == (
-        "improved",
-        [],
-        ["timing.t0=300"],
-    )
+    assert (config["beside"], config["changes"]) == (["improved"], ["timing.t0=300"])
     records = (tmp_path / "full-planning" / "records.jsonl").read_text().splitlines()
-    assert {json.loads(line)["condition"] for line in records} == {"improved"}
-    capsys.readouterr()
+    ran = {json.loads(line)["condition"] for line in records}
+    assert ran == {"ch-completed", "faithful", "ch-plans", "improved"}
+    assert all(r["timing"]["t0"] == 300.0 for r in doc["metrics"]["recipes"].values())
+    # The verdict judges CH, completed, whatever runs beside it, and names the change.
+    out = capsys.readouterr().out
+    assert "judged: CH, completed (ch-completed with timing.t0=300)" in out
     for bad, says in (
         ("timing.t0=soon", "timing.t0 takes a float"),
         ("observe.replays=1", "observe has no field 'replays'"),
-        ("recipe=best", "unknown recipe 'best'"),
+        ("beside=[\"best\"]", "unknown recipe 'best'"),
     ):
         assert main([*args, "--set", bad]) == 2
         err = capsys.readouterr().err
         assert err.count("\n") == 1 and says in err, err
     wall = ["run", "wall-building", "--quick", "--out", str(tmp_path), "--recipe", "faithful"]
     assert main(wall) == 2
-    assert "runs its recipes by condition" in capsys.readouterr().err
+    assert "made for full-planning" in capsys.readouterr().err
+    segments = ["run", "segmentation", "--quick", "--out", str(tmp_path), "--recipe", "improved"]
+    assert main(segments) == 2
+    assert "this experiment runs none" in capsys.readouterr().err
 
 
 def test_run_unsets_an_optional_field_with_none(tmp_path: Path) -> None:

@@ -96,7 +96,8 @@ def test_bad_settings_are_clear_errors() -> None:
         ("observe.gamma=0", "gamma must be in"),
         ("observe.alpha=0", "alpha must be a positive number"),
         ("observe.alpha=-0.1", "alpha must be a positive number"),
-        ("observe.focus_goal=true", "focus_goal narrows the focus"),
+        ("observe.inputs=all", "inputs must be one of"),
+        ("rules.resume=anywhere", "resume must be one of"),
         ("sensors.reach=true", "sensors.reach is for full-planning"),
     ):
         with pytest.raises(ConfigError, match=message):
@@ -105,6 +106,10 @@ def test_bad_settings_are_clear_errors() -> None:
         WallCondition("x", IMPROVED, watched=0)
     with pytest.raises(ConfigError, match="beside names"):
         tasks(WallBuildingConfig(beside=("improved-wall-watched-9",)))
+    with pytest.raises(ConfigError, match="made for full-planning"):
+        tasks(WallBuildingConfig(beside=("ch-plans",)))
+    # Any wall recipe may run beside, by name.
+    assert "improved-wall" in WallBuildingConfig(beside=("improved-wall",)).conditions
 
 
 def test_two_watched_cycles_make_one_operator_per_step_of_what_both_share() -> None:
@@ -125,17 +130,20 @@ def test_two_watched_cycles_make_one_operator_per_step_of_what_both_share() -> N
 
 
 def test_a_goal_focus_reads_the_walls_end_alone_to_move_there() -> None:
-    # "Move to the end of the wall" also comes near a marker on its way: with the
-    # focus on its changes its module reads the markers, with the goal focus not.
+    # "Move to the end of the wall" also comes near a marker on its way: read by its
+    # changes its module reads the markers, by its goal not; as written (spec §6) it
+    # reads every object its operator's conditions name, the held block too.
     trace = watch_cycles(WallBuildingConfig(quick=True), 0)
-    assert IMPROVED.observe.focus_goal
-    changes = learn_from(trace, IMPROVED.changed({"observe.focus_goal": False}), 0)
+    assert IMPROVED.observe.inputs == "goal"
+    changes = learn_from(trace, IMPROVED.changed({"observe.inputs": "changed"}), 0)
+    named = learn_from(trace, IMPROVED.changed({"observe.inputs": "named"}), 0)
     goal = learn_from(trace, IMPROVED, 0)
-    assert goal.operators == changes.operators
+    assert goal.operators == changes.operators == named.operators
     move = next(op.name for op in changes.operators if "At-Wall-End" in op.add - op.pre)
     assert {"Near-Yellow", "At-Wall-End"} <= changes.operators[int(move[2:])].add
     assert changes.modules[move].sensor.groups == (1, 3)  # markers and the wall's end
     assert goal.modules[move].sensor.groups == (3,)
+    assert named.modules[move].sensor.groups == (0, 1, 2, 3)  # Holding-White: blocks too
     for name, module in goal.modules.items():
         if name != move:
             assert module.sensor == changes.modules[name].sensor, name
@@ -168,7 +176,7 @@ def test_sibling_replay_teaches_each_approach_the_others_approach() -> None:
     with pytest.raises(ConfigError, match="cross_replay must be ≥ 0"):
         IMPROVED.changed({"observe.cross_replay": -1})
     with pytest.raises(ConfigError, match="cross_replay reads each step's target"):
-        FAITHFUL.changed({"observe.cross_replay": 5})
+        FAITHFUL.changed({"observe.cross_replay": 5, "observe.inputs": "every"})
 
 
 def test_the_ablation_takes_out_one_part_at_a_time() -> None:
@@ -183,7 +191,6 @@ def test_the_ablation_takes_out_one_part_at_a_time() -> None:
         pairs = (
             {"rules.guard", "rules.safe_exploration"},
             {"observe.replay", "observe.cross_replay"},
-            {"observe.focus", "observe.focus_goal", "observe.cross_replay"},
         )
         assert changed and (len(changed) == 1 or changed in pairs), condition.name
     records = [run_task(config, key) for key in tasks(config)]

@@ -43,8 +43,10 @@ def add_commands(sub: Any) -> None:
     run.add_argument(
         "--recipe",
         metavar="NAME",
-        help="full-planning: the recipe judged against the paper (`vicarious recipes`; "
-        "default faithful), as --set recipe=NAME",
+        action="append",
+        default=[],
+        help="full-planning, wall-building: also run this recipe (`vicarious recipes`) beside "
+        "the three imitators, unjudged (repeatable); the verdict always judges CH, completed",
     )
     run.add_argument(
         "--json", action="store_true", help="print the whole metrics as JSON, not a summary"
@@ -78,13 +80,6 @@ def _run(args: argparse.Namespace) -> None:
     changes: list[str] = []
     fields = {f.name for f in dataclasses.fields(exp.config_type)}
     takes_changes = "changes" in fields
-    if args.recipe is not None:
-        if "recipe" not in fields:
-            raise VicariousError(
-                f"run {exp.name}: --recipe is for an experiment that judges one recipe "
-                "(full-planning); this one runs its recipes by condition"
-            )
-        overrides["recipe"] = args.recipe
     for item in args.set:
         if takes_changes and "." in item.partition("=")[0]:
             changes.append(item)  # PART.FIELD=VALUE: a change to the recipes it runs
@@ -93,6 +88,14 @@ def _run(args: argparse.Namespace) -> None:
         overrides[name] = value
     if changes:
         overrides["changes"] = (*overrides.get("changes", ()), *changes)  # type: ignore[misc]
+    if args.recipe:
+        if "beside" not in fields or "changes" not in fields:
+            raise VicariousError(
+                f"run {exp.name}: --recipe runs a recipe beside the imitators of "
+                "full-planning or wall-building; this experiment runs none"
+            )
+        beside = overrides.get("beside", make_config(exp).beside)
+        overrides["beside"] = (*beside, *args.recipe)  # type: ignore[misc]
     config = make_config(exp, **overrides)
     progress = not args.no_progress and sys.stderr.isatty()
     doc = run_experiment(exp, config, args.out, progress=progress)

@@ -12,7 +12,7 @@ from vicarious.cli._args import output_dir, output_file, seed
 from vicarious.demonstration import animate, annotation
 from vicarious.errors import ConfigError
 from vicarious.execution import MAX_TIME, event_panel, save_run
-from vicarious.execution.recipes import RECIPES, TASKS, recipe_named
+from vicarious.execution.recipes import IMITATORS, JUDGED, RECIPES, TASKS, recipe_named
 from vicarious.experiments.full_planning import FullPlanningConfig, record_imitator_run
 from vicarious.experiments.wall_building import WallBuildingConfig, WallCondition, record_wall_run
 
@@ -39,8 +39,8 @@ def add_commands(sub: Any) -> None:
     cmd.add_argument(
         "--recipe",
         choices=tuple(RECIPES),
-        help="the imitator (execution.recipes; default faithful, or faithful-wall with "
-        "--task wall-building); see docs/execution.md",
+        help="the imitator (execution.recipes; default the task's CH, completed: "
+        "ch-completed, or ch-completed-wall with --task wall-building); see docs/execution.md",
     )
     cmd.add_argument(
         "--task",
@@ -87,29 +87,39 @@ def _recipes(args: argparse.Namespace) -> None:
             return
         width = max(len(name) for name in RECIPES)
         for name, recipe in RECIPES.items():
-            print(f"{name:<{width}}  {recipe.task:<13}  {recipe.summary}")
+            role = _role(name)
+            print(f"{name:<{width}}  {recipe.task:<13}  {role:<13}  {recipe.summary}")
         return
     recipe = recipe_named(args.name, args.set)
     if args.json:
         print(json.dumps(recipe.to_json(), indent=1))
         return
     beyond = recipe.beyond_paper()
-    print(f"{recipe.name} ({recipe.task}): {recipe.summary}")
-    print(f"beyond CH's imitator on {recipe.task}:")
+    print(f"{recipe.name} ({recipe.task}, {_role(args.name)}): {recipe.summary}")
+    print(f"beyond the imitator as written ({IMITATORS[recipe.task]['as written']}):")
     if not beyond:
         print("  (nothing)")
-    for key, value in beyond.items():
-        print(f"  {key} = {value}")
+    for key, kind in recipe.departures().items():
+        how = "reads" if kind.kind == "P" else "goes beyond"
+        print(f"  {key} = {beyond[key]}  [{kind.kind}] {kind.why}; {how} {kind.reads}")
     for part, fields in recipe.to_json().items():
         if isinstance(fields, dict):
             print(f"{part}: " + " ".join(f"{k}={v}" for k, v in fields.items()))
+
+
+def _role(name: str) -> str:
+    """The recipe's role among spec §10's three imitators of its task, or ``beside``."""
+    return next(
+        (role for roles in IMITATORS.values() for role, n in roles.items() if n == name),
+        "beside",
+    )
 
 
 def _imitate(args: argparse.Namespace) -> None:
     if args.every < 1:
         raise ConfigError(f"imitate: --every must be ≥ 1, got {args.every}")
     task = args.task or (RECIPES[args.recipe].task if args.recipe else "full-planning")
-    name = args.recipe or ("faithful-wall" if task == "wall-building" else "faithful")
+    name = args.recipe or JUDGED[task]
     recipe = recipe_named(name, args.set)
     if recipe.task != task:
         raise ConfigError(f"imitate: recipe {name!r} is made for {recipe.task}, not {task}")
@@ -123,10 +133,8 @@ def _imitate(args: argparse.Namespace) -> None:
         outcome, trace = record_wall_run(wall, args.run, condition)
         done = "built the wall"
     else:
-        config = FullPlanningConfig(
-            seed=args.seed, max_time=args.max_time, recipe=name, changes=tuple(args.set)
-        )
-        outcome, trace = record_imitator_run(config, args.run)
+        config = FullPlanningConfig(seed=args.seed, max_time=args.max_time)
+        outcome, trace = record_imitator_run(config, args.run, recipe)
         done = "reached the goal"
     what = f"{name} imitator" + (f" ({len(args.set)} change(s))" if args.set else "")
     path = save_run(trace, outcome.log, args.out)

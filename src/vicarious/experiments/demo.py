@@ -21,8 +21,9 @@ from vicarious.behaviours import (
 )
 from vicarious.demonstration import RecordingWorld, Trace, animate, annotation, record, save_trace
 from vicarious.errors import ConfigError, check_seed
-from vicarious.execution import MAX_TIME, Imitator, event_panel, observe, record_run, save_run
-from vicarious.execution.ch_task import COLOURS, GOAL, distinct_plans
+from vicarious.execution import MAX_TIME, event_panel, record_run, save_run
+from vicarious.execution.ch_task import GOAL, distinct_plans
+from vicarious.execution.recipes import JUDGED, RECIPES
 from vicarious.fileio import atomic_write_text
 from vicarious.foraging import PENALTIES, RecallLearner, encode, score, training_pool
 from vicarious.planning import operator_table
@@ -182,16 +183,18 @@ IMITATOR_FRAME_EVERY = 600
 
 
 def _imitator_pass(out: Path, seed: int, traces: dict[str, Trace], max_time: float) -> list[str]:
-    """CH §4.4 once: observe both demonstrators; plan, learn and repair in the blocked scene.
+    """CH §4.4 once, by the imitator the paper's claims are judged on (CH, completed,
+    spec §10): observe both demonstrators; plan, learn and repair in the blocked scene.
 
     The run is kept frame by frame in ``imitator/`` with its event log, so
     ``vicarious show out/imitator`` draws it again; ``imitator.gif`` is that drawing.
     """
-    observed = observe([traces["ch-demo1"], traces["ch-demo2"]], COLOURS, seed=seed)
+    recipe = RECIPES[JUDGED["full-planning"]]
+    observed = recipe.observed([traces["ch-demo1"], traces["ch-demo2"]], seed)
     rng = np.random.default_rng(np.random.SeedSequence([seed, 44, 0]))
     world = RecordingWorld(ch_demo2_scene(rng), int(rng.integers(2**63 - 1)))
-    imitator = Imitator(observed, GOAL, max_time=max_time)
-    outcome, trace = record_run(imitator, world, "CH imitator (full planning)")
+    imitator = recipe.imitator(observed, GOAL, max_time=max_time)
+    outcome, trace = record_run(imitator, world, f"CH imitator ({recipe.name}, full planning)")
     save_run(trace, outcome.log, out / "imitator")
     animate(
         trace,
@@ -207,8 +210,8 @@ def _imitator_pass(out: Path, seed: int, traces: dict[str, Trace], max_time: flo
     status = "reached the goal" if outcome.success else "did not reach the goal"
     plans = " | ".join(" ".join(p) for p in distinct_plans(outcome.plans)[:4])
     return [
-        f"CH imitator: {status} after {outcome.time:.0f} s simulated, "
-        f"{outcome.log.summary()} -> imitator.gif "
+        f"CH imitator, CH completed (recipe {recipe.name}: {recipe.summary}): {status} after "
+        f"{outcome.time:.0f} s simulated, {outcome.log.summary()} -> imitator.gif "
         f"(vicarious show {out / 'imitator'} --out FILE.gif redraws it)",
         f"  plans: {plans}",
     ]

@@ -73,6 +73,10 @@ class NegativeSignalConfig:
     beside: str | None = "point"
     """Also run both imitators with this priming on the same runs and scenes, reported
     under ``metrics["beside"]``; None runs ``priming`` alone."""
+    scene: str = "red-on-way"
+    """The scenes' layout (``world.VL_LAYOUTS``): ``red-on-way``, CH Figure 4's (spec §1
+    revised: red on the robot's way to green, so that without the −1 signal it is met);
+    ``random``, every object at random, as ``vl-curves``' first scene."""
 
     def scaled(self) -> Self:
         """The config after the quick flag: the fields hold what the run used."""
@@ -95,6 +99,7 @@ class NegativeSignalConfig:
             bias=self.bias,
             priming=self.priming if priming is None else priming,
             beside=None,
+            scene=self.scene,
             greedy_evaluation=False,
         )
 
@@ -159,27 +164,43 @@ def _measured(
     """Distances, touches, their paired differences and the goals of ``CONDITION + suffix``.
 
     Run k of both conditions meets the same scenes, so the comparison is paired: per run,
-    with − without. The imitator keeps farther from red when that difference's 95 %
-    interval lies above 0.
+    with − without (``pairs``). The imitator keeps farther from red when the distance's
+    difference has its 95 % interval above 0, and touches red less when the touches'
+    difference has its interval below 0.
     """
 
     def by_run(key: str, name: str) -> dict[int, float]:
         return {int(r["seed"]): float(r[key]) for r in records if r["condition"] == name + suffix}
 
-    out: dict[str, Any] = {}
+    out: dict[str, Any] = {"pairs": {}}
     for key in ("avg_distance_cm", "touches"):
         values = {n: by_run(key, n) for n in CONDITIONS}
         out[key] = {n: summarise(list(v.values()), stats_rng) for n, v in values.items()}
         paired = sorted(set(values["with"]) & set(values["without"]))
         diff = [values["with"][k] - values["without"][k] for k in paired]
         out[f"{key}_difference"] = summarise(diff, stats_rng)
-    distance = out["avg_distance_cm_difference"]
-    touches = out["touches"]
-    out["goals"] = {
-        "farther_with": bool(distance["ci_low"] > 0.0),
-        "fewer_touches_with": bool(touches["with"]["mean"] < touches["without"]["mean"]),
-    }
+        out["pairs"][key] = diff
+    out["goals"] = _goals(
+        out["avg_distance_cm_difference"],
+        out["touches_difference"],
+        out["touches"]["without"]["mean"],
+    )
     return out
+
+
+#: Without the signal red must be touched at least this often in a run (half CH's 3.2),
+#: or there is nothing for the signal to keep the imitator from.
+SOMETHING_TO_AVOID = 1.6
+
+
+def _goals(distance: dict[str, Any], touches: dict[str, Any], without: float) -> dict[str, bool]:
+    """CH Figure 4's claims on paired differences (with − without): farther from red, fewer
+    touches, and touches enough without the signal for that to mean anything."""
+    return {
+        "something_to_avoid": bool(without >= SOMETHING_TO_AVOID),
+        "farther_with": bool(distance["ci_low"] > 0.0),
+        "fewer_touches_with": bool(touches["ci_high"] < 0.0),
+    }
 
 
 def _figure(metrics: dict[str, Any]) -> Callable[[str], None]:
@@ -242,6 +263,7 @@ def collect(config: NegativeSignalConfig, records: list[dict[str, Any]]) -> Expe
         **{k: v for k, v in main.items() if k != "goals"},
         "random_point_distance_cm": summarise(reference, stats_rng),
         "goals": main["goals"],
+        "scene": config.scene,
     }
     beside = beside_priming(config.priming, config.beside)
     if beside is not None:
@@ -272,6 +294,15 @@ def _neg_rows(doc: Doc) -> list[Row]:
         for key, what in _NEG_MEASURES
         for c in ("without", "with")
     ]
+    rows += [
+        stat_row(
+            f"{what}: paired difference, with − without",
+            round(p[key]["with"] - p[key]["without"], 2),
+            m[f"{key}_difference"],
+        )
+        for key, what in _NEG_MEASURES
+        if f"{key}_difference" in m
+    ]
     if "random_point_distance_cm" in m:
         rows.append(
             stat_row(
@@ -292,29 +323,81 @@ def _neg_rows(doc: Doc) -> list[Row]:
     return rows
 
 
+def _neg_checks(
+    goals: dict[str, bool],
+    distance: dict[str, Any],
+    touches: dict[str, Any],
+    without: float,
+    ref: float | None,
+) -> list[tuple[bool, str]]:
+    """CH Figure 4's claims (``_goals``), each with what was measured."""
+    where = f"; a random point of the same scenes: {ref:.1f} cm" if ref is not None else ""
+    return [
+        (
+            goals["something_to_avoid"],
+            f"without the signal red is touched {without:.1f} times a run "
+            f"(≥ {SOMETHING_TO_AVOID}, CH 3.2)",
+        ),
+        (
+            goals["farther_with"],
+            f"with it the imitator keeps {distance['mean']:+.1f} cm farther from red, paired 95 % "
+            f"interval [{distance['ci_low']:+.1f}, {distance['ci_high']:+.1f}] (above 0; CH "
+            f"+50.5{where})",
+        ),
+        (
+            goals["fewer_touches_with"],
+            f"and touches it {touches['mean']:+.1f} times as often, paired 95 % interval "
+            f"[{touches['ci_low']:+.1f}, {touches['ci_high']:+.1f}] (below 0; CH −1.6)",
+        ),
+    ]
+
+
 def _neg_verdict(doc: Doc) -> Verdict:
+    """Figure 4's claims (``_neg_checks``) on CH's priming, judged by paired intervals."""
     m = doc["metrics"]
-    g = m["goals"]
-    d = m["avg_distance_cm"]
-    diff = m.get("avg_distance_cm_difference")
-    where = f" ({d['with']['mean']:.1f} cm against {d['without']['mean']:.1f}"
-    if diff is not None:
-        where += (
-            f"; paired difference {diff['mean']:+.1f} cm, 95 % interval "
-            f"[{diff['ci_low']:+.1f}, {diff['ci_high']:+.1f}], judged against 0"
-        )
     ref = m.get("random_point_distance_cm", {}).get("mean")
-    where += ")" if ref is None else f"; a random point of the same scenes: {ref:.1f} cm)"
-    t = m["touches"]
+    checks = _neg_checks(
+        m["goals"],
+        m["avg_distance_cm_difference"],
+        m["touches_difference"],
+        m["touches"]["without"]["mean"],
+        ref,
+    )
+    said = "; ".join(("meets: " if ok else "misses: ") + text for ok, text in checks)
+    return Verdict(level_of([ok for ok, _ in checks]), f"{m.get('scene', 'random')} scene: {said}")
+
+
+#: Seeds on which the touches must be fewer with the signal, as a share (4 of 5).
+FEWER_ON_SEEDS = 0.8
+
+
+def _pooled_verdict(docs: list[Doc]) -> Verdict:
+    """Figure 4's claims over several root seeds, on every pair of runs pooled, and the
+    touches fewer on ≥ ``FEWER_ON_SEEDS`` of the seeds."""
+    rng = np.random.default_rng([len(docs), 2**22])
+    ms = [d["metrics"] for d in docs]
+    distance = summarise([v for m in ms for v in m["pairs"]["avg_distance_cm"]], rng)
+    touches = summarise([v for m in ms for v in m["pairs"]["touches"]], rng)
+    without = float(np.mean([v for m in ms for v in [m["touches"]["without"]["mean"]]]))
+    refs = [m["random_point_distance_cm"]["mean"] for m in ms if "random_point_distance_cm" in m]
+    checks = _neg_checks(
+        _goals(distance, touches, without),
+        distance,
+        touches,
+        without,
+        float(np.mean(refs)) if refs else None,
+    )
+    fewer = sum(m["touches_difference"]["mean"] < 0.0 for m in ms)
+    checks.append(
+        (
+            fewer >= FEWER_ON_SEEDS * len(ms),
+            f"touches fewer with the signal on {fewer} of {len(ms)} seeds (≥ {FEWER_ON_SEEDS:.0%})",
+        )
+    )
+    said = "; ".join(("meets: " if ok else "misses: ") + text for ok, text in checks)
     return Verdict(
-        level_of([g["farther_with"], g["fewer_touches_with"]]),
-        "with the −1 signal the imitator keeps "
-        + ("farther from" if g["farther_with"] else "no surely farther from")
-        + " red"
-        + where
-        + " and touches it "
-        + ("less" if g["fewer_touches_with"] else "no less")
-        + f" often ({t['with']['mean']:.1f} against {t['without']['mean']:.1f} touches)",
+        level_of([ok for ok, _ in checks]),
+        f"{ms[0].get('scene', 'random')} scene, {len(docs)} root seeds pooled: {said}",
     )
 
 
@@ -322,6 +405,7 @@ EXPERIMENT = register(
     Experiment(
         compare=_neg_rows,
         judge=_neg_verdict,
+        judge_seeds=_pooled_verdict,
         name="negative-signal",
         paper="CH Figure 4: distance from red and red touches, with and without the −1 signal",
         summary="Primed imitators over 7 episodes: average distance from red (cm) and touches",

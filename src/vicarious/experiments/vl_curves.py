@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -24,6 +25,7 @@ from vicarious.fileio import atomic_path
 from vicarious.runner.base import Experiment, ExperimentResult, TaskKey, register
 from vicarious.runner.judging import Doc, Row, Verdict, level_of, stat_row
 from vicarious.runner.stats import summarise
+from vicarious.world import VL_LAYOUTS
 from vicarious.world import constants as WC
 
 __all__ = [
@@ -36,8 +38,17 @@ __all__ = [
     "tasks",
 ]
 
-#: The experiment's settings: the go-to-green task's (``execution.go_to_green``).
-VLCurvesConfig = GoToGreenConfig
+
+@dataclass(frozen=True)
+class VLCurvesConfig(GoToGreenConfig):
+    """Settings of ``vl-curves``: the go-to-green task's (``execution.go_to_green``), with
+    every curve also run in CH Figure 4's scene (spec §1 revised: Figure 3 runs in both
+    scenes and reports both)."""
+
+    scene_beside: str | None = "red-on-way"
+    """Also run every curve in this layout (``world.VL_LAYOUTS``), reported under
+    ``metrics["scene_beside"]``; None runs ``scene`` alone."""
+
 
 #: The three curves of CH Figure 3: which vicarious signals prime the imitator.
 CONDITIONS: dict[str, tuple[float, ...]] = {
@@ -48,7 +59,7 @@ CONDITIONS: dict[str, tuple[float, ...]] = {
 
 
 def run_one(
-    config: VLCurvesConfig, name: str, k: int, label: str | None = None
+    config: GoToGreenConfig, name: str, k: int, label: str | None = None
 ) -> list[dict[str, Any]]:
     """Run k of condition ``name``: one record per episode (its condition ``label``).
 
@@ -75,7 +86,7 @@ def run_one(
     return records
 
 
-def run_condition(config: VLCurvesConfig, name: str) -> list[dict[str, Any]]:
+def run_condition(config: GoToGreenConfig, name: str) -> list[dict[str, Any]]:
     """Every run of one condition: one record per (run, episode)."""
     return [r for k in range(config.n_runs) for r in run_one(config, name, k)]
 
@@ -84,25 +95,43 @@ def run_condition(config: VLCurvesConfig, name: str) -> list[dict[str, Any]]:
 PRIMED = ("positive", "positive+negative")
 
 
-def tasks(config: VLCurvesConfig) -> list[TaskKey]:
-    """One task per (condition, run); ``CONDITION/PRIMING`` for the primed ones beside."""
+def _scene_beside(config: GoToGreenConfig) -> str | None:
+    """The layout every curve is also run in, unless it is ``scene`` itself."""
+    return None if config.scene_beside in (None, config.scene) else config.scene_beside
+
+
+def tasks(config: GoToGreenConfig) -> list[TaskKey]:
+    """One task per (condition, run); ``CONDITION/PRIMING`` for the primed ones beside,
+    ``CONDITION@LAYOUT`` for every curve in the scene beside."""
     check_config(config)
     names = list(CONDITIONS)
     beside = beside_priming(config.priming, config.beside)
     if beside is not None:
         names += [f"{name}/{beside}" for name in PRIMED]
+    layout = _scene_beside(config)
+    if layout is not None:
+        names += [f"{name}@{layout}" for name in CONDITIONS]
     return [TaskKey(name, k) for name in names for k in range(config.n_runs)]
 
 
-def run_task(config: VLCurvesConfig, key: TaskKey) -> dict[str, Any]:
+def run_task(config: GoToGreenConfig, key: TaskKey) -> dict[str, Any]:
     """One run of one condition; its randomness comes from (seed, run) alone."""
-    name, _, priming = key.condition.partition("/")
-    if name not in CONDITIONS or (
-        priming and (name not in PRIMED or priming != beside_priming(config.priming, config.beside))
+    rest, _, layout = key.condition.partition("@")
+    name, _, priming = rest.partition("/")
+    if (
+        name not in CONDITIONS
+        or (
+            priming
+            and (name not in PRIMED or priming != beside_priming(config.priming, config.beside))
+        )
+        or (layout and (priming or layout != _scene_beside(config)))
     ):
         raise ConfigError(f"vl-curves: unknown condition {key.condition!r}")
     if priming:
         other = dataclasses.replace(config, priming=priming)
+        return {"rows": run_one(other, name, key.seed, key.condition)}
+    if layout:
+        other = dataclasses.replace(config, scene=layout)
         return {"rows": run_one(other, name, key.seed, key.condition)}
     return {"rows": run_one(config, name, key.seed)}
 
@@ -113,9 +142,11 @@ def _figure(
     """Learning curves (left) and, where recorded, the greedy episodes' times (right)."""
 
     def style(name: str) -> dict[str, Any]:
-        # The other priming's curve of a condition: its colour, dashed.
-        base, beside = name.split(" (", maxsplit=1)[0], " (" in name
-        return {"ls": "--" if beside else "-", "color": f"C{list(CONDITIONS).index(base)}"}
+        # The other priming's curve of a condition: its colour, dashed; the other
+        # scene's: dotted.
+        base, _, beside = name.partition(" (")
+        ls = ":" if beside.rstrip(")") in VL_LAYOUTS else "--" if beside else "-"
+        return {"ls": ls, "color": f"C{list(CONDITIONS).index(base)}"}
 
     def write(path: str) -> None:
         # The object-oriented API draws on the Agg canvas without touching pyplot state.
@@ -233,12 +264,20 @@ def collect(config: VLCurvesConfig, task_records: list[dict[str, Any]]) -> Exper
         other = {name: metrics.pop(f"{name}/{beside}") for name in PRIMED}
         other["goals"] = _goals({"baseline": metrics["baseline"], **other})
         metrics["beside"] = {"priming": beside, **other}
+    layout = _scene_beside(config)
+    if layout is not None:
+        there = {name: metrics.pop(f"{name}@{layout}") for name in CONDITIONS}
+        there["goals"] = _goals(there)
+        metrics["scene_beside"] = {"scene": layout, **there}
+    metrics["scene"] = config.scene
 
-        def label(n: str) -> str:
-            return f"{n.split('/', maxsplit=1)[0]} ({beside})" if "/" in n else n
+    def label(n: str) -> str:
+        if "/" in n:
+            return f"{n.split('/', maxsplit=1)[0]} ({beside})"
+        return f"{n.split('@', maxsplit=1)[0]} ({layout})" if "@" in n else n
 
-        curves = {label(n): c for n, c in curves.items()}
-        greedy = {label(n): g for n, g in greedy.items()}
+    curves = {label(n): c for n, c in curves.items()}
+    greedy = {label(n): g for n, g in greedy.items()}
     paper = {
         "summary": "positive-primed: excellent in episode 1, converged by episode 2; "
         "positive+negative: slower, but much faster than the baseline (CH Fig. 3, 10 runs)"
@@ -273,7 +312,7 @@ def _vl_goal_rows(goals: Doc, how: str = "") -> list[Row]:
             goals["positive_reached_from_ep2"],
         ),
         Row(
-            f"{how}+1 primed: mean of episodes 2 on / final level (≤ 1.2)",
+            f"{how}+1 primed: mean of episodes 2 on / final level (0.8-1.2)",
             "converged by episode 2",
             goals["positive_from_ep2_over_final"],
         ),
@@ -287,22 +326,33 @@ def _vl_goal_rows(goals: Doc, how: str = "") -> list[Row]:
 
 def _vl_rows(doc: Doc) -> list[Row]:
     m = doc["metrics"]
-    rows = [
-        stat_row("baseline, episode 1: seconds to green", None, m["baseline"]["steps"][0], 0.1),
-        stat_row(
-            "+1 primed, episode 1: seconds",
-            "excellent in episode 1",
-            m["positive"]["steps"][0],
-            0.1,
-        ),
-        stat_row(
-            "+1 and −1 primed, episode 1: seconds",
-            "slower than +1, much faster than baseline",
-            m["positive+negative"]["steps"][0],
-            0.1,
-        ),
-        *_vl_goal_rows(m["goals"]),
-    ]
+    rows: list[Row] = []
+    blocks = [(m.get("scene", "random"), m)]
+    if m.get("scene_beside"):
+        blocks.append((m["scene_beside"]["scene"], m["scene_beside"]))
+    for scene, curves in blocks:
+        how = f"{scene} scene: "
+        rows += [
+            stat_row(
+                f"{how}baseline, episode 1: seconds to green",
+                None,
+                curves["baseline"]["steps"][0],
+                0.1,
+            ),
+            stat_row(
+                f"{how}+1 primed, episode 1: seconds",
+                "excellent in episode 1",
+                curves["positive"]["steps"][0],
+                0.1,
+            ),
+            stat_row(
+                f"{how}+1 and −1 primed, episode 1: seconds",
+                "slower than +1, much faster than baseline",
+                curves["positive+negative"]["steps"][0],
+                0.1,
+            ),
+            *_vl_goal_rows(curves["goals"], how),
+        ]
     beside = m.get("beside")
     if beside:
         how = f"beside, {beside['priming']} priming: "
@@ -321,35 +371,52 @@ def _vl_rows(doc: Doc) -> list[Row]:
     return rows
 
 
-def _vl_verdict(doc: Doc) -> Verdict:
-    g = doc["metrics"]["goals"]
-    checks = [
+#: Figure 3's claims as bars (``_goals``): the +1-primed episode 1 at most this share of
+#: the baseline's ("excellent … on the first episode"); from episode 2, green reached in
+#: at least this share of episodes, and their mean within this share of the final level
+#: ("converged by the second"); the baseline's last episode below this share of its first.
+EXCELLENT, REACHED, CONVERGED, LEARNS = 1 / 3, 0.95, 0.2, 0.5
+
+
+def _vl_checks(g: Doc, how: str = "") -> list[tuple[bool, str]]:
+    """Figure 3's claims on one set of curves, each with what was measured."""
+    return [
         (
-            g["positive_ep1_over_baseline_ep1"] <= 1 / 3,
-            f"+1 primed episode 1 takes {g['positive_ep1_over_baseline_ep1']:.2f} of the baseline's"
-            " (≤ 1/3)",
+            g["positive_ep1_over_baseline_ep1"] <= EXCELLENT,
+            f"{how}+1 primed episode 1 takes {g['positive_ep1_over_baseline_ep1']:.2f} of the "
+            f"baseline's (≤ {EXCELLENT:.2f})",
         ),
         (
-            g["positive_reached_from_ep2"] >= 0.95,
-            f"reaches green in {100 * g['positive_reached_from_ep2']:.0f} % of episodes 2 on"
-            " (≥ 95 %)",
+            g["positive_reached_from_ep2"] >= REACHED,
+            f"{how}reaches green in {100 * g['positive_reached_from_ep2']:.0f} % of episodes 2 "
+            f"on (≥ {REACHED:.0%})",
         ),
         (
-            g["positive_from_ep2_over_final"] <= 1.2,
-            f"their mean is {g['positive_from_ep2_over_final']:.2f} of its final level (≤ 1.2)",
+            abs(g["positive_from_ep2_over_final"] - 1.0) <= CONVERGED,
+            f"{how}their mean is {g['positive_from_ep2_over_final']:.2f} of its final level "
+            f"(within {CONVERGED:.0%})",
         ),
         (
-            g["baseline_last_over_first"] < 0.5,
-            f"the baseline's last episode takes {g['baseline_last_over_first']:.2f} of its first"
-            " (< 0.5)",
+            g["baseline_last_over_first"] < LEARNS,
+            f"{how}the baseline's last episode takes {g['baseline_last_over_first']:.2f} of its "
+            f"first (< {LEARNS})",
         ),
-        (bool(g["positive+negative_ep1_between"]), "+1/−1 primed episode 1 lies between the two"),
+        (
+            bool(g["positive+negative_ep1_between"]),
+            f"{how}+1/−1 primed episode 1 lies between the two",
+        ),
     ]
+
+
+def _vl_verdict(doc: Doc) -> Verdict:
+    """Figure 3's claims (``_vl_checks``) in the main scene and in the scene beside."""
+    m = doc["metrics"]
+    checks = _vl_checks(m["goals"], f"{m.get('scene', 'random')} scene: ")
+    there = m.get("scene_beside")
+    if there:
+        checks += _vl_checks(there["goals"], f"{there['scene']} scene: ")
     reason = "; ".join(("meets: " if ok else "misses: ") + text for ok, text in checks)
     return Verdict(level_of([ok for ok, _ in checks]), reason)
-
-
-#: negative-signal's two measures, each reported without and with the −1 signal.
 
 
 EXPERIMENT = register(

@@ -10,12 +10,14 @@ Each run k builds in one scene: the demonstrator builds the whole wall there, an
 imitator condition builds it there from scratch after watching the same one-cycle
 demonstration (recorded in a scene of its own). Conditions:
 
-- ``faithful-wall``: CH's imitator (recipe ``faithful-wall``, ``execution.recipes``);
-- ``improved-wall``: ours, beyond the paper, measured beside it (recipe ``improved-wall``);
-- beside them (``BESIDE``): ours reading the nearest block alone, after two watched
-  cycles, both; and ``demonstrator-primitives``, the demonstrator's own policy held to
-  the imitator's motor primitives (``primitive_bound``), which tells the time the
-  primitives cost from the time the imitator's learning costs.
+- spec §10's three imitators (``recipes.IMITATORS``): ``faithful-wall`` as written,
+  ``ch-completed-wall`` (CH, completed: the one judged against the paper) and
+  ``improved-wall`` (ours, beyond the paper);
+- beside them (``BESIDE``, or any wall recipe by name): ours reading the nearest block
+  alone, after two watched cycles, both; and ``demonstrator-primitives``, the
+  demonstrator's own policy held to the imitator's motor primitives
+  (``primitive_bound``), which tells the time the primitives cost from the time the
+  imitator's learning costs.
 """
 
 from __future__ import annotations
@@ -36,12 +38,11 @@ from vicarious.execution import (
     ImitatorOutcome,
     Observed,
     SequenceImitator,
-    observe,
     record_run,
     segments_of,
 )
 from vicarious.execution.primitive_bound import PrimitiveDemonstrator
-from vicarious.execution.recipes import RECIPES, Recipe, ablate, parse_change
+from vicarious.execution.recipes import IMITATORS, JUDGED, RECIPES, Recipe, ablate, parse_change
 from vicarious.execution.settings import check_imitator_settings
 from vicarious.perception import (
     wall_complete,
@@ -49,7 +50,7 @@ from vicarious.perception import (
     wall_conditions,
 )
 from vicarious.runner.base import Experiment, ExperimentResult, TaskKey, register
-from vicarious.runner.judging import Doc, Row, Verdict, level_of, stat_row
+from vicarious.runner.judging import Doc, Row, Verdict, level_of, pooled_mean, stat_row
 from vicarious.runner.stats import summarise
 from vicarious.world import (
     WALL_LENGTH,
@@ -74,6 +75,7 @@ __all__ = [
     "learn_from",
     "record_wall_run",
     "run",
+    "run_condition",
     "run_task",
     "tasks",
     "watch_cycles",
@@ -116,16 +118,16 @@ class WallCondition:
 
 _IMPROVED = RECIPES["improved-wall"]
 _NEAREST = {"sensors.nearest": True}
-#: The conditions every run has: the demonstrator, CH's imitator and ours.
+#: The task of this experiment's recipes.
+TASK = "wall-building"
+#: The conditions every run has: the demonstrator and spec §10's three imitators.
 CONDITIONS = (
     WallCondition("demonstrator"),
-    WallCondition("faithful-wall", RECIPES["faithful-wall"]),
-    WallCondition("improved-wall", _IMPROVED),
+    *(WallCondition(name, RECIPES[name]) for name in IMITATORS[TASK].values()),
 )
-#: Conditions beside them (``WallBuildingConfig.beside``): the improved imitator
-#: reading the nearest loose block alone (far faster walls, but fewer finished after
-#: one watched cycle: docs/decisions/execution-trials.md), after two watched cycles,
-#: both, and the demonstrator held to the imitator's primitives.
+#: Conditions beside them (``WallBuildingConfig.beside``, which also takes any wall
+#: recipe's name): ours reading the nearest loose block alone, after two watched
+#: cycles, both, and the demonstrator held to the imitator's primitives.
 BESIDE = {
     c.name: c
     for c in (
@@ -142,17 +144,16 @@ BESIDE = {
     )
 }
 #: The improved imitator's parts that ``ablation`` puts back as CH has them, one at a
-#: time (``recipes.ablate``; a guard goes with safe exploration, the focus with its
-#: goal focus and replay across siblings).
+#: time (``recipes.ablate``; a guard goes with safe exploration, replay with replay
+#: across siblings).
 ABLATED = (
     "observe.replay",
     "observe.cross_replay",
     "observe.shaping",
     "rules.success",
-    "observe.focus_goal",
     "rules.safe_exploration",
     "rules.guard",
-    "observe.focus",
+    "observe.inputs",
     "rules.reflex",
     "observe.alpha",
     "rules.gripper_final",
@@ -203,7 +204,7 @@ class WallBuildingConfig:
     @property
     def conditions(self) -> dict[str, WallCondition]:
         """The conditions this config runs, in order, each recipe with ``changes``."""
-        chosen = [*CONDITIONS, *(BESIDE[name] for name in self.beside)]
+        chosen = [*CONDITIONS, *(_beside(name) for name in self.beside)]
         if self.ablation:
             chosen += ABLATIONS
         changes = dict(parse_change(c, "wall-building") for c in self.changes)
@@ -229,12 +230,27 @@ class WallBuildingConfig:
         return dataclasses.replace(self, runs=self.n_runs, max_time=self.cap)
 
 
+def _beside(name: str) -> WallCondition:
+    """The condition ``name`` of ``BESIDE``, or any wall recipe's of ``RECIPES``.
+
+    Raises:
+        ConfigError: for a name that is neither, or a recipe made for another task.
+    """
+    if name in BESIDE:
+        return BESIDE[name]
+    recipe = RECIPES.get(name)
+    if recipe is None:
+        raise ConfigError(
+            f"wall-building: beside names {name!r}; known: {list(BESIDE)} or a wall recipe"
+        )
+    if recipe.task != TASK:
+        raise ConfigError(f"wall-building: recipe {name!r} is made for {recipe.task}, not {TASK}")
+    return WallCondition(name, recipe)
+
+
 def _check(config: WallBuildingConfig) -> None:
     check_imitator_settings("wall-building", config)
-    unknown = [name for name in config.beside if name not in BESIDE]
-    if unknown:
-        raise ConfigError(f"wall-building: beside names {unknown}; known: {list(BESIDE)}")
-    config.conditions  # noqa: B018 - the recipes' changes check themselves
+    config.conditions  # noqa: B018 - the names and the recipes' changes check themselves
 
 
 def _seeded(config: WallBuildingConfig, purpose: int, k: int) -> tuple[WorldConfig, int]:
@@ -267,12 +283,8 @@ def learn_from(trace: Trace, recipe: Recipe, seed: int, watched: int = 1) -> Obs
             f"{watched} whole cycles"
         )
     merge = steps if watched > 1 else 0
-    return observe(
-        [trace],
-        recipe.sensor(),
-        seed,
-        perceive=recipe.perceive(),
-        options=dataclasses.replace(recipe.observe, merge_every=merge),
+    return recipe.observed(
+        [trace], seed, options=dataclasses.replace(recipe.observe, merge_every=merge)
     )
 
 
@@ -294,7 +306,7 @@ def imitator_for(config: WallBuildingConfig, k: int, condition: WallCondition) -
 
 
 def record_wall_run(
-    config: WallBuildingConfig, k: int = 0, condition: str | WallCondition = "faithful-wall"
+    config: WallBuildingConfig, k: int = 0, condition: str | WallCondition = JUDGED[TASK]
 ) -> tuple[ImitatorOutcome, Trace]:
     """Run k of an imitator condition with every frame kept: its outcome and its Trace.
 
@@ -353,18 +365,22 @@ def run_task(config: WallBuildingConfig, key: TaskKey) -> dict[str, Any]:
     _check(config)
     if key.condition not in config.conditions:
         raise ConfigError(f"wall-building: unknown condition {key.condition!r}")
-    condition = config.conditions[key.condition]
-    scene, world_seed = build_scene(config, key.seed)
+    return run_condition(config, config.conditions[key.condition], key.seed)
+
+
+def run_condition(config: WallBuildingConfig, condition: WallCondition, k: int) -> dict[str, Any]:
+    """Run k of any ``condition`` (a demonstrator or any wall recipe) in run k's scene."""
+    scene, world_seed = build_scene(config, k)
     if condition.recipe is None:
         builder = wall_builder()
         demonstrator = PrimitiveDemonstrator(builder) if condition.primitives else builder
         world, steps = run_demonstration(scene, demonstrator, world_seed, DEMO_MAX_STEPS)
         rec: dict[str, Any] = {"success": wall_complete(world), "time_s": steps * WC.DT}
     else:
-        imitator = imitator_for(config, key.seed, condition)
+        imitator = imitator_for(config, k, condition)
         world = World(scene, seed=world_seed)
         rec = _imitator_record(imitator.run(world), imitator)
-    return {"condition": key.condition, "seed": key.seed, **rec, "blocks": _blocks(world)}
+    return {"condition": condition.name, "seed": k, **rec, "blocks": _blocks(world)}
 
 
 def _walls_figure(
@@ -397,7 +413,12 @@ def _kind(name: str) -> str:
     """A condition's place in the report: ``main``, ``beside`` or ``ablation``."""
     if any(c.name == name for c in CONDITIONS):
         return "main"
-    return "beside" if name in BESIDE else "ablation"
+    return "ablation" if any(c.name == name for c in ABLATIONS) else "beside"
+
+
+def _role(name: str) -> str | None:
+    """The condition's role among spec §10's three imitators, if it is one."""
+    return next((role for role, n in IMITATORS[TASK].items() if n == name), None)
 
 
 def _ratio_same_runs(recs: list[dict[str, Any]], demo: list[dict[str, Any]]) -> float | None:
@@ -443,7 +464,13 @@ def collect(config: WallBuildingConfig, task_records: list[dict[str, Any]]) -> E
             metrics[name]["cycles_mean"] = float(np.mean([r["cycles"] for r in by[name]]))
     for name in config.conditions:
         metrics[name]["kind"] = _kind(name)
-    metrics["operators"] = by["faithful-wall"][0]["operators"] if by["faithful-wall"] else []
+        role = _role(name)
+        if role is not None:
+            metrics[name]["role"] = role
+    judged = JUDGED[TASK]
+    metrics["judged"] = judged
+    metrics["operators"] = by[judged][0]["operators"] if by[judged] else []
+    metrics["changes"] = list(config.changes)
     metrics["max_time_s"] = config.cap
     # Every part of every recipe run, so that the results say what ran.
     metrics["recipes"] = {
@@ -473,10 +500,39 @@ def run(config: WallBuildingConfig) -> ExperimentResult:
 # -- the comparison with the paper (report) ----------------------------------------
 
 
+#: The judged imitator's time ratio to the demonstrator may lie this far either side
+#: of the paper's 1.57 (the issue's goal: 1.57 × 0.8 to 1.57 × 1.25); CH gives no spread.
+RATIO_BAND = (0.8, 1.25)
+#: The judged imitator completes at least this share of its walls (CH: 10 of 10).
+WALL_SHARE = 0.9
+
+
+def _imitators(m: Doc) -> list[tuple[str, Doc]]:
+    """The three imitators of ``m``, the judged one first, then as written and ours."""
+    names = [m["judged"], *(n for n in IMITATORS[TASK].values() if n != m["judged"])]
+    return [(n, m[n]) for n in names if n in m]
+
+
+def _claim(c: Doc) -> str:
+    """An imitator's answer to CH §4.3's claim: walls built, its time over the demonstrator's."""
+    ratio = c["ratio_to_demonstrator"]
+    return f"{c['succeeded']}/{c['runs']}; " + ("—" if ratio is None else f"{ratio:.2f}×")
+
+
 def _wall_rows(doc: Doc) -> list[Row]:
     m, paper = doc["metrics"], doc.get("paper_values", {})
     walls = f"{paper['runs']}/{paper['runs']}" if "runs" in paper else None
+    claim = None if walls is None else f"{walls}; {paper['ratio']:.2f}×"
     rows = [
+        Row(
+            f"{c['role']} ({name}): walls completed; mean time / demonstrator's",
+            claim,
+            _claim(c),
+            headline=True,
+        )
+        for name, c in _imitators(m)
+    ]
+    rows += [
         stat_row(
             "demonstrator: time to build the wall, s",
             paper.get("demonstrator", {}).get("time_s_mean"),
@@ -488,26 +544,17 @@ def _wall_rows(doc: Doc) -> list[Row]:
             f"{m['demonstrator']['succeeded']}/{m['demonstrator']['runs']}",
         ),
     ]
-    mains = (("faithful-wall", "imitator (CH)"), ("improved-wall", "imitator, improved"))
-    for name, label in mains:
-        c = m[name]
-        faithful = name == "faithful-wall"
+    for name, c in _imitators(m):
+        who = f"{c['role']} ({name})"
         rows += [
-            Row(
-                f"{label}: walls completed",
-                walls if faithful else None,
-                f"{c['succeeded']}/{c['runs']}",
-            ),
+            Row(f"{who}: walls completed", walls, f"{c['succeeded']}/{c['runs']}"),
             stat_row(
-                f"{label}: time to build the wall, s (completed runs)",
-                paper.get("imitator", {}).get("time_s_mean") if faithful else None,
+                f"{who}: time to build the wall, s (completed runs)",
+                paper.get("imitator", {}).get("time_s_mean"),
                 c["time_s"],
             ),
-            Row(
-                f"{label}: time / demonstrator's",
-                paper.get("ratio") if faithful else None,
-                c["ratio_to_demonstrator"],
-            ),
+            Row(f"{who}: time / demonstrator's", paper.get("ratio"), c["ratio_to_demonstrator"]),
+            Row(f"{who}: cycles completed per run", None, c.get("cycles_mean")),
         ]
     for name, c in m.items():
         kind = c.get("kind") if isinstance(c, dict) else None
@@ -536,27 +583,65 @@ def _wall_rows(doc: Doc) -> list[Row]:
     return rows
 
 
-def _wall_verdict(doc: Doc) -> Verdict:
-    """CH's imitator against the paper: its 10 walls, at most its ratio to the
-    demonstrator (1596.9 s / 1015.2 s = 1.57) in the same scenes."""
-    m, paper = doc["metrics"], doc["paper_values"]
-    faithful, improved = m["faithful-wall"], m["improved-wall"]
-    ratio = faithful["ratio_to_demonstrator"]
-    bar = paper["ratio"]
-    ok = [
-        m["demonstrator"]["succeeded"] == m["demonstrator"]["runs"],
-        faithful["succeeded"] >= 0.9 * faithful["runs"],
-        ratio is not None and ratio <= bar,
+def _wall_checks(walls: int, runs: int, ratio: float | None, bar: float) -> list[tuple[bool, str]]:
+    """CH §4.3's claim: ≥ ``WALL_SHARE`` of the walls complete, at a time ratio to the
+    demonstrator within ``RATIO_BAND`` of the paper's ``bar``."""
+    low, high = (bar * f for f in RATIO_BAND)
+    return [
+        (walls >= WALL_SHARE * runs, f"{walls}/{runs} walls completed"),
+        (
+            ratio is not None and low <= ratio <= high,
+            ("no wall finished" if ratio is None else f"at {ratio:.2f}× the demonstrator's time")
+            + f" (the paper {bar:.2f}×; {low:.2f}-{high:.2f}×)",
+        ),
     ]
-    best = improved["ratio_to_demonstrator"]
-    at = "" if ratio is None else f", at {ratio:.2f}× the demonstrator's time"
+
+
+def _changed(doc: Doc) -> str:
+    changes = doc["metrics"].get("changes") or []
+    return f" with {', '.join(changes)}" if changes else ""
+
+
+def _said(checks: list[tuple[bool, str]]) -> str:
+    return "; ".join(("meets: " if ok else "misses: ") + text for ok, text in checks)
+
+
+def _wall_verdict(doc: Doc) -> Verdict:
+    """CH, completed against CH §4.3 (``_wall_checks``); as written and ours named beside.
+
+    The demonstrator's own walls are shown, not judged: the claim is the imitator's.
+    """
+    m, paper = doc["metrics"], doc["paper_values"]
+    judged = m[m["judged"]]
+    checks = _wall_checks(
+        judged["succeeded"], judged["runs"], judged["ratio_to_demonstrator"], paper["ratio"]
+    )
+    others = "; ".join(f"{c['role']} ({n}): {_claim(c)}" for n, c in _imitators(m)[1:])
     return Verdict(
-        level_of(ok),
-        f"CH's imitator completed {faithful['succeeded']}/{faithful['runs']} walls within "
-        f"{m['max_time_s']:.0f} s{at} (the paper: {paper['runs']}/{paper['runs']} at "
-        f"{bar:.2f}×); beyond the paper, the improved one "
-        f"{improved['succeeded']}/{improved['runs']}"
-        + (f", at {best:.2f}×" if best is not None else ""),
+        level_of([ok for ok, _ in checks]),
+        f"judged: CH, completed ({m['judged']}{_changed(doc)}), within "
+        f"{m['max_time_s']:.0f} s: {_said(checks)} (beside it, {others})",
+    )
+
+
+def _pooled_verdict(docs: list[Doc]) -> Verdict:
+    """CH, completed over several root seeds: ≥ ``WALL_SHARE`` of the walls on every seed,
+    and the time ratio of every finished wall to every demonstrator's within the band."""
+    name = docs[0]["metrics"]["judged"]
+    judged = [d["metrics"][name] for d in docs]
+    demo = [d["metrics"]["demonstrator"]["time_s"] for d in docs]
+
+    mine, theirs = pooled_mean([c["time_s"] for c in judged]), pooled_mean(demo)
+    ratio = None if mine is None or not theirs else mine / theirs
+    walls = sum(c["succeeded"] for c in judged)
+    runs = sum(c["runs"] for c in judged)
+    checks = _wall_checks(walls, runs, ratio, docs[0]["paper_values"]["ratio"])
+    every = all(c["succeeded"] >= WALL_SHARE * c["runs"] for c in judged)
+    checks[0] = (every, f"{checks[0][1]} (≥ {WALL_SHARE:.0%} on every seed)")
+    return Verdict(
+        level_of([ok for ok, _ in checks]),
+        f"judged: CH, completed ({name}{_changed(docs[0])}) over {len(docs)} root seeds, "
+        f"pooled: {_said(checks)}",
     )
 
 
@@ -567,6 +652,7 @@ EXPERIMENT = register(
     Experiment(
         compare=_wall_rows,
         judge=_wall_verdict,
+        judge_seeds=_pooled_verdict,
         name="wall-building",
         paper="CH §4.3, Figure 5 (demonstrator 1015.2 s, imitator 1596.9 s)",
         summary="Watch one cycle of the wall builder, then learn the steps and build the wall.",
