@@ -2,19 +2,26 @@
 
 from __future__ import annotations
 
+import dataclasses
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 import pytest
 
 from vicarious.errors import ConfigError
+from vicarious.experiments import EXPERIMENTS, make_config
 from vicarious.experiments.foraging_series import (
+    PAPER_VALUES,
     Series3Config,
+    collect,
     paired_gains,
     run,
     run_task,
     tasks,
 )
+from vicarious.report import verdict
+from vicarious.runner.results import to_json
 
 
 def _row(seed: int, score: float, steps: int = 100, correct: int = 80) -> dict[str, Any]:
@@ -117,3 +124,91 @@ def test_unknown_training_setups_are_config_errors() -> None:
     bad = type(key)("setup=Q/nearest/n=1", 0)
     with pytest.raises(ConfigError, match="unknown condition"):
         run_task(Series3Config(quick=True), bad)
+
+
+def _doc(name: str, score: Callable[[str, int, int], float], **overrides: Any) -> Any:
+    """The results document ``collect`` makes of made-up task records for series ``name``
+    (its registered config with ``overrides``): episode r of set s at n scores
+    ``score(condition, n, s * runs + r)``; everything else is held constant."""
+    exp = EXPERIMENTS[name]
+    config = make_config(exp, **overrides)
+    cfg = config.scaled()
+    pool = {
+        "setup": "A",
+        "complete": cfg.complete_pool,
+        "incomplete": cfg.incomplete_pool,
+        "vectors_per_file_mean": 300.0,
+        "training_steps_mean": 300.0,
+        "orient_share": {"heard": 0.0, "true": 0.0},
+    }
+    noise = {"unfiltered": 0.05, "filtered": 0.02, "pairs_unfiltered": {"approach/orient": 0.0}}
+    records = []
+    for key in tasks(config):
+        condition, _, n_text = key.condition.rpartition("/n=")
+        n, s = int(n_text), key.seed
+        teacher = cfg.teacher_steps and condition == cfg.vote
+        rows = [
+            {
+                "condition": key.condition,
+                "seed": s * cfg.runs + r,
+                "set": s,
+                "score": score(condition, n, s * cfg.runs + r),
+                "collected": cfg.n_food,
+                "possible": cfg.n_food,
+                "steps": 400,
+                "correct": 300,
+                "orienting_failures": 0,
+            }
+            for r in range(cfg.runs)
+        ]
+        records.append(
+            {
+                "rows": rows,
+                "teacher_steps": [540.0] * cfg.runs if teacher else [],
+                "pool": pool,
+                "noise": noise,
+            }
+        )
+    result = collect(config, records)
+    return to_json(
+        {
+            "experiment": name,
+            "paper": exp.paper,
+            "config": dataclasses.asdict(cfg),
+            "metrics": result.metrics,
+            "paper_values": result.paper_values,
+            "runtime_s": 0.0,
+        }
+    )
+
+
+_SERIES = [f"forage-series{k}" for k in range(1, 5)]
+
+
+@pytest.mark.parametrize("paired", [True, False])
+@pytest.mark.parametrize("name", _SERIES)
+def test_a_flat_series_far_from_the_papers_scores_is_not_reproduced(
+    name: str, paired: bool
+) -> None:
+    # The same score at every n (20-28, scene by scene), more than 10 points below each
+    # of the paper's scores.
+    doc = _doc(name, lambda _c, _n, scene: 20.0 + 2 * (scene % 5), paired=paired)
+    assert ("paired" in doc["metrics"]["by_n"][str(max(doc["config"]["ns"]))]) is paired
+    judged = verdict(doc)
+    assert judged.level == "not"
+    assert "does not rise" in judged.reason and "(beyond 10)" in judged.reason
+
+
+@pytest.mark.parametrize("name", _SERIES)
+def test_a_series_on_the_papers_curve_is_reproduced(name: str) -> None:
+    paper = PAPER_VALUES[int(name[-1])]
+    ns = sorted(int(n) for n in paper)
+
+    def on_curve(_c: str, n: int, scene: int) -> float:
+        # The paper's score at n (interpolated between its n), ±3 from scene to scene.
+        return float(np.interp(n, ns, [paper[str(k)]["score"] for k in ns])) + (
+            3.0 if scene % 2 else -3.0
+        )
+
+    judged = verdict(_doc(name, on_curve))
+    assert judged.level == "reproduced", judged.reason

@@ -7,8 +7,10 @@ import dataclasses
 import pytest
 
 from vicarious.errors import ConfigError
-from vicarious.experiments import world_crossing
+from vicarious.experiments import EXPERIMENTS, make_config, world_crossing
 from vicarious.experiments.world_crossing import WorldCrossingConfig, run
+from vicarious.report import verdict
+from vicarious.runner.results import run_experiment
 
 
 def test_noise_free_crossing_takes_distance_over_speed() -> None:
@@ -33,3 +35,19 @@ def test_same_seed_same_records_different_seed_different() -> None:
 def test_bad_config() -> None:
     with pytest.raises(ConfigError):
         run(WorldCrossingConfig(speed=0.5))
+
+
+def test_the_verdict_is_n_a_whether_or_not_the_crossings_reach_their_goals() -> None:
+    # n/a by design: neither paper reports crossing times or crossings (a check of our
+    # world), so no result can miss a paper claim; the reason still names the misses.
+    exp = EXPERIMENTS["world-crossing"]
+    doc = run_experiment(exp, make_config(exp, quick=True), None)
+    for entry in doc["metrics"].values():
+        entry["reached"] = entry["runs"]
+    passed = verdict(doc)
+    assert passed.level == "n/a" and passed.reason.endswith("every crossing reached its goal")
+    for entry in doc["metrics"].values():
+        entry["reached"] = 0
+    failed = verdict(doc)
+    assert failed.level == "n/a"
+    assert failed.reason.endswith("missed goals in " + ", ".join(world_crossing.ARENAS))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -11,7 +12,9 @@ from vicarious.behaviours import scenario, scenario_seeds
 from vicarious.cli import main
 from vicarious.demonstration import record, save_trace
 from vicarious.errors import ConfigError
-from vicarious.experiments import EXPERIMENTS, segmentation_ch
+from vicarious.experiments import EXPERIMENTS, make_config, segmentation_ch
+from vicarious.report import verdict
+from vicarious.runner.results import run_experiment
 from vicarious.segmentation import BASELINES, datasets
 
 
@@ -53,6 +56,38 @@ def test_khepera_truth_is_where_the_actions_change() -> None:
     # No still frame at the signals: every true boundary is a change of command.
     assert np.all(np.any(x[truth] != x[truth - 1], axis=1))
     assert not np.any(np.all(x[truth] == 0.0, axis=1))
+
+
+def _tango_doc(arm: tuple[float, ...], khepera: tuple[float, ...]) -> dict[str, Any]:
+    """A quick run's results document on arm and Khepera, tango's figures set to
+    (exact P, exact R, ±2 P, ±2 R) on each."""
+    exp = EXPERIMENTS["segmentation"]
+    config = make_config(exp, quick=True, datasets=("arm", "khepera"), methods=("tango",))
+    doc = run_experiment(exp, config, None)
+    for name, (p, r, p2, r2) in (("arm", arm), ("khepera", khepera)):
+        tango = doc["metrics"][name]["tango"]
+        tango["exact"] = {"precision": p, "recall": r}
+        tango["pm2"] = {"precision": p2, "recall": r2}
+    return doc
+
+
+def test_a_segmenter_that_misses_figure_2s_pattern_everywhere_is_not_reproduced() -> None:
+    # The arm below P 90 / R 80; Khepera neither over-segmenting (P ≥ 10) nor finding
+    # its boundaries (exact R < 90, ±2 R < 95).
+    doc = _tango_doc(arm=(40.0, 30.0, 45.0, 35.0), khepera=(30.0, 50.0, 35.0, 60.0))
+    judged = verdict(doc)
+    assert judged.level == "not"
+    assert judged.reason.count("misses") == 3 and "meets" not in judged.reason
+
+
+def test_figure_2s_own_numbers_are_reproduced() -> None:
+    paper = segmentation_ch.PAPER_FIGURE_2
+    figures = {
+        name: tuple(paper[name][m][w] for m in ("exact", "pm2") for w in ("precision", "recall"))
+        for name in ("arm", "khepera")
+    }
+    doc = _tango_doc(arm=figures["arm"], khepera=figures["khepera"])
+    assert verdict(doc).level == "reproduced"
 
 
 @pytest.mark.slow

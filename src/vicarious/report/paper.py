@@ -10,39 +10,46 @@ __all__ = ["DEVIATIONS", "DEVIATION_SCOPE", "NOT_RUN", "PAPER_SUMMARIES", "NotRu
 DEVIATIONS: tuple[tuple[str, str], ...] = (
     (
         "A simulated world, not the real robots",
-        "Both papers used real Khepera robots (and GMMH an overhead camera). We simulate "
-        "them: a 55 mm differential-drive disc at 0.1 s steps with 5 % wheel noise, a "
-        "gripper as a discrete state machine, IR sensors from a lookup table and a camera "
-        "that refreshes every 3 steps at 1 mm resolution. Our behaviours fail less often "
-        "than the real robot's, so scores start higher.",
+        "Both papers used real Khepera robots (and GMMH an overhead camera); we have "
+        "neither, so we simulate them: a 55 mm differential-drive disc at 0.1 s steps with "
+        "5 % wheel noise, a gripper whose arm and fingers move between discrete states at a "
+        "finite speed, 8 IR sensors read from a lookup table with 1 % noise and, for GMMH, "
+        "a camera that refreshes every 3 steps at 1 mm resolution.",
     ),
     (
         "Arm and sailboat data are proxies (CH Fig. 2)",
-        "CH's Robix arm programs and sailboat race log were never published. We generate "
-        "look-alike streams (12 piecewise-constant servo velocities; course and sail "
-        "changes every ~30 s). Every number on them measures our generator, not CH's data.",
+        "CH's Robix arm programs and sailboat race log were never published, so we generate "
+        "look-alike streams: 12 servo velocities at 10 Hz, constant within each move, with "
+        "one-tick glitches, in programs that repeat; and 4 crew channels (course change, "
+        "mainsheet, jib, traveller) sampled every 30 s, with manoeuvres of 1-3 samples "
+        "between stretches of steady sailing and hand labels one sample off 40 % of the "
+        "time. Every number on them measures our generator, not CH's data.",
     ),
     (
         "Khepera streams come from our own wall-building demonstrator (CH Fig. 2)",
-        "The Khepera segmentation stream is recorded from our simulated demonstrator, "
-        "labelled by its +1 step signals, not from CH's robot.",
+        "Our Khepera streams (wheel, arm and finger speeds at 10 Hz) are recorded from our "
+        "simulated ch-wall demonstrator, not from CH's robot, which we do not have; their "
+        "true boundaries are at its +1 step signals.",
     ),
     (
         "Our gripper moves take time and our demonstrator does not stop to signal",
         "The arm takes 1.0 s and the fingers 0.5 s to move (spec §1, our choice after the "
-        "Khepera gripper turret), so a pick-up or a drop spans 15 samples of non-zero arm "
-        "and finger speeds, as CH §4.1's stream records them. On the frame it sees a plan "
-        "step complete the demonstrator signals +1 and already acts for the next step, so "
-        "no still frame marks a boundary in the action stream (spec §3).",
+        "Khepera gripper turret), so that the arm and finger speeds CH §4.1's stream "
+        "records stay non-zero while a move lasts: the demonstrator's pick-up (close, then "
+        "raise) and drop (lower, then open) take 15 samples each. On the frame at which it "
+        "sees a plan step complete, the demonstrator signals +1 and already acts for the "
+        "next step (spec §3), so that no pause at the signal writes the labels into the "
+        "action stream (docs/decisions/finite-speed-gripper.md).",
     ),
     (
         "Beyond the paper: real recordings (segmentation)",
         "Three data sets are REAL, recorded by others: motion (BasicMotions smart-watch bouts "
         "of standing, walking, running and badminton, joined end to end), and GunPoint and "
         "ElectricDevices, the two segmentation series that ship with aeon. They have no "
-        "paper value; they show which segmenters hold up on data nobody here generated. "
+        "paper value; they are there to try every segmenter on data nobody here generated. "
         "ClaSP (aeon) runs beside when the segment extra is installed, told the true number "
-        "of boundaries, which no other segmenter is.",
+        "of boundaries, which no other segmenter is. Quick runs leave out ElectricDevices "
+        "and ClaSP.",
     ),
     (
         "Vicarious learning: the module's input, features and control rate (CH Figs. 3-4)",
@@ -68,49 +75,64 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
     ),
     (
         "ε-greedy exploration with ε = 0.1",
-        "CH does not give its exploration rate; we use ε = 0.1, constant.",
+        "CH does not give its exploration rate; we use ε = 0.1, constant: it does not decay "
+        "over the episodes.",
     ),
     (
         "The teacher's speeds are calibrated (GMMH)",
-        "GMMH gives no speeds. We chose fast/slow = 26/10 mm/s so that the teacher needs "
-        "about 540 steps to clear the arena of 2 foods, GMMH §7's only time anchor.",
+        "GMMH gives no speeds. Our GMMH behaviours drive at fast/slow = 26/10 mm/s, the CH "
+        "behaviours' 40/15 scaled down, a pair chosen by running the teacher in 100 recall "
+        "scenes against GMMH §7's only time anchor: 540 steps on average to clear the "
+        "600 × 650 mm arena of 2 foods (behaviours/foraging.py, FORAGE_FAST; the "
+        "demonstrators experiment measures the teacher's steps).",
     ),
     (
         "The teacher's decision tree is ours (GMMH Table 1)",
-        "GMMH names the 10 states but gives no tree; we write one (docs/behaviours.md; "
-        "thresholds 50 and 120 mm to food). The score's 'correct' steps are judged by this tree.",
+        "GMMH names the 10 states but gives no tree; we write one (docs/behaviours.md): at "
+        "home first, then what the gripper holds and its height, then the food's distance "
+        "from the robot's centre, next to food within 50 mm and close to it within 120 mm. "
+        "The score's 'correct' steps are judged by this tree.",
     ),
     (
         "IR obstacle reflex in the travelling behaviours (GMMH)",
-        "Our travelling behaviours keep an IR obstacle reflex, and orienting only creeps "
-        "forward with the food in reach, so that the failure modes of GMMH §7 can occur.",
+        "Searching and moving slowly keep the Khepera's IR obstacle reflex: they turn away "
+        "on the spot when one of the four front sensors reads above 750 (about 9 mm from "
+        "it). Orienting turns on the spot and creeps forward only with the food within "
+        "60 mm (next to food plus 10 mm) and less than 8° off the heading. Both are our "
+        "choices, so that GMMH §7's two failures, avoiding food next to it as an obstacle "
+        "and orienting where there is no food, have a mechanism "
+        "(docs/decisions/gmmh-orienting.md).",
     ),
     (
         "A fixed distance scale in the GMMH state vector",
-        "Distances are divided by the 600 × 650 mm arena's diagonal (0.885 m) in corridor "
-        "and arena alike, and food type is one-hot, for the Euclidean recall distance; "
-        "GMMH does not say how it normalised them.",
+        "GMMH does not say how it normalised its state vector. In our Euclidean one (series "
+        "1-3) both distances are divided by one fixed length, the 600 × 650 mm arena's "
+        "diagonal (0.885 m), in corridor and arena alike, so that a distance means the same "
+        "in both; food type is one-hot (unknown, liftable, pushable, poisonous).",
     ),
     (
         "Recall scenes and 'collected'",
-        "Robot and food are placed at random at least 100 mm from home and from each other; "
-        "a food counts as collected when it is released inside the home ellipse "
-        "(60 × 40 mm semi-axes, our choice). Every n recalls in the same scenes, so that "
-        "the gain from more training is measured scene by scene.",
+        "Food and robot are placed at random, each at least 100 mm from the home's centre "
+        "and from the others, the robot at a random heading. A food counts as collected "
+        "once it lies inside the home ellipse (60 × 40 mm semi-axes, our choice), dropped "
+        "or pushed there, or is put down by a robot standing in it. Every n recalls in the "
+        "same scenes, so that the gain from more training is measured scene by scene.",
     ),
     (
         "Training setups, and spatial variety beside them (GMMH §5, §7)",
-        "The complete files come from GMMH Figure 1's fixed setup A, and they barely vary "
-        "in simulation, so ten hold what one holds and series 1 and 2 stay flat. Beside "
-        "each series a second pool is trained with robot and food at random places "
-        "(setup R, beyond the paper) and recalled on the same sets and scenes: with it the "
-        "score rises with n in series 1-3, the 'spatial variety' GMMH §7-§8 credit.",
+        "The complete files come from GMMH Figure 1's setup A (robot mid-corridor facing the "
+        "far end, food at the far end), whose places are fixed, so our episodes there "
+        "differ only by the simulation's noise; series 3 and 4 add setup-B episodes "
+        "stopped after the pick-up. Since GMMH §7-§8 credit the 'spatial variety' of the "
+        "training, beside each series a second pool is trained with robot and food at "
+        "places drawn per episode (setup R, beyond the paper) and recalled with the same "
+        "rule on the same sets and scenes; it is shown, not judged.",
     ),
     (
         "Segmentation: TANGO adapted, one-to-one matching",
-        "CH's induced segmenter is TANGO with window 4; our thresholds (ε = 0, t = 1.0, "
-        "local-maximum rule) and the one-to-one boundary matching within 0 or ±2 samples "
-        "are our reading of CH §3.1.",
+        "CH's induced segmenter is TANGO with window 4; our thresholds (ε = 0; a cut where "
+        "the vote reaches t = 1.0 or is a strict local maximum) and the one-to-one boundary "
+        "matching within 0 or ±2 samples are our reading of CH §3.1.",
     ),
     (
         "The imitator's modules and their input (CH §4.4)",
@@ -183,8 +205,11 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
     ),
     (
         "More repetitions than the papers",
-        "CH had one stream of each kind; we run 5 streams per data set and pool the counts. "
-        "The demonstrators are run 20 times each.",
+        "CH had one stream of each kind; we run 5 streams per data set (GunPoint and "
+        "ElectricDevices exist once) and pool the counts. The demonstrators are run 20 "
+        "times each (CH timed its wall demonstrator over 10 runs), and "
+        "ch-planning-operators learns from 10 recordings of each demonstrator for its row "
+        "match rates, judging the first.",
     ),
 )
 
