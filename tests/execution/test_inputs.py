@@ -153,3 +153,25 @@ def test_the_reach_tells_an_object_beside_the_claw_from_one_farther_ahead(
     assert sensor.focused(frozenset({"Near-Blue"})) == ColourSensor((Colour.BLUE,), reach=True)
     assert sensor.n_inputs == sensor(world, 0).size == 2 * inputs_per_group(False, True) + 2
     assert input_names((Colour.BLUE,), reach=True)[-3] == "blue-reach"
+
+
+def test_graded_directions_read_how_near_the_nearest_object_is() -> None:
+    # A green block ahead at 30 cm and one at 45 cm to the left, in a 1 m room: the
+    # front reads 1 - 0.3/R, the left 1 - 0.45/R; near, claw and held stay 0 or 1.
+    room = Room(0.0, 0.0, 1.0, 1.0)
+    objects = (ObjectSpec(Colour.GREEN, 0.8, 0.5), ObjectSpec(Colour.GREEN, 0.5, 0.95))
+    world = World(
+        WorldConfig(Arena("test", (room,)), (RobotSpec(0.5, 0.5, 0.0),), objects, motor_noise=0.0),
+        seed=0,
+    )
+    binary = module_input(world, 0, (Colour.GREEN,))
+    graded = module_input(world, 0, (Colour.GREEN,), graded=True)
+    diagonal = math.hypot(1.0, 1.0)
+    assert binary[:4].tolist() == [1.0, 1.0, 0.0, 1.0]  # left, front, right, ahead
+    assert graded[1] == pytest.approx(1.0 - 0.3 / diagonal)
+    assert graded[3] == graded[1]  # dead ahead: the same block
+    assert 0.0 < graded[0] < graded[1]  # the farther block, to the left
+    assert np.array_equal(graded[4:], binary[4:])
+    sensor = ColourSensor((Colour.GREEN, Colour.RED), graded=True)
+    assert sensor.focused(frozenset({"Near-Green"})).graded
+    assert WallSensor(graded=True).focused(frozenset({"At-Wall-End"})).graded

@@ -5,7 +5,7 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
-from typing import Protocol
+from typing import NamedTuple, Protocol
 
 import numpy as np
 import numpy.typing as npt
@@ -88,6 +88,20 @@ def input_names(
     return (*names, "barrier", "arm-up")
 
 
+class _Reading(NamedTuple):
+    """How a group's inputs read a point: the front's sides, the claw's reach, and
+    ``scale``, with which the directions (left/front/right, ahead, the front's sides)
+    read 1 − d/scale for the nearest such point rather than 1 (``graded``)."""
+
+    sides: bool = False
+    reach: bool = False
+    scale: float | None = None
+
+
+#: A point read plainly: no sides, no reach, presence alone.
+_PLAIN = _Reading()
+
+
 def _point(
     out: npt.NDArray[np.float64],
     base: int,
@@ -95,27 +109,34 @@ def _point(
     x: float,
     y: float,
     radius: float,
-    sides: bool = False,
-    reach: bool = False,
+    how: _Reading = _PLAIN,
 ) -> None:
     """Set group ``base``'s left/front/right, ahead, near and claw inputs for a point
-    (and its front-left or front-right input if ``sides``, its reach input if ``reach``)."""
+    (and its front-left or front-right input with ``how.sides``, its reach input with
+    ``how.reach``)."""
+    sides, reach, scale = how
+    d = math.hypot(x - me.x, y - me.y)
+    seen = 1.0 if scale is None else max(0.0, 1.0 - d / scale)
+
+    def mark(k: int) -> None:
+        out[k] = max(out[k], seen)
+
     bearing = wrap_angle(math.atan2(y - me.y, x - me.x) - me.theta)
     for s, (lo, hi) in enumerate(SECTORS):
         if lo <= bearing <= hi:
-            out[base + s] = 1.0
+            mark(base + s)
     if abs(bearing) <= _AHEAD:
-        out[base + 3] = 1.0
-    if math.hypot(x - me.x, y - me.y) - radius <= NEAR_RADIUS:
+        mark(base + 3)
+    if d - radius <= NEAR_RADIUS:
         out[base + 4] = 1.0
     gx, gy = me.grasp_point
     if math.hypot(x - gx, y - gy) <= _CLAW:
         out[base + 5] = 1.0
     if sides:
         if _AHEAD < bearing <= _FRONT_HI:
-            out[base + INPUTS_PER_COLOUR] = 1.0
+            mark(base + INPUTS_PER_COLOUR)
         elif _FRONT_LO <= bearing < -_AHEAD:
-            out[base + INPUTS_PER_COLOUR + 1] = 1.0
+            mark(base + INPUTS_PER_COLOUR + 1)
     if reach and within_reach(me, x, y, radius):
         out[base + inputs_per_group(sides, reach) - 1] = 1.0
 
@@ -133,6 +154,7 @@ def module_input(
     exclude: frozenset[int] = frozenset(),
     sides: bool = False,
     reach: bool = False,
+    graded: bool = False,
 ) -> npt.NDArray[np.float64]:
     """The input of robot ``robot``'s modules, read with the map sensor (CH §4).
 
@@ -140,8 +162,12 @@ def module_input(
     the demonstrator's pose, which is what vicarious priming feeds (CH §3.2). Objects in
     ``exclude`` are not seen. ``sides`` adds the front's two sides (``SIDE_PARTS``,
     beyond the paper) to every colour, ``reach`` the claw's reach (``REACH_PARTS``).
+    ``graded`` [P]: the directions read 1 − d/R for the nearest object of a colour, R
+    the room's diagonal, as the vicarious-learning task's graded sectors do
+    (``GoToGreenConfig.sector_input``), rather than its presence alone.
     """
     me = world.robots[robot]
+    scale = world.arena.rooms[me.room].diagonal if graded else None
     stride = inputs_per_group(sides, reach)
     out = np.zeros(len(colours) * stride + 2)
     index = {c: k for k, c in enumerate(colours)}
@@ -154,7 +180,7 @@ def module_input(
         if o.held_by == robot:
             out[base + 6] = 1.0
         elif o.active:
-            _point(out, base, me, o.x, o.y, o.radius, sides, reach)
+            _point(out, base, me, o.x, o.y, o.radius, _Reading(sides, reach, scale))
     _gripper(out, me)
     return out
 
@@ -168,6 +194,8 @@ class ColourSensor:
     """Also read the front's two sides (``SIDE_PARTS``, beyond the paper)."""
     reach: bool = False
     """Also read what is within the claw's reach (``REACH_PARTS``, beyond the paper)."""
+    graded: bool = False
+    """The directions read 1 − d/R rather than 1 (``module_input``)."""
 
     @property
     def n_inputs(self) -> int:
@@ -177,13 +205,15 @@ class ColourSensor:
 
     def __call__(self, world: World, robot: int) -> npt.NDArray[np.float64]:
         """The input of robot ``robot``."""
-        return module_input(world, robot, self.colours, sides=self.sides, reach=self.reach)
+        return module_input(
+            world, robot, self.colours, sides=self.sides, reach=self.reach, graded=self.graded
+        )
 
     def focused(self, names: frozenset[str]) -> ColourSensor:
         """The colours that ``names`` are about, in this sensor's order."""
         named = frozenset().union(*(named_colours(n) for n in names))
         kept = tuple(c for c in self.colours if c in named)
-        return ColourSensor(kept, self.sides, self.reach) if kept else self
+        return ColourSensor(kept, self.sides, self.reach, self.graded) if kept else self
 
 
 def _all_but_nearest_loose(world: World, robot: int, in_wall: frozenset[int]) -> frozenset[int]:
@@ -230,11 +260,13 @@ class WallSensor:
             the paper). Every loose block sets the group's inputs otherwise, so that
             with one block to the left and one to the right a module is told both,
             and which way to turn depends on weights it learnt for other scenes.
+        graded: The directions read 1 − d/R rather than 1 (``module_input``).
     """
 
     groups: tuple[int, ...] = _ALL_GROUPS
     sides: bool = False
     nearest: bool = False
+    graded: bool = False
 
     def __post_init__(self) -> None:
         groups = set(self.groups)
@@ -258,14 +290,21 @@ class WallSensor:
         if self.nearest:
             hidden |= _all_but_nearest_loose(world, robot, hidden)
         out[: 2 * stride] = module_input(
-            world, robot, (Colour.WHITE, Colour.YELLOW), exclude=hidden, sides=self.sides
+            world,
+            robot,
+            (Colour.WHITE, Colour.YELLOW),
+            exclude=hidden,
+            sides=self.sides,
+            graded=self.graded,
         )[:-2]
         me = world.robots[robot]
+        scale = world.arena.rooms[me.room].diagonal if self.graded else None
+        how = _Reading(self.sides, scale=scale)
         for j in in_wall:
             o = world.objects[j]
-            _point(out, _WALL * stride, me, o.x, o.y, o.radius, self.sides)
+            _point(out, _WALL * stride, me, o.x, o.y, o.radius, how)
         if end is not None:
-            _point(out, _WALL_END * stride, me, end[0], end[1], 0.0, self.sides)
+            _point(out, _WALL_END * stride, me, end[0], end[1], 0.0, how)
         _gripper(out, me)
         if self.groups == _ALL_GROUPS:
             return out
@@ -297,7 +336,7 @@ class WallSensor:
             elif name.endswith(f"-{WALL}"):
                 wanted.add(_WALL)
         kept = tuple(g for g in self.groups if g in wanted)
-        return WallSensor(kept, self.sides, self.nearest) if kept else self
+        return WallSensor(kept, self.sides, self.nearest, self.graded) if kept else self
 
     def names(self) -> tuple[str, ...]:
         """Names of the input's components."""

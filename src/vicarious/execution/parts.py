@@ -120,6 +120,13 @@ PART_KINDS: dict[str, PartKind] = {
         "leaves the sector input's grading open)",
         "the front sector split at dead ahead",
     ),
+    "sensors.graded": PartKind(
+        _P,
+        "CH §4.2: 'the values of each dimension indicated the presence of a particular "
+        "colored object in a particular direction' (spec §6 leaves the sector input's range "
+        "and grading open; the vicarious-learning module reads graded sectors)",
+        "the directions read 1 − d/R for the nearest object",
+    ),
     "sensors.nearest": PartKind(
         _P,
         "CH §4: 'input to the system was from a virtual sensor that read from a map built by "

@@ -81,12 +81,16 @@ class SensorOptions:
         hand_empty: Planning only: the imitator also perceives ``Hand-Empty``
             (``perception.conditions_with_hand``), so that its operators learn whether a
             step needs an empty gripper.
+        graded: The modules' directions read 1 − d/R for the nearest object rather
+            than its presence alone (``module_input(graded=True)``), as the
+            vicarious-learning task's graded sectors do.
     """
 
     sides: bool = False
     nearest: bool = False
     reach: bool = False
     hand_empty: bool = False
+    graded: bool = False
 
 
 _CH_OBSERVE = ObserveOptions()
@@ -151,9 +155,10 @@ class Recipe:
 
     def sensor(self) -> ModuleSensor:
         """The modules' sensor on the recipe's task (CH §3.2's input, with ``sensors``)."""
+        s = self.sensors
         if self.task == "wall-building":
-            return WallSensor(sides=self.sensors.sides, nearest=self.sensors.nearest)
-        return ColourSensor(COLOURS, sides=self.sensors.sides, reach=self.sensors.reach)
+            return WallSensor(sides=s.sides, nearest=s.nearest, graded=s.graded)
+        return ColourSensor(COLOURS, sides=s.sides, reach=s.reach, graded=s.graded)
 
     def perceive(self) -> Perceive:
         """The conditions the imitator perceives on its task (Figure 6's, with ``sensors``)."""
