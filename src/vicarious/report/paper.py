@@ -4,7 +4,32 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from vicarious.execution.recipes import IMITATORS, RECIPES
+
 __all__ = ["DEVIATIONS", "DEVIATION_SCOPE", "NOT_RUN", "PAPER_SUMMARIES", "NotRun", "deviations_of"]
+
+
+def imitators_text(task: str) -> str:
+    """What each of ``task``'s three imitators adds to the one as written, part by part,
+    read off the recipes themselves (``Recipe.departures``): never typed twice."""
+    said = []
+    for role, name in IMITATORS[task].items():
+        recipe = RECIPES[name]
+        parts = recipe.departures()
+        if not parts:
+            said.append(f"{role} ({name}): every part at the paper's or the spec's value")
+            continue
+        beyond = recipe.beyond_paper()
+        listed = "; ".join(
+            f"{field} = {beyond[field]} [{kind.kind}]: {kind.why}" for field, kind in parts.items()
+        )
+        said.append(f"{role} ({name}) adds {listed}")
+    return (
+        ". ".join(said) + ". [P]: a value the paper does not give or one reading of its "
+        "words; [B]: a mechanism it does not describe. The verdict judges CH, completed; "
+        "`vicarious recipes NAME` names the sentence each part reads."
+    )
+
 
 #: Every departure from the papers that changes results (spec §1-§8 [P] and the docs).
 DEVIATIONS: tuple[tuple[str, str], ...] = (
@@ -135,39 +160,28 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "matching within 0 or ±2 samples are our reading of CH §3.1.",
     ),
     (
-        "The imitator's modules and their input (CH §4.4)",
-        "CH's operator modules are Q(λ) learners whose input and actions it does not give. Ours "
-        "see, for green, red and blue, the object left / front / right / dead ahead, near, in "
-        "the claw and held, plus the optical barrier and the arm; they choose among forward "
-        "(1 s), turn left or right (0.3 s), grasp and release. Reward +1 when all the "
-        "operator's current effects hold.",
+        "The imitator's modules and their input (CH §4.3-§4.4)",
+        "CH's operator modules are Q(λ) learners whose input and actions it does not give. "
+        "Ours read, for each object their operator's conditions name (spec §6), whether "
+        "one is to the left, in front, to the right, dead ahead, near, in the claw or held, "
+        "plus the optical barrier and the arm; they choose among forward (1 s), turn left "
+        "or right (0.3 s), grasp and release. Reward +1 when all the operator's current "
+        "effects hold.",
     ),
     (
-        "Repair only on a telling failure (CH §3.6)",
-        "CH deletes the effects that did not come true when 'most but not all' did. Our "
-        "imitator deletes them only when more than half came true; a step that got nowhere "
-        "is retried with its module still learning. Timeouts: 600 s, halved by each new "
-        "effect (docs/execution.md).",
+        "Failure and repair (CH §3.6)",
+        "A step times out after 600 s, halved each time one more expected effect becomes "
+        "true during the attempt (an effect true when it began did not become true). CH "
+        "deletes the effects that did not come true when 'most but not all' did: ours "
+        "deletes them only when more than half, but not all, were seen; a step that got "
+        "nowhere, or saw every effect without all at once, is retried with its module "
+        "still learning.",
     ),
     (
         "Demonstrator two's blocked scene",
         "CH does not draw it. Green stands against a wall with red on its open side, so none "
         "of Clear-X's 8 approach poses is free, yet Nextto and Facing can be reached at a "
-        "shallow angle, as CH's imitator reaches them.",
-    ),
-    (
-        "Beyond the paper: full planning's improved imitators, beside CH's",
-        "Two recipes run the same runs beside CH's (docs/execution.md, Recipes), each part "
-        "off in the faithful recipe. The improved one guards what the gripper holds and "
-        "explores without random grasps or releases while carrying. The one that makes "
-        "CH's plans adds "
-        "Hand-Empty, the gripper only in the steps that worked it (both ways there), "
-        "negative preconditions read from the step before (so that Pull-Away, whose only "
-        "effect is its precondition in Figure 7, is planned to take red away before "
-        "Drop-Red), wrong grasps undone, the claw's reach as an input and, while carrying, "
-        "as a condition Reach-X, replay of the steps that work the gripper, the back-off "
-        "reflex after a stall, and a timeout of 2400 s that does not shrink, so that the "
-        "steps of plan 3 never practised before can succeed at their first attempt.",
+        "shallow angle.",
     ),
     (
         "Wall building: our descriptives, sensor and stopping rule (CH §4.3)",
@@ -180,28 +194,9 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "following it in the same arena, and builds from scratch in a fresh scene, capped at "
         "8 simulated hours.",
     ),
-    (
-        "Beyond the paper: an improved wall builder, beside CH's",
-        "CH's imitator (priming only) completes no wall in 8 hours in our world. The improved "
-        "one adds vicarious replay of the demonstrator's primitives read off its motion "
-        "(each approach step also on the other approach's segment), "
-        "similarity shaping toward the primed input, steps that wait only for their goal "
-        "(the effects they change that came true last in the watched cycle), a guard that "
-        "ends a step the moment it drops its block, and no random grasp or release while "
-        "carrying, lets each module read only the objects of its step's goal, backs the "
-        "robot off "
-        "and turns it away when a forward move stalls against "
-        "something it cannot push, ends a step whose gripper change leaves its other effects "
-        "untrue (a block released beside the slot), halves CH's step size (0.075 for "
-        "0.15), discounts by 0.95 per decision instead of 0.8, and tells its modules on "
-        "which side of dead ahead an object in front lies, and chooses greedily for the "
-        "first 10 s of each attempt before it explores. Each is a part of the "
-        "improved-wall recipe, off in the faithful-wall one. "
-        "Beside it, the same imitator reads the nearest loose block alone, watches two "
-        "cycles instead of one and keeps, for each step, only the preconditions and effects "
-        "both instances share, or both; and the "
-        "demonstrator's own policy is run through the imitator's motor primitives, to tell "
-        "the time the primitives cost from the time the learning costs.",
+    *(
+        (f"Three imitators of {task} (spec §10)", imitators_text(task))
+        for task in ("full-planning", "wall-building")
     ),
     (
         "More repetitions than the papers",
@@ -321,12 +316,12 @@ DEVIATION_SCOPE: dict[str, tuple[str, ...]] = {
     "Recall scenes and 'collected'": _FORAGE,
     "Training setups, and spatial variety beside them (GMMH §5, §7)": _FORAGE,
     "Segmentation: TANGO adapted, one-to-one matching": ("segmentation",),
-    "The imitator's modules and their input (CH §4.4)": ("full-planning",),
-    "Repair only on a telling failure (CH §3.6)": ("full-planning",),
+    "The imitator's modules and their input (CH §4.3-§4.4)": ("full-planning", "wall-building"),
+    "Failure and repair (CH §3.6)": ("full-planning", "wall-building"),
     "Demonstrator two's blocked scene": ("full-planning", "ch-planning-operators"),
-    "Beyond the paper: full planning's improved imitators, beside CH's": ("full-planning",),
     "Wall building: our descriptives, sensor and stopping rule (CH §4.3)": ("wall-building",),
-    "Beyond the paper: an improved wall builder, beside CH's": ("wall-building",),
+    "Three imitators of full-planning (spec §10)": ("full-planning",),
+    "Three imitators of wall-building (spec §10)": ("wall-building",),
 }
 
 
