@@ -113,7 +113,7 @@ def test_run_takes_a_recipe_beside_and_changes_to_every_recipe(
     for bad, says in (
         ("timing.t0=soon", "timing.t0 takes a float"),
         ("observe.replays=1", "observe has no field 'replays'"),
-        ("beside=[\"best\"]", "unknown recipe 'best'"),
+        ('beside=["best"]', "unknown recipe 'best'"),
     ):
         assert main([*args, "--set", bad]) == 2
         err = capsys.readouterr().err

@@ -131,6 +131,12 @@ def test_modules_read_the_objects_their_operators_conditions_name(traces: list[T
     assert narrower >= 3
     with pytest.raises(ConfigError, match="inputs must be one of"):
         ObserveOptions(inputs="some")
+    plain = observe(traces, COLOURS, seed=0, options=ObserveOptions(epsilon=0.05, bias=False))
+    for module in plain.modules.values():
+        assert module.learner.epsilon == 0.05 and not module.learner.bias
+        assert module.learner.weights_.shape[1] == module.sensor.n_inputs
+    with pytest.raises(ConfigError, match=r"epsilon must be in \[0, 1\]"):
+        ObserveOptions(epsilon=1.5)
     with pytest.raises(ConfigError, match="cross_replay reads each step's target"):
         ObserveOptions(inputs="every", cross_replay=1)
     with pytest.raises(ConfigError, match="cross_replay must be ≥ 0"):

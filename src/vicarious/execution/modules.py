@@ -10,7 +10,7 @@ import numpy.typing as npt
 
 from vicarious.errors import ConfigError
 from vicarious.execution.inputs import ColourSensor, ModuleSensor
-from vicarious.reactive import ALPHA, GAMMA, WatkinsQLambda
+from vicarious.reactive import ALPHA, EPSILON, GAMMA, WatkinsQLambda
 from vicarious.world import Action, Colour, World
 from vicarious.world import constants as WC
 
@@ -112,7 +112,7 @@ class ReactiveModule:
     _action: int | None = None
 
     @classmethod
-    def create(
+    def create(  # noqa: PLR0913 - the learner's constants, each with CH's default
         cls,
         name: str,
         sensor: ModuleSensor | tuple[Colour, ...],
@@ -122,13 +122,16 @@ class ReactiveModule:
         primitives: tuple[int, ...] = ALL_PRIMITIVES,
         gamma: float = GAMMA,
         alpha: float = ALPHA,
+        epsilon: float = EPSILON,
+        bias: bool = True,
     ) -> ReactiveModule:
         """A fresh module for operator ``name`` reading ``sensor`` (or those colours).
 
         ``shaping`` is the learner's similarity shaping (``WatkinsQLambda``), off by default;
         ``primitives`` the motor primitives it may choose among (indices into ``PRIMITIVES``);
-        ``gamma`` the learner's discount per decision (CH §4.2: 0.8) and ``alpha`` its
-        step size (CH §4.2: 0.15).
+        ``gamma`` the learner's discount per decision (CH §4.2: 0.8), ``alpha`` its
+        step size (CH §4.2: 0.15), ``epsilon`` its exploration rate (spec §6: 0.1) and
+        ``bias`` whether φ has the constant feature (spec §6: φ = [1, x]).
 
         Raises:
             ConfigError: for an empty, repeated or unknown primitive.
@@ -145,7 +148,14 @@ class ReactiveModule:
         if isinstance(sensor, tuple):
             sensor = ColourSensor(sensor)
         learner = WatkinsQLambda(
-            sensor.n_inputs, len(primitives), alpha=alpha, gamma=gamma, shaping=shaping, seed=seed
+            sensor.n_inputs,
+            len(primitives),
+            alpha=alpha,
+            gamma=gamma,
+            epsilon=epsilon,
+            bias=bias,
+            shaping=shaping,
+            seed=seed,
         )
         return cls(name, sensor, learner, primitives=tuple(primitives))
 

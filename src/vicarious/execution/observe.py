@@ -24,7 +24,7 @@ from vicarious.execution.modules import (
 from vicarious.execution.negation import negative_preconditions_of
 from vicarious.execution.replay import infer_primitives, replay_segment
 from vicarious.planning import Operator, OperatorLearner, complete_state
-from vicarious.reactive import ALPHA, GAMMA
+from vicarious.reactive import ALPHA, EPSILON, GAMMA
 from vicarious.world import Colour, World
 
 __all__ = [
@@ -182,6 +182,10 @@ class ObserveOptions:
             step, the imitator can learn well from an inefficient demonstrator". When
             the goal names none of the sensor's objects, the changed effects are read.
         gamma: The modules' discount per decision (CH §4.2: 0.8, the default).
+        epsilon: The modules' exploration rate (spec §6: 0.1, the default).
+        bias: Whether the modules' φ has the constant feature (spec §6: φ = [1, x], the
+            default); False is CH §3.5's "weighted linear function" of the input
+            alone, as the vicarious-learning module has it (docs/decisions/vl-learner.md).
         alpha: The modules' step size, in priming, replay and execution alike (CH §4.2:
             0.15, the default).
         negative_preconditions: Beyond the paper: each operator also requires the
@@ -208,6 +212,8 @@ class ObserveOptions:
     inputs: str = "named"
     gamma: float = GAMMA
     alpha: float = ALPHA
+    epsilon: float = EPSILON
+    bias: bool = True
     negative_preconditions: bool = False
     gripper_replay: int = 0
 
@@ -225,6 +231,8 @@ class ObserveOptions:
             raise ConfigError(f"observe: merge_every must be ≥ 0, got {self.merge_every}")
         if not 0.0 < self.gamma <= 1.0:
             raise ConfigError(f"observe: gamma must be in (0, 1], got {self.gamma}")
+        if not 0.0 <= self.epsilon <= 1.0:
+            raise ConfigError(f"observe: epsilon must be in [0, 1], got {self.epsilon}")
         if not (self.alpha > 0.0 and math.isfinite(self.alpha)):
             raise ConfigError(f"observe: alpha must be a positive number, got {self.alpha}")
         if not (self.shaping >= 0.0 and math.isfinite(self.shaping)):
@@ -331,6 +339,8 @@ def build_module(
         primitives=_primitives(options.effectors, shown),
         gamma=options.gamma,
         alpha=options.alpha,
+        epsilon=options.epsilon,
+        bias=options.bias,
     )
     return module, goal
 

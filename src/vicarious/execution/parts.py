@@ -90,6 +90,18 @@ PART_KINDS: dict[str, PartKind] = {
     "observe.inputs": PartKind(_P, _MODULES, "which objects a module reads"),
     "observe.gamma": PartKind(_P, _CONSTANTS, "the modules' discount"),
     "observe.alpha": PartKind(_P, _CONSTANTS, "the modules' step size"),
+    "observe.epsilon": PartKind(
+        _P,
+        "CH §4.2: 'Watkins Q-learning with replacing traces was used' (no exploration rate "
+        "is given; spec §6's ε = 0.1 is ours)",
+        "the modules' exploration rate",
+    ),
+    "observe.bias": PartKind(
+        _P,
+        "CH §3.5: 'If the imitator uses a generalization function (such as a neural network "
+        "or weighted linear function)'",
+        "whether φ has a constant feature",
+    ),
     "observe.negative_preconditions": PartKind(
         _B,
         "CH §3.3: 'preconditions are hypothesized based on the world state at the start of "
