@@ -29,6 +29,7 @@ __all__ = [
     "PRIMING",
     "SECTOR_INPUTS",
     "SIMILARITY",
+    "VL_IMITATORS",
     "GoToGreenConfig",
     "Signal",
     "beside_priming",
@@ -38,6 +39,7 @@ __all__ = [
     "imitator_episode",
     "make_env",
     "make_imitator",
+    "priming_role",
     "q_at_signal",
     "random_point_distance_cm",
     "seen_action",
@@ -47,6 +49,11 @@ __all__ = [
 _BACK_OFF = 30
 #: How a vicarious signal primes the module (``GoToGreenConfig.priming``).
 PRIMING = ("action", "point", "path", "similarity")
+#: Spec §10's imitators of the go-to-green task (CH §4.2), by how a signal primes: as
+#: written, spec §6 revised's seen action; CH, completed, the [P] reading of CH §3.2's
+#: "the eligibility trace ... is set with the input state of the model agent" that
+#: reaches Figures 3-4 on root seeds 1000-1004 (docs/decisions/ch-completed.md).
+VL_IMITATORS = {"as written": "action", "CH, completed": "point"}
 #: The sector inputs (``GoToGreenConfig.sector_input``).
 SECTOR_INPUTS = ("graded", "binary")
 #: ``path`` priming: the demonstrator's inputs, one per decision, before its signal.
@@ -106,17 +113,19 @@ class GoToGreenConfig:
     """Whether φ has the constant feature: False is CH §3.5's weighted linear function of
     the input; True, spec §6's first φ = [1, x], carries the credit of driving at green to
     driving forward everywhere (docs/decisions/vl-learner.md)."""
-    priming: str = "action"
-    """How a signal primes (``PRIMING``): ``action``, spec §6's trace at the input, set for
+    priming: str = VL_IMITATORS["CH, completed"]
+    """How a signal primes (``PRIMING``), the imitator judged (``VL_IMITATORS``; CH,
+    completed): ``action``, spec §6's trace at the input, set for
     the action the demonstrator was seen taking (``seen_action``; CH §3.2: observing "both
     the actions of and rewards to the other agent"); ``point``, the same trace set for
     every action alike (spec §6's first form); beyond the paper, ``path``, a trajectory
     trace along the demonstrator's last ``PATH_INPUTS`` observed inputs, or
     ``similarity``, a reward of ``SIMILARITY`` × σ whenever the imitator's input matches a
     primed one."""
-    beside: str | None = "point"
+    beside: str | None = VL_IMITATORS["as written"]
     """Also run the primed conditions with this priming on the same runs and scenes,
-    reported under ``metrics["beside"]`` and drawn dashed (None: ``priming`` alone)."""
+    reported under ``metrics["beside"]`` and drawn dashed (default: the imitator as
+    written; None: ``priming`` alone)."""
     scene: str = "random"
     """The scenes' layout (``world.VL_LAYOUTS``): ``random``, every object drawn at random
     ≥ 15 cm apart (spec §1); or ``red-on-way``, CH Figure 4's scene (spec §1 revised),
@@ -350,6 +359,12 @@ def q_at_signal(agent: WatkinsQLambda) -> list[float] | None:
         if sigma > 0:
             return [float(v) for v in agent.weights_ @ phi_m]
     return None
+
+
+def priming_role(priming: str) -> str:
+    """The role of the imitator primed so (``VL_IMITATORS``), named by its priming."""
+    role = next((r for r, p in VL_IMITATORS.items() if p == priming), "beside")
+    return f"{role} ({priming} priming)"
 
 
 def beside_priming(priming: str, beside: str | None) -> str | None:

@@ -12,12 +12,14 @@ from matplotlib.figure import Figure
 
 from vicarious.errors import ConfigError
 from vicarious.execution.go_to_green import (
+    VL_IMITATORS,
     GoToGreenConfig,
     beside_priming,
     check_config,
     imitator_episode,
     make_env,
     make_imitator,
+    priming_role,
 )
 from vicarious.fileio import atomic_path
 from vicarious.runner.base import Experiment, ExperimentResult, TaskKey, register
@@ -67,12 +69,14 @@ class NegativeSignalConfig:
     """The sector input, ``graded`` or ``binary`` (``go_to_green.SECTOR_INPUTS``)."""
     bias: bool = GoToGreenConfig.bias
     """Whether φ has the constant feature (as ``vl-curves``)."""
-    priming: str = "action"
-    """How a signal primes (``go_to_green.PRIMING``): ``action`` (spec §6) moves the action
-    the demonstrator was seen taking; ``point`` every action alike; the others go beyond."""
-    beside: str | None = "point"
+    priming: str = VL_IMITATORS["CH, completed"]
+    """How a signal primes (``go_to_green.PRIMING``), the imitator judged
+    (``VL_IMITATORS``: CH, completed): ``action`` (spec §6) moves the action the
+    demonstrator was seen taking; ``point`` every action alike; the others go beyond."""
+    beside: str | None = VL_IMITATORS["as written"]
     """Also run both imitators with this priming on the same runs and scenes, reported
-    under ``metrics["beside"]``; None runs ``priming`` alone."""
+    under ``metrics["beside"]`` (default: the imitator as written); None runs
+    ``priming`` alone."""
     scene: str = "red-on-way"
     """The scenes' layout (``world.VL_LAYOUTS``): ``red-on-way``, CH Figure 4's (spec §1
     revised: red on the robot's way to green, so that without the −1 signal it is met);
@@ -264,6 +268,7 @@ def collect(config: NegativeSignalConfig, records: list[dict[str, Any]]) -> Expe
         "random_point_distance_cm": summarise(reference, stats_rng),
         "goals": main["goals"],
         "scene": config.scene,
+        "priming": config.priming,
     }
     beside = beside_priming(config.priming, config.beside)
     if beside is not None:
@@ -315,7 +320,7 @@ def _neg_rows(doc: Doc) -> list[Row]:
     if beside:
         rows += [
             stat_row(
-                f"beside, {beside['priming']} priming: {what} ({c} −1 signal)", None, beside[key][c]
+                f"{priming_role(beside['priming'])}: {what} ({c} −1 signal)", None, beside[key][c]
             )
             for key, what in _NEG_MEASURES
             for c in ("without", "with")
@@ -364,7 +369,23 @@ def _neg_verdict(doc: Doc) -> Verdict:
         ref,
     )
     said = "; ".join(("meets: " if ok else "misses: ") + text for ok, text in checks)
-    return Verdict(level_of([ok for ok, _ in checks]), f"{m.get('scene', 'random')} scene: {said}")
+    judged = priming_role(doc.get("config", {}).get("priming", m.get("priming", "?")))
+    beside = m.get("beside")
+    also = ""
+    if beside:
+        other = _neg_checks(
+            beside["goals"],
+            beside["avg_distance_cm_difference"],
+            beside["touches_difference"],
+            beside["touches"]["without"]["mean"],
+            None,
+        )
+        met = sum(ok for ok, _ in other)
+        also = f" (beside it, {priming_role(beside['priming'])}: {met}/{len(other)} met)"
+    return Verdict(
+        level_of([ok for ok, _ in checks]),
+        f"judged: {judged}, {m.get('scene', 'random')} scene: {said}{also}",
+    )
 
 
 #: Seeds on which the touches must be fewer with the signal, as a share (4 of 5).
@@ -395,9 +416,11 @@ def _pooled_verdict(docs: list[Doc]) -> Verdict:
         )
     )
     said = "; ".join(("meets: " if ok else "misses: ") + text for ok, text in checks)
+    judged = priming_role(ms[0].get("priming", docs[0].get("config", {}).get("priming", "?")))
     return Verdict(
         level_of([ok for ok, _ in checks]),
-        f"{ms[0].get('scene', 'random')} scene, {len(docs)} root seeds pooled: {said}",
+        f"judged: {judged}, {ms[0].get('scene', 'random')} scene, {len(docs)} root seeds "
+        f"pooled: {said}",
     )
 
 

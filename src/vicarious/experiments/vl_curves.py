@@ -19,6 +19,7 @@ from vicarious.execution.go_to_green import (
     imitator_episode,
     make_env,
     make_imitator,
+    priming_role,
     q_at_signal,
 )
 from vicarious.fileio import atomic_path
@@ -270,6 +271,7 @@ def collect(config: VLCurvesConfig, task_records: list[dict[str, Any]]) -> Exper
         there["goals"] = _goals(there)
         metrics["scene_beside"] = {"scene": layout, **there}
     metrics["scene"] = config.scene
+    metrics["priming"] = config.priming
 
     def label(n: str) -> str:
         if "/" in n:
@@ -355,7 +357,7 @@ def _vl_rows(doc: Doc) -> list[Row]:
         ]
     beside = m.get("beside")
     if beside:
-        how = f"beside, {beside['priming']} priming: "
+        how = f"{priming_role(beside['priming'])}: "
         rows += [
             stat_row(
                 f"{how}+1 primed, episode 1: seconds", None, beside["positive"]["steps"][0], 0.1
@@ -416,7 +418,16 @@ def _vl_verdict(doc: Doc) -> Verdict:
     if there:
         checks += _vl_checks(there["goals"], f"{there['scene']} scene: ")
     reason = "; ".join(("meets: " if ok else "misses: ") + text for ok, text in checks)
-    return Verdict(level_of([ok for ok, _ in checks]), reason)
+    judged = priming_role(m.get("priming", doc.get("config", {}).get("priming", "?")))
+    beside = m.get("beside")
+    also = ""
+    if beside:
+        other = _vl_checks(beside["goals"])
+        also = (
+            f" (beside it, {priming_role(beside['priming'])}, {m.get('scene', 'random')} "
+            f"scene: {sum(ok for ok, _ in other)}/{len(other)} met)"
+        )
+    return Verdict(level_of([ok for ok, _ in checks]), f"judged: {judged}: {reason}{also}")
 
 
 EXPERIMENT = register(
