@@ -15,6 +15,7 @@ from typing import Any
 import pytest
 
 from registry_cases import DEFAULT_EXPERIMENTS
+from vicarious.errors import ConfigError
 from vicarious.experiments import EXPERIMENTS
 from vicarious.runner.reproduce import plan_jobs
 from vicarious.runner.store import STORE_NAME
@@ -182,3 +183,12 @@ def test_experiments_off_by_default_run_only_when_named_or_with_all(
     assert name not in {job.experiment for job in plan_jobs([], True, 1)}
     assert name in {job.experiment for job in plan_jobs([], True, 1, everything=True)}
     assert {job.experiment for job in plan_jobs([name], True, 1)} == {name}
+
+
+def test_root_seeds_start_at_the_first_seed() -> None:
+    # Held-out checks run on root seeds that chose nothing (1000 and up).
+    jobs = plan_jobs(["negative-signal"], True, 2, first_seed=1000)
+    assert {job.root_seed for job in jobs} == {1000, 1001}
+    assert all(job.config.seed == job.root_seed for job in jobs)
+    with pytest.raises(ConfigError, match="--first-seed must be ≥ 0"):
+        plan_jobs(["negative-signal"], True, 1, first_seed=-1)

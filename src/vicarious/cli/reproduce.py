@@ -43,7 +43,14 @@ def add_commands(sub: Any) -> None:
         type=int,
         default=1,
         metavar="N",
-        help="replicas: run every experiment with root seeds 0..N-1 (default: 1)",
+        help="replicas: run every experiment with N root seeds from --first-seed (default: 1)",
+    )
+    rep.add_argument(
+        "--first-seed",
+        type=int,
+        default=0,
+        metavar="S",
+        help="the first root seed (default 0; 1000 and up for seeds that chose nothing)",
     )
     rep.add_argument("--jobs", type=int, default=1, metavar="N", help="tasks at once (default 1)")
     rep.add_argument("--backend", choices=BACKENDS, default="local", help="default: local")
@@ -70,6 +77,7 @@ def _reproduce(args: argparse.Namespace) -> None:
         only=tuple(args.only),
         quick=args.quick,
         seeds=args.seeds,
+        first_seed=args.first_seed,
         jobs=args.jobs,
         backend=args.backend,
         scheduler=args.scheduler,

@@ -59,7 +59,10 @@ class ReproduceOptions:
         only: Experiments to run (when empty: every registered one that runs by default,
             or every one with ``everything``).
         quick: Each experiment's small version.
-        seeds: Replicas: every experiment runs with root seeds ``0 .. seeds-1``.
+        seeds: Replicas: every experiment runs with root seeds
+            ``first_seed .. first_seed + seeds - 1``.
+        first_seed: The first root seed (0: the experiments' own reporting seeds; 1000
+            and up choose nothing reported, for a held-out check).
         jobs: Tasks run at once.
         backend: ``local`` (joblib) or ``dask``.
         scheduler: A Dask scheduler address; None starts a LocalCluster.
@@ -73,6 +76,7 @@ class ReproduceOptions:
     only: tuple[str, ...] = ()
     quick: bool = False
     seeds: int = 1
+    first_seed: int = 0
     jobs: int = 1
     backend: str = "local"
     scheduler: str | None = None
@@ -108,9 +112,14 @@ class Finalized:
 
 
 def plan_jobs(
-    names: Sequence[str], quick: bool, seeds: int, *, everything: bool = False
+    names: Sequence[str],
+    quick: bool,
+    seeds: int,
+    *,
+    everything: bool = False,
+    first_seed: int = 0,
 ) -> list[Job]:
-    """Every task of the named experiments for root seeds ``0..seeds-1``.
+    """Every task of the named experiments for root seeds ``first_seed`` on, ``seeds`` of them.
 
     With no names: every experiment that runs by default, or every one with
     ``everything``.
@@ -120,13 +129,15 @@ def plan_jobs(
     """
     if seeds < 1:
         raise ConfigError(f"--seeds must be ≥ 1, got {seeds}")
+    if first_seed < 0:
+        raise ConfigError(f"--first-seed must be ≥ 0, got {first_seed}")
     chosen = [experiment_named(n) for n in dict.fromkeys(names)] or [
         e for e in EXPERIMENTS.values() if e.by_default or everything
     ]
     whole: list[Job] = []
     split: list[Job] = []
     for exp in chosen:
-        for root in range(seeds):
+        for root in range(first_seed, first_seed + seeds):
             config = make_config(exp, quick=quick, seed=root)
             target = split if exp.split else whole
             target.extend(Job(exp.name, root, config, k) for k in task_keys(exp, config))
@@ -245,7 +256,13 @@ def reproduce(options: ReproduceOptions) -> tuple[list[Finalized], list[str]]:
         The finalized experiments and notes for the user (repairs, counts).
     """
     check_backend(options.backend, options.jobs, options.scheduler)
-    jobs = plan_jobs(options.only, options.quick, options.seeds, everything=options.everything)
+    jobs = plan_jobs(
+        options.only,
+        options.quick,
+        options.seeds,
+        everything=options.everything,
+        first_seed=options.first_seed,
+    )
     store = _open_run(options, jobs)
     notes = list(store.warnings)
     for note in notes:
