@@ -66,19 +66,13 @@ def test_a_task_is_the_same_each_time() -> None:
     config = WallBuildingConfig(quick=True, max_time=300.0)
     key = TaskKey("improved-wall", 0)
     assert run_task(config, key) == run_task(config, key)
-    names = [
-        *MAIN,
-        "improved-wall-nearest",
-        "improved-wall-watched-2",
-        "improved-wall-watched-2-nearest",
-        PRIMITIVES,
-    ]
+    names = [*MAIN, "improved-wall-watched-2", PRIMITIVES]
     assert tasks(config) == [TaskKey(name, 0) for name in names]
-    alone = WallBuildingConfig(quick=True, beside=("improved-wall-nearest",))
-    assert [key.condition for key in tasks(alone)] == [*MAIN, "improved-wall-nearest"]
+    alone = WallBuildingConfig(quick=True, beside=("improved-wall-watched-2",))
+    assert [key.condition for key in tasks(alone)] == [*MAIN, "improved-wall-watched-2"]
     assert [key.condition for key in tasks(WallBuildingConfig(quick=True, beside=()))] == MAIN
-    nearest = BESIDE["improved-wall-watched-2-nearest"]
-    assert nearest.watched == 2 and nearest.recipe is not None and nearest.recipe.sensors.nearest
+    twice = BESIDE["improved-wall-watched-2"]
+    assert twice.watched == 2 and twice.recipe is not None and twice.recipe.sensors.nearest
 
 
 def test_bad_settings_are_clear_errors() -> None:

@@ -349,7 +349,8 @@ RECIPES: dict[str, Recipe] = {
     "improved": _IMPROVED,
     "improved-wall": Recipe(
         "improved-wall",
-        "replay, shaping, the goal waited for and read, the gripper's load guarded, the reflex",
+        "replay, shaping, the goal waited for and read, the gripper's load guarded, the "
+        "reflex, the nearest block read alone",
         "wall-building",
         observe=ObserveOptions(
             replay=10,
@@ -368,7 +369,7 @@ RECIPES: dict[str, Recipe] = {
             greedy_for=10.0,
             success="goal",
         ),
-        sensors=SensorOptions(sides=True),
+        sensors=SensorOptions(sides=True, nearest=True),
     ),
     "ch-plans": dataclasses.replace(
         _IMPROVED.changed(

@@ -117,7 +117,6 @@ class WallCondition:
 
 
 _IMPROVED = RECIPES["improved-wall"]
-_NEAREST = {"sensors.nearest": True}
 #: The task of this experiment's recipes.
 TASK = "wall-building"
 #: The conditions every run has: the demonstrator and spec §10's three imitators.
@@ -126,20 +125,12 @@ CONDITIONS = (
     *(WallCondition(name, RECIPES[name]) for name in IMITATORS[TASK].values()),
 )
 #: Conditions beside them (``WallBuildingConfig.beside``, which also takes any wall
-#: recipe's name): ours reading the nearest loose block alone, after two watched
-#: cycles, both, and the demonstrator held to the imitator's primitives.
+#: recipe's name): ours after two watched cycles (beyond CH's one), and the
+#: demonstrator held to the imitator's primitives.
 BESIDE = {
     c.name: c
     for c in (
-        WallCondition(
-            "improved-wall-nearest", _IMPROVED.changed(_NEAREST, "improved-wall-nearest")
-        ),
         WallCondition("improved-wall-watched-2", _IMPROVED, watched=2),
-        WallCondition(
-            "improved-wall-watched-2-nearest",
-            _IMPROVED.changed(_NEAREST, "improved-wall-watched-2-nearest"),
-            watched=2,
-        ),
         WallCondition("demonstrator-primitives", primitives=True),
     )
 }
@@ -159,6 +150,7 @@ ABLATED = (
     "rules.gripper_final",
     "observe.gamma",
     "sensors.sides",
+    "sensors.nearest",
     "rules.greedy_for",
 )
 #: With ``ablation``: each part of ``ABLATED`` put back, and two variations: every
