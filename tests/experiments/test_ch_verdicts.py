@@ -27,7 +27,7 @@ def _stat(mean: float, low: float | None = None, high: float | None = None, n: i
 
 
 def _vl(goals: dict[str, Any], there: dict[str, Any] | None = None) -> dict[str, Any]:
-    curve = {"steps": [_stat(300.0, 290.0, 310.0)]}
+    curve = {"steps": [_stat(300.0, 290.0, 310.0)], "seconds_mean": [30.0, 25.0]}
     curves = {"baseline": curve, "positive": curve, "positive+negative": curve}
     metrics: dict[str, Any] = {**curves, "goals": goals, "scene": "random"}
     if there is not None:

@@ -389,15 +389,22 @@ RECIPES: dict[str, Recipe] = {
         summary="the improved recipe, and what makes CH §4.4's plans",
     ),
 }
+# Spec §10's CH, completed: as written and the [P] parts chosen by forward selection on
+# root seeds 1000-1004 (docs/decisions/ch-completed.md).
 RECIPES["ch-completed"] = Recipe(
     "ch-completed",
-    "CH's imitator for planning, completed with [P] choices only (spec §10)",
+    "CH's imitator for planning, completed with [P] choices only: graded sectors, the "
+    "front's sides",
+    sensors=SensorOptions(sides=True, graded=True),
 )
 RECIPES["ch-completed-wall"] = Recipe(
     "ch-completed-wall",
-    "CH's imitator for the wall, completed with [P] choices only (spec §10)",
+    "CH's imitator for the wall, completed with [P] choices only: the gripper in the "
+    "steps that worked it, graded sectors, a step waits for what it changes",
     "wall-building",
-    rules=WALL_RULES,
+    observe=ObserveOptions(effectors="gripper-steps"),
+    rules=dataclasses.replace(WALL_RULES, success="changes"),
+    sensors=SensorOptions(graded=True),
 )
 
 #: Spec §10's three imitators, in the report's order.

@@ -292,9 +292,32 @@ def run(config: NegativeSignalConfig) -> ExperimentResult:
 _NEG_MEASURES = (("avg_distance_cm", "average distance from red, cm"), ("touches", "red touches"))
 
 
+def _claim(m: Doc) -> str:
+    """One imitator's answer to Figure 4: distance and touches, without → with the signal."""
+    d, t = m["avg_distance_cm"], m["touches"]
+    return (
+        f"{d['without']['mean']:.1f} → {d['with']['mean']:.1f} cm; "
+        f"{t['without']['mean']:.1f} → {t['with']['mean']:.1f}"
+    )
+
+
 def _neg_rows(doc: Doc) -> list[Row]:
     m, p = doc["metrics"], doc["paper_values"]
-    rows = [
+    d, t = p["avg_distance_cm"], p["touches"]
+    paper = f"{d['without']} → {d['with']} cm; {t['without']} → {t['with']}"
+    what = "distance from red; red touches, without → with the −1 signal"
+    judged = priming_role(m.get("priming", doc.get("config", {}).get("priming", "?")))
+    rows = [Row(f"{judged}: {what}", paper, _claim(m), headline=True)]
+    if m.get("beside"):
+        rows.append(
+            Row(
+                f"{priming_role(m['beside']['priming'])}: {what}",
+                paper,
+                _claim(m["beside"]),
+                headline=True,
+            )
+        )
+    rows += [
         stat_row(f"{what} ({c} −1 signal)", p[key][c], m[key][c])
         for key, what in _NEG_MEASURES
         for c in ("without", "with")

@@ -326,9 +326,42 @@ def _vl_goal_rows(goals: Doc, how: str = "") -> list[Row]:
     ]
 
 
+def _claim(curves: Doc, baseline: Doc) -> str:
+    """One imitator's answer to Figure 3: the +1-primed episodes 1 and 2, the baseline's
+    first and last."""
+    pos, base = curves["positive"]["seconds_mean"], baseline["seconds_mean"]
+    second = f", {pos[1]:.0f} s" if len(pos) > 1 else ""
+    return f"{pos[0]:.0f} s{second}; baseline {base[0]:.0f} → {base[-1]:.0f} s"
+
+
 def _vl_rows(doc: Doc) -> list[Row]:
     m = doc["metrics"]
-    rows: list[Row] = []
+    paper = "excellent in episode 1, converged by episode 2; baseline learns"
+    what = "+1 primed, episodes 1 and 2; baseline, first and last episode"
+    judged = priming_role(m.get("priming", doc.get("config", {}).get("priming", "?")))
+    scene = m.get("scene", "random")
+    rows: list[Row] = [
+        Row(f"{judged}, {scene} scene: {what}", paper, _claim(m, m["baseline"]), headline=True)
+    ]
+    if m.get("scene_beside"):
+        there = m["scene_beside"]
+        rows.append(
+            Row(
+                f"{judged}, {there['scene']} scene: {what}",
+                paper,
+                _claim(there, there["baseline"]),
+                headline=True,
+            )
+        )
+    if m.get("beside"):
+        rows.append(
+            Row(
+                f"{priming_role(m['beside']['priming'])}, {scene} scene: {what}",
+                paper,
+                _claim(m["beside"], m["baseline"]),
+                headline=True,
+            )
+        )
     blocks = [(m.get("scene", "random"), m)]
     if m.get("scene_beside"):
         blocks.append((m["scene_beside"]["scene"], m["scene_beside"]))
