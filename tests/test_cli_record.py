@@ -213,7 +213,7 @@ def test_recipes_lists_the_imitators_and_shows_one_part_by_part(
     assert "timing.t0 = 300.0" in capsys.readouterr().out
     assert main(["recipes", "ch-plans", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
-    assert doc["name"] == "ch-plans" and doc["timing"]["t0"] == 2400.0
+    assert doc["name"] == "ch-plans" and doc["timing"]["t0"] == 1600.0
     for bad in (["recipes", "best"], ["recipes", "--set", "timing.t0=1"]):
         assert main(bad) == 2
         assert capsys.readouterr().err.count("\n") == 1

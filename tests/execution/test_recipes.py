@@ -35,7 +35,7 @@ def test_the_faithful_recipes_are_chs_on_each_task() -> None:
         "rules.safe_exploration": True,
     }
     planned = RECIPES["ch-plans"].beyond_paper()
-    assert planned["timing.t0"] == 2400.0 and planned["timing.rho"] == 1.0
+    assert planned["timing.t0"] == 1600.0 and planned["timing.rho"] == 1.0
     assert planned["rules.guard"] == "gripper"  # the improved recipe's parts stay
     assert {r.task for r in RECIPES.values()} == {"full-planning", "wall-building"}
     assert all(name == r.name for name, r in RECIPES.items())

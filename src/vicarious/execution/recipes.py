@@ -336,8 +336,9 @@ _IMPROVED = Recipe(
     "the gripper's load guarded, no random grasp or release while carrying",
     rules=StepRules(guard="gripper", safe_exploration=True),
 )
-#: ``ch-plans``'s timeout: every attempt gets this long, however many effects come true.
-CH_PLANS_T0 = 2400.0
+#: ``ch-plans``'s timeout: every attempt gets this long, however many effects come true
+#: (chosen on root seeds 1000-1004 among 1200, 1600, 2400 and 3600 s: docs/decisions/ours.md).
+CH_PLANS_T0 = 1600.0
 
 #: The imitators that matter, by name (docs/execution.md has the table; the evidence for
 #: each part beyond the paper is in docs/decisions/).
