@@ -402,9 +402,8 @@ def test_a_retry_in_the_same_state_reuses_the_plan(monkeypatch: pytest.MonkeyPat
 
 
 @pytest.mark.slow
-def test_ch_plans_makes_spec_7s_plans_in_every_run_of_seed_0() -> None:
-    # The imitator that makes CH's plans, on the experiment's default seed
-    # (docs/decisions/execution-trials.md).
+def test_ch_plans_makes_spec_7s_plans_in_most_runs_of_seed_0() -> None:
+    # Ours on planning, on the experiment's default seed (docs/decisions/ours.md).
     config = FullPlanningConfig(beside=())
     m = run(config).metrics["imitators"]["ch-plans"]
     assert m["succeeded"] == m["runs"] == 10

@@ -8,8 +8,8 @@ For each root seed it runs ``full-planning``'s 10 runs of the recipe (with ``--s
 changes) and, after every attempt of the operator learned from Drop-Red (Figure 7's
 Op7) that succeeds, reads how far red then stands from where the scene put it and
 whether ``Clear-Green`` holds. It prints one JSON line per seed: the successful
-Drop-Red attempts, the median and largest distance red was moved, and how many left
-green clear. The runs are the experiment's own (``full_planning.run_recipe``); the
+Drop-Red attempts, the median and largest distance red was moved, how many left green
+clear, and the three commonest second plans. The runs are the experiment's own (``full_planning.run_recipe``); the
 probe only wraps ``execute_step`` to look at the world after each attempt.
 """
 
@@ -19,6 +19,7 @@ import argparse
 import json
 import math
 import sys
+from collections import Counter
 from typing import Any
 
 import numpy as np
@@ -53,9 +54,10 @@ def probe(name: str, changes: list[str], seed: int) -> dict[str, Any]:
 
     imitator_module.execute_step = watched  # type: ignore[assignment]
     try:
-        fp.run_recipe(config, recipe, traces)
+        records = fp.run_recipe(config, recipe, traces)
     finally:
         imitator_module.execute_step = real
+    second = Counter(" ".join(r["plans"][1]) for r in records if len(r["plans"]) > 1)
     return {
         "recipe": name,
         "seed": seed,
@@ -63,6 +65,7 @@ def probe(name: str, changes: list[str], seed: int) -> dict[str, Any]:
         "red_moved_cm_median": round(float(np.median(moved)), 1) if moved else None,
         "red_moved_cm_max": round(max(moved), 1) if moved else None,
         "green_clear_after": clear,
+        "plan2": dict(second.most_common(3)),
     }
 
 

@@ -41,13 +41,13 @@ _PARTS = ("left", "front", "right", "ahead", "near", "claw", "held")
 #: front-left (10°, 30°] and front-right [−30°, −10°). With "front" and "ahead" alone, an
 #: object 12° to the left and one 12° to the right give the same input, so a linear
 #: module cannot learn which way to turn to line up: it turns the wrong way half the
-#: time and then turns back and forth between the two bearings (docs/decisions/execution-trials.md).
+#: time and then turns back and forth between the two bearings (docs/decisions/ours.md).
 SIDE_PARTS = ("front-left", "front-right")
 _FRONT_LO, _FRONT_HI = SECTORS[1]
 #: Beyond the paper (``reach=True``): an object close enough to the claw that a block set
 #: down from it would stand with the object as a collection (edge gap ≤ ``COLLECTION_GAP``).
 #: "Near" (15 cm) and "dead ahead" are the same at 5 cm and at 14 cm, so a module carrying
-#: green to blue cannot tell where to release it (docs/decisions/execution-trials.md).
+#: green to blue cannot tell where to release it (docs/decisions/ours.md).
 REACH_PARTS = ("reach",)
 
 
