@@ -164,7 +164,7 @@ def _first_difference(a: Any, b: Any, path: str = "") -> str | None:
 
 def test_quick_results_match_the_golden_file_field_by_field(quick_all: Path) -> None:
     # A refactoring must not move a result; a change meant to move one regenerates the
-    # file (tests/experiments/golden/update.py) and says which fields moved.
+    # file (tests/runner/golden/update.py) and says which fields moved.
     golden = json.loads(GOLDEN.read_text())
     assert sorted(golden) == DEFAULT_EXPERIMENTS
     for name, expected in golden.items():
