@@ -48,10 +48,22 @@ def test_vl_curves_quick_is_deterministic_and_draws(tmp_path: Path) -> None:
     a = exp.run(make_config(exp, quick=True, seed=1))
     b = exp.run(make_config(exp, quick=True, seed=1))
     assert a.records == b.records
-    assert set(a.metrics) == {"baseline", "positive", "positive+negative", "goals", "beside"}
+    assert set(a.metrics) == {
+        "baseline",
+        "positive",
+        "positive+negative",
+        "goals",
+        "beside",
+        "priming",
+        "scene",
+        "scene_beside",
+    }
+    # judged: CH, completed (point priming); beside it, as written (action priming)
+    assert a.metrics["priming"] == "point" and a.metrics["scene"] == "random"
+    assert a.metrics["scene_beside"]["scene"] == "red-on-way"
     assert len(a.metrics["positive"]["steps"]) == 3
     beside = a.metrics["beside"]
-    assert beside["priming"] == "point" and len(beside["positive"]["steps"]) == 3
+    assert beside["priming"] == "action" and len(beside["positive"]["steps"]) == 3
     assert set(beside["goals"]) == set(a.metrics["goals"])
     alone = exp.run(make_config(exp, quick=True, seed=1, beside=None))
     assert "beside" not in alone.metrics
@@ -76,11 +88,12 @@ def test_negative_signal_quick(tmp_path: Path) -> None:
     # Scenes in the 4 ft arena: a random point lies some 40-80 cm from red.
     assert ref["n"] == 2 and 40.0 < ref["mean"] < 80.0
     beside = res.metrics["beside"]
-    assert beside["priming"] == "point"
+    assert res.metrics["priming"] == "point" and beside["priming"] == "action"
     assert set(beside["avg_distance_cm"]) == {"without", "with"}
-    assert set(beside["goals"]) == {"farther_with", "fewer_touches_with"}
+    goals = {"something_to_avoid", "farther_with", "fewer_touches_with"}
+    assert set(beside["goals"]) == set(res.metrics["goals"]) == goals
     conditions = {r["condition"] for r in res.records}
-    assert conditions == {"without", "with", "without/point", "with/point"}
+    assert conditions == {"without", "with", "without/action", "with/action"}
     # The paired difference is with − without over the same runs.
     by = {(r["condition"], r["seed"]): r["avg_distance_cm"] for r in res.records}
     diff = [by["with", k] - by["without", k] for k in range(2)]
@@ -108,9 +121,10 @@ def test_random_point_distance_reads_the_scene() -> None:
 
 def test_priming_variants_are_options_and_bad_ones_are_refused() -> None:
     exp = EXPERIMENTS["negative-signal"]
-    point = exp.run(make_config(exp, quick=True))
-    similar = exp.run(make_config(exp, quick=True, priming="similarity"))
-    assert point.records != similar.records  # the option changes what is learned
+    point = exp.run(make_config(exp, quick=True, beside=None))
+    for other in ("action",):  # the option changes what is learned
+        varied = exp.run(make_config(exp, quick=True, beside=None, priming=other))
+        assert point.records != varied.records, other
     with pytest.raises(ConfigError, match="priming"):
         exp.run(make_config(exp, quick=True, priming="telepathy"))
     with pytest.raises(ConfigError, match="priming"):
@@ -121,7 +135,7 @@ def test_priming_variants_are_options_and_bad_ones_are_refused() -> None:
 
 def test_vl_curves_records_the_greedy_episode_and_the_primed_values() -> None:
     exp = EXPERIMENTS["vl-curves"]
-    res = exp.run(make_config(exp, quick=True, seed=2, beside=None))
+    res = exp.run(make_config(exp, quick=True, seed=2, beside=None, priming="action"))
     rows = [r for r in res.records if r["condition"] == "positive"]
     assert all(0.0 < r["greedy_seconds"] <= 600.0 for r in rows)
     first = next(r for r in rows if r["episode"] == 1)
@@ -132,7 +146,9 @@ def test_vl_curves_records_the_greedy_episode_and_the_primed_values() -> None:
     baseline = [r for r in res.records if r["condition"] == "baseline"]
     assert all(r["q_at_signal_before"] is None for r in baseline)
     assert len(res.metrics["positive"]["greedy_seconds_mean"]) == 3
-    quiet = exp.run(make_config(exp, quick=True, seed=2, beside=None, greedy_evaluation=False))
+    quiet = exp.run(
+        make_config(exp, quick=True, seed=2, beside=None, priming="action", greedy_evaluation=False)
+    )
     assert all("greedy_seconds" not in r for r in quiet.records)
     # The evaluation learns nothing: the learning episodes are the same without it.
     strip = [{k: v for k, v in r.items() if not k.startswith("greedy")} for r in res.records]
