@@ -60,7 +60,8 @@ def quick_all(tmp_path_factory: pytest.TempPathFactory) -> Path:
     start = time.perf_counter()
     proc = reproduce(out, "--jobs", "1")
     elapsed = time.perf_counter() - start
-    assert elapsed < 90, f"quick reproduce took {elapsed:.0f} s"
+    # A loose floor only: the 90 s goal is measured by benchmarks/bench_reproduce.py.
+    assert elapsed < 600, f"quick reproduce took {elapsed:.0f} s"
     assert "wrote" in proc.stdout
     return out
 
