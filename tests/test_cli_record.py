@@ -12,6 +12,7 @@ from vicarious.cli import imitation, main
 from vicarious.cli.demonstrations import default_stride
 from vicarious.demonstration import load_trace
 from vicarious.execution import load_events
+from vicarious.execution.recipes import Recipe
 from vicarious.experiments.full_planning import (
     FullPlanningConfig,
 )
@@ -171,19 +172,19 @@ def test_imitate_the_full_planning_imitator_that_makes_chs_plans(
 def test_imitate_set_changes_the_recipe(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    seen: list[FullPlanningConfig] = []
+    seen: list[Recipe] = []
     real = imitation.record_imitator_run
 
-    def spy(config: FullPlanningConfig, k: int = 0) -> object:
-        seen.append(config)
-        return real(config, k)
+    def spy(config: FullPlanningConfig, k: int, recipe: Recipe) -> object:
+        seen.append(recipe)
+        return real(config, k, recipe)
 
     monkeypatch.setattr(imitation, "record_imitator_run", spy)
     args = ["imitate", "--recipe", "ch-plans", "--max-time", "60"]
     settings = ["--set", "timing.t0=600", "--set", "rules.reflex=false", "--set", "timing.rho=0.9"]
     assert main([*args, *settings, "--out", str(tmp_path / "run")]) == 0
-    (config,) = seen
-    recipe = config.recipes()["ch-plans"]
+    (recipe,) = seen
+    assert recipe.name == "ch-plans"
     assert (recipe.timing.t0, recipe.timing.rho, recipe.rules.reflex) == (600.0, 0.9, False)
     assert recipe.observe.negative_preconditions and recipe.sensors.reach  # the rest stays
     capsys.readouterr()
@@ -205,7 +206,15 @@ def test_recipes_lists_the_imitators_and_shows_one_part_by_part(
         "improved",
         "improved-wall",
         "ch-plans",
+        "ch-completed",
+        "ch-completed-wall",
     ]
+    roles = {line.split()[0]: line.split()[2] for line in listed}
+    assert (
+        roles["faithful"] == "as"
+        and roles["ch-completed"] == "CH,"
+        and roles["improved"] == "beside"
+    )
     assert main(["recipes", "improved"]) == 0
     out = capsys.readouterr().out
     assert "rules.guard = gripper" in out and "timing: t0=600.0 rho=0.5" in out
