@@ -8,25 +8,12 @@ import pytest
 
 from vicarious.errors import ConfigError
 from vicarious.execution import EventLog, Perceive, ReactiveModule, StepRules, execute_step
-from vicarious.execution.modules import execute_primitive
 from vicarious.execution.monitor import Timing
 from vicarious.execution.step import StepContext
-from vicarious.perception import conditions, conditions_with_hand
+from vicarious.perception import conditions
 from vicarious.planning import Operator
 from vicarious.world import Arena, Colour, ObjectSpec, RobotSpec, Room, World, WorldConfig
 from vicarious.world import constants as WC
-
-#: A drop that needs green beside the claw too; there is no green, so releasing fails.
-DROP = Operator("Op0", frozenset({"Holding-White"}), frozenset({"Hand-Empty", "Near-Green"}))
-
-
-def holding_white() -> World:
-    block = ObjectSpec(Colour.WHITE, 0.2 + WC.GRASP_DISTANCE, 0.25)
-    arena = Arena("test", (Room(0.0, 0.0, 0.5, 0.5),))
-    world = World(WorldConfig(arena, (RobotSpec(0.2, 0.25, 0.0),), (block,), motor_noise=0.0), 0)
-    execute_primitive(world, 0, 3)  # grasp: close, then raise
-    assert "Holding-White" in conditions_with_hand(world, 0)
-    return world
 
 
 def attempt(
@@ -68,31 +55,6 @@ def test_a_stalled_forward_primitive_triggers_the_reflex_only_when_asked() -> No
     reflexes = log.of("reflex")
     assert reflexes and reflexes[0].detail == {"operator": "Op0"}
     assert world.robots[0].x < 0.5 - WC.ROBOT_RADIUS - 0.01  # it got away from the wall
-
-
-def drop(gripper_final: bool) -> tuple[World, EventLog, float]:
-    world = holding_white()
-    module = ReactiveModule.create("Op0", (Colour.WHITE, Colour.GREEN), seed=0, primitives=(4,))
-    start = world.time
-    log = attempt(DROP, module, world, conditions_with_hand, StepRules(gripper_final=gripper_final))
-    return world, log, world.time - start
-
-
-def test_a_release_that_does_not_finish_the_step_ends_it_when_the_change_is_final() -> None:
-    world, log, took = drop(gripper_final=True)
-    (failed,) = log.of("step-failed")
-    assert failed.detail["settled"] == ["Hand-Empty"]
-    assert failed.detail["suspects"] == ["Near-Green"]
-    # The one release primitive: lower the arm, then open the fingers, each in full.
-    assert took == pytest.approx(WC.ARM_TRAVEL_TIME + WC.FINGER_TRAVEL_TIME)
-    assert world.robots[0].held == -1
-
-
-def test_without_it_the_timeout_ends_the_attempt() -> None:
-    _, log, took = drop(gripper_final=False)
-    (failed,) = log.of("step-failed")
-    assert "settled" not in failed.detail
-    assert took >= 15.0  # t0 = 30 s, halved once Hand-Empty came true
 
 
 def wander(greedy_for: float) -> list[tuple[float, float, float]]:

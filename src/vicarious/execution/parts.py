@@ -113,7 +113,6 @@ PART_KINDS: dict[str, PartKind] = {
     "rules.guard": PartKind(_B, _END, "a step that loses its load ends at once"),
     "rules.safe_exploration": PartKind(_B, _END, "no random grasp or release while carrying"),
     "rules.reflex": PartKind(_B, _END, "a back-off reflex after a stalled forward move"),
-    "rules.gripper_final": PartKind(_B, _END, "a step's gripper change ends it"),
     "rules.greedy_for": PartKind(_B, _END, "no exploration in an attempt's first seconds"),
     "rules.undo_wrong_grasp": PartKind(_B, _END, "a grasp of the wrong object undone"),
     "rules.success": PartKind(

@@ -366,7 +366,6 @@ RECIPES: dict[str, Recipe] = {
             guard="gripper",
             safe_exploration=True,
             reflex=True,
-            gripper_final=True,
             greedy_for=10.0,
             success="goal",
         ),

@@ -69,12 +69,6 @@ class StepRules:
             release that would lose it); its greedy choices still range over all.
         reflex: Beyond the paper: a forward primitive that stalls is followed by the
             back-off reflex (``execution.reflex``), logged as a ``reflex`` event.
-        gripper_final: Beyond the paper: the step's gripper change is final. Once a
-            gripper condition the step makes true (a ``Hand-Empty`` or ``Holding-X``
-            among ``op.add - op.pre``) holds while its other effects do not, the attempt
-            ends at once as a failure with reward −1: a block released beside the slot
-            stays there whatever the module does next, so waiting out the timeout
-            teaches it nothing.
         greedy_for: Beyond the paper: for this many simulated seconds from the start
             of an attempt the module chooses greedily, without ε-exploration; after
             that it explores as CH's does. A primed module's greedy choices are what
@@ -100,7 +94,6 @@ class StepRules:
     guard: str = "off"
     safe_exploration: bool = False
     reflex: bool = False
-    gripper_final: bool = False
     greedy_for: float = 0.0
     undo_wrong_grasp: bool = False
     success: str = "effects"
@@ -182,11 +175,6 @@ def execute_step(
         return op.add <= perceive(w, robot)
 
     until = effects_hold if rules.stop_early else None
-    gripper_changes = (
-        frozenset(c for c in op.add - op.pre if is_gripper_condition(c))
-        if rules.gripper_final
-        else frozenset()
-    )
     guard = rules.guarded
     kept = frozenset(
         c for c in op.pre & op.add & perceive(world, robot) if guard is not None and guard(c)
@@ -224,17 +212,6 @@ def execute_step(
         if not done and not kept <= state:
             module.learn(world, robot, -1.0, True)
             log.add(world.time, world.t, "step-failed", operator=op.name, lost=sorted(kept - state))
-            return monitor
-        if not done and gripper_changes & state:
-            module.learn(world, robot, -1.0, True)
-            log.add(
-                world.time,
-                world.t,
-                "step-failed",
-                operator=op.name,
-                settled=sorted(gripper_changes & state),
-                suspects=sorted(op.add - state),
-            )
             return monitor
         if status == "failed" or world.time >= deadline:
             module.stop()

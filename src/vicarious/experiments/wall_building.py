@@ -147,7 +147,6 @@ ABLATED = (
     "observe.inputs",
     "rules.reflex",
     "observe.alpha",
-    "rules.gripper_final",
     "observe.gamma",
     "sensors.sides",
     "sensors.nearest",
