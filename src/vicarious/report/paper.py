@@ -91,12 +91,14 @@ DEVIATIONS: tuple[tuple[str, str], ...] = (
         "Our concrete form of vicarious priming",
         "CH says the eligibility trace is set with the model's input and a reward matching "
         "the signal is fed in, and defines vicarious learning as observing 'both the "
-        "actions of and rewards to the other agent' (CH §3.2). We read the demonstrator's "
-        "action off its motion (a turn, a forward move, a grasp, a release), set that "
-        "action's trace with the demonstrator's input as the imitator senses it, apply one "
-        "Q(λ) update toward σ, then clear the trace. One demonstration (bump red, back off, "
-        "reach green) is watched first. The form that moves every action alike is run beside "
-        "as 'point' priming.",
+        "actions of and rewards to the other agent' (CH §3.2). As written, and in the "
+        "wall and planning imitators, we read the demonstrator's action off its motion (a "
+        "turn, a forward move, a grasp, a release), set that action's trace with the "
+        "demonstrator's input as the imitator senses it, apply one Q(λ) update toward σ, "
+        "then clear the trace. For Figures 3-4, CH, completed sets the trace for every "
+        "action alike ('point' priming, spec §6's first form), the form whose −1 signal "
+        "keeps the imitator from red on root seeds 1000-1004; the action form runs beside. "
+        "One demonstration (bump red, back off, reach green) is watched first.",
     ),
     (
         "ε-greedy exploration with ε = 0.1",
