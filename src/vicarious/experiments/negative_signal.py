@@ -380,29 +380,28 @@ def _neg_checks(
     ]
 
 
+def _block_checks(block: Doc, ref: float | None) -> list[tuple[bool, str]]:
+    """``_neg_checks`` on one priming's metrics (the judged one's or ``beside``'s)."""
+    return _neg_checks(
+        block["goals"],
+        block["avg_distance_cm_difference"],
+        block["touches_difference"],
+        block["touches"]["without"]["mean"],
+        ref,
+    )
+
+
 def _neg_verdict(doc: Doc) -> Verdict:
     """Figure 4's claims (``_neg_checks``) on CH's priming, judged by paired intervals."""
     m = doc["metrics"]
     ref = m.get("random_point_distance_cm", {}).get("mean")
-    checks = _neg_checks(
-        m["goals"],
-        m["avg_distance_cm_difference"],
-        m["touches_difference"],
-        m["touches"]["without"]["mean"],
-        ref,
-    )
+    checks = _block_checks(m, ref)
     said = "; ".join(("meets: " if ok else "misses: ") + text for ok, text in checks)
     judged = priming_role(doc.get("config", {}).get("priming", m.get("priming", "?")))
     beside = m.get("beside")
     also = ""
     if beside:
-        other = _neg_checks(
-            beside["goals"],
-            beside["avg_distance_cm_difference"],
-            beside["touches_difference"],
-            beside["touches"]["without"]["mean"],
-            None,
-        )
+        other = _block_checks(beside, None)
         met = sum(ok for ok, _ in other)
         also = f" (beside it, {priming_role(beside['priming'])}: {met}/{len(other)} met)"
     return Verdict(
