@@ -10,7 +10,12 @@ import pytest
 
 from vicarious.envs import GO_TO_GREEN_ACTIONS
 from vicarious.errors import ConfigError
-from vicarious.execution.go_to_green import demonstrate, random_point_distance_cm, seen_action
+from vicarious.execution.go_to_green import (
+    demonstrate,
+    judged_role,
+    random_point_distance_cm,
+    seen_action,
+)
 from vicarious.experiments import EXPERIMENTS, make_config
 from vicarious.runner.base import TaskKey
 from vicarious.world import Colour, World, ch_vl_scene
@@ -166,3 +171,11 @@ def test_vl_curves_sector_input_and_bias_are_checked_options() -> None:
         exp.run(make_config(exp, quick=True, sector_input="sonar"))
     with pytest.raises(ConfigError, match="bias"):
         exp.run(make_config(exp, quick=True, bias="yes"))
+
+
+def test_the_judged_role_is_named_by_the_priming_a_document_judged() -> None:
+    assert judged_role({"metrics": {"priming": "point"}}) == "CH, completed (point priming)"
+    # An older document without the metric names its priming in its config.
+    old = {"metrics": {}, "config": {"priming": "action"}}
+    assert judged_role(old) == "as written (action priming)"
+    assert judged_role({"metrics": {"priming": "path"}}) == "beside (path priming)"

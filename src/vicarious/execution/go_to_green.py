@@ -37,6 +37,7 @@ __all__ = [
     "demonstrate",
     "greedy_episode",
     "imitator_episode",
+    "judged_role",
     "make_env",
     "make_imitator",
     "priming_role",
@@ -365,6 +366,13 @@ def priming_role(priming: str) -> str:
     """The role of the imitator primed so (``VL_IMITATORS``), named by its priming."""
     role = next((r for r, p in VL_IMITATORS.items() if p == priming), "beside")
     return f"{role} ({priming} priming)"
+
+
+def judged_role(doc: dict[str, Any]) -> str:
+    """``priming_role`` of the priming a results document judged: its metrics' own, else
+    its config's."""
+    priming = doc["metrics"].get("priming", doc.get("config", {}).get("priming", "?"))
+    return priming_role(str(priming))
 
 
 def beside_priming(priming: str, beside: str | None) -> str | None:

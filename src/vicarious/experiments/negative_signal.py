@@ -17,6 +17,7 @@ from vicarious.execution.go_to_green import (
     beside_priming,
     check_config,
     imitator_episode,
+    judged_role,
     make_env,
     make_imitator,
     priming_role,
@@ -306,7 +307,7 @@ def _neg_rows(doc: Doc) -> list[Row]:
     d, t = p["avg_distance_cm"], p["touches"]
     paper = f"{d['without']} → {d['with']} cm; {t['without']} → {t['with']}"
     what = "distance from red; red touches, without → with the −1 signal"
-    judged = priming_role(m.get("priming", doc.get("config", {}).get("priming", "?")))
+    judged = judged_role(doc)
     rows = [Row(f"{judged}: {what}", paper, _claim(m), headline=True)]
     if m.get("beside"):
         rows.append(
@@ -397,7 +398,7 @@ def _neg_verdict(doc: Doc) -> Verdict:
     ref = m.get("random_point_distance_cm", {}).get("mean")
     checks = _block_checks(m, ref)
     said = "; ".join(("meets: " if ok else "misses: ") + text for ok, text in checks)
-    judged = priming_role(doc.get("config", {}).get("priming", m.get("priming", "?")))
+    judged = judged_role(doc)
     beside = m.get("beside")
     also = ""
     if beside:
@@ -438,7 +439,7 @@ def _pooled_verdict(docs: list[Doc]) -> Verdict:
         )
     )
     said = "; ".join(("meets: " if ok else "misses: ") + text for ok, text in checks)
-    judged = priming_role(ms[0].get("priming", docs[0].get("config", {}).get("priming", "?")))
+    judged = judged_role(docs[0])
     return Verdict(
         level_of([ok for ok, _ in checks]),
         f"judged: {judged}, {ms[0].get('scene', 'random')} scene, {len(docs)} root seeds "

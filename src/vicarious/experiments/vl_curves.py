@@ -17,6 +17,7 @@ from vicarious.execution.go_to_green import (
     check_config,
     greedy_episode,
     imitator_episode,
+    judged_role,
     make_env,
     make_imitator,
     priming_role,
@@ -338,7 +339,7 @@ def _vl_rows(doc: Doc) -> list[Row]:
     m = doc["metrics"]
     paper = "excellent in episode 1, converged by episode 2; baseline learns"
     what = "+1 primed, episodes 1 and 2; baseline, first and last episode"
-    judged = priming_role(m.get("priming", doc.get("config", {}).get("priming", "?")))
+    judged = judged_role(doc)
     scene = m.get("scene", "random")
     rows: list[Row] = [
         Row(f"{judged}, {scene} scene: {what}", paper, _claim(m, m["baseline"]), headline=True)
@@ -451,7 +452,7 @@ def _vl_verdict(doc: Doc) -> Verdict:
     if there:
         checks += _vl_checks(there["goals"], f"{there['scene']} scene: ")
     reason = "; ".join(("meets: " if ok else "misses: ") + text for ok, text in checks)
-    judged = priming_role(m.get("priming", doc.get("config", {}).get("priming", "?")))
+    judged = judged_role(doc)
     beside = m.get("beside")
     also = ""
     if beside:
